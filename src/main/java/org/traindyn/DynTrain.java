@@ -41,9 +41,22 @@ public class DynTrain extends Train implements DynamicTrain {
         return characteristics;
     }
 
-    /** @param tc new characteristics (the train's length on the network stays as it was) */
+    /**
+     * @param tc new characteristics (the train's length on the network stays as it was)
+     * @throws IllegalArgumentException if null
+     */
     public void setTrainCharacteristics(TrainCharacteristics tc) {
-        this.characteristics = Objects.requireNonNull(tc, "train characteristics");
+        if (tc == null) {
+            throw new IllegalArgumentException("setTrainCharacteristics: the characteristics of " + this
+                    + " cannot be null; they stay " + characteristics.name());
+        }
+        this.characteristics = tc;
+    }
+
+    /** @return the train's maximum speed from its characteristics, m/s: moves run at it unless told otherwise */
+    @Override
+    protected double defaultCruiseSpeedMps() {
+        return characteristics.maxSpeedMps();
     }
 
     /**
@@ -117,6 +130,12 @@ public class DynTrain extends Train implements DynamicTrain {
         return distanceToStopM();
     }
 
+    /** @return metres from the head to its stop target (a place that stays where it is), +∞ if none */
+    @Override
+    public double getDistanceToStopTarget() {
+        return distanceToStopTargetM();
+    }
+
     /**
      * Schedules an exact re-plan by the dynamics of this train's simulation.
      *
@@ -160,7 +179,7 @@ public class DynTrain extends Train implements DynamicTrain {
     }
 
     /** The dynamics of this train's own simulation, whatever thread or simulation is current. */
-    private TrainDynamics dynamics() {
+    TrainDynamics dynamics() {
         return getModel().simulation().attachment(TrainDynamics.class, TrainDynamics::new);
     }
 }

@@ -91,6 +91,18 @@ public interface DynamicTrain {
     }
 
     /**
+     * How far ahead the train must stand at a place that stays where it is (its stop target, the
+     * end of its movement authority), as opposed to one that may move (the rear of the train
+     * ahead). The dynamics brakes for such a place along the exact braking curve of the train's
+     * braking model, and for a place that moves with a deceleration its brakes can always give.
+     *
+     * @return distance from the head, m; at least {@link #getDistanceToStop()}; +∞ if none
+     */
+    default double getDistanceToStopTarget() {
+        return getDistanceToStop();
+    }
+
+    /**
      * Asks the host to call {@link TrainDynamics#recalculate(DynamicTrain, double)} for this train
      * after a delay, so that a change of driving mode inside a calculation period (a braking point,
      * reaching the required speed, the start of a curve) happens at its exact time.

@@ -1,14 +1,16 @@
 package org.traindyn;
 
 import org.traindyn.physics.CurveResistanceFormula;
+import org.traindyn.physics.TunnelType;
 
-/** The curve, gradient and tunnel registered on one track shape, as specific resistances in N/kN. */
+/** The curve, gradient, tunnel and speed limit registered on one track. */
 final class TrackFeatures {
 
     private int radiusM;
     private double curvePermille;
     private double gradientPermille;
-    private double tunnelPermille;
+    private TunnelType tunnel = TunnelType.NONE;
+    private double speedLimitMps = Double.POSITIVE_INFINITY;
 
     void curve(int radius, CurveResistanceFormula formula) {
         formula.checkRadius(radius);
@@ -26,8 +28,17 @@ final class TrackFeatures {
         this.gradientPermille = permille;
     }
 
-    void tunnel(double permille) {
-        this.tunnelPermille = permille;
+    void tunnel(TunnelType type) {
+        this.tunnel = type;
+    }
+
+    void speedLimit(double mps) {
+        this.speedLimitMps = mps;
+    }
+
+    /** @return the curve radius, m (0: straight) */
+    int radiusM() {
+        return radiusM;
     }
 
     /** @return the curve's specific resistance, N/kN */
@@ -43,8 +54,18 @@ final class TrackFeatures {
         return forward ? gradientPermille : -gradientPermille;
     }
 
+    /** @return the tunnel */
+    TunnelType tunnel() {
+        return tunnel;
+    }
+
     /** @return the tunnel's specific resistance, N/kN */
     double tunnelPermille() {
-        return tunnelPermille;
+        return tunnel.specificResistance();
+    }
+
+    /** @return the registered speed limit, m/s (+∞: none) */
+    double speedLimitMps() {
+        return speedLimitMps;
     }
 }

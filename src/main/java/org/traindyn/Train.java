@@ -30,7 +30,10 @@ public class Train {
     private final RailModel model;
     private final String name;
     private final double lengthM;
-    private double cruiseMps = 60.0 / 3.6;
+    /** Cruise speed of AnyLogic's TrainMoveTo by default, m/s. */
+    public static final double DEFAULT_CRUISE_SPEED_MPS = 60.0 / 3.6;
+    private double cruiseMps = Double.NaN;
+    private double moveCruiseMps = DEFAULT_CRUISE_SPEED_MPS;
     private double accelerationMps2 = 1.0;
     private double decelerationMps2 = 1.0;
 
@@ -75,14 +78,39 @@ public class Train {
         return lengthM;
     }
 
-    /** @return the cruise speed of the present or next move, m/s */
+    /**
+     * The speed a move runs at when its block gives none: the one set with
+     * {@link #setCruiseSpeedMps}, else {@link #defaultCruiseSpeedMps()}. A move never changes it.
+     *
+     * @return cruise speed, m/s
+     */
     public double getCruiseSpeedMps() {
-        return cruiseMps;
+        return Double.isNaN(cruiseMps) ? defaultCruiseSpeedMps() : cruiseMps;
     }
 
-    /** @param speedMps cruise speed, m/s, &gt; 0 (a running train re-plans at once) */
+    /**
+     * The cruise speed of a train whose own was never set: AnyLogic's 60 km/h for a plain train,
+     * the maximum speed for a train that knows its characteristics.
+     *
+     * @return cruise speed, m/s
+     */
+    protected double defaultCruiseSpeedMps() {
+        return DEFAULT_CRUISE_SPEED_MPS;
+    }
+
+    /** @return the cruise speed of the move under way (or of the last one), m/s */
+    public double getMoveCruiseSpeedMps() {
+        return moveCruiseMps;
+    }
+
+    /**
+     * Sets the train's own cruise speed, and that of the move under way (a running train re-plans at once).
+     *
+     * @param speedMps cruise speed, m/s, &gt; 0
+     */
     public void setCruiseSpeedMps(double speedMps) {
         this.cruiseMps = positive("cruise speed (m/s)", speedMps);
+        this.moveCruiseMps = cruiseMps;
         if (onNetwork) {
             replanIfKinematic();
         }
@@ -316,7 +344,7 @@ public class Train {
             throw new IllegalArgumentException("route " + newRoute + " does not start under " + this
                     + "; build it with routeTo or routeAlong");
         }
-        cruiseMps = positive("cruise speed (m/s)", cruiseSpeedMps);
+        moveCruiseMps = positive("cruise speed (m/s)", cruiseSpeedMps);
         // The piece under way goes on; only its distances move to the new route.
         motion = new Motion(now, s, motion.speedAt(now), motion.accelerationAt(now), motion.vEnd).shifted(s - newHead);
         route = newRoute;
@@ -374,6 +402,16 @@ public class Train {
         return Math.min(stopTargetM - s, free - model.safetyMarginM());
     }
 
+    /**
+     * Where the train must stand at a place that stays where it is: its stop target, or the end of
+     * its route after a move that runs on.
+     *
+     * @return metres ahead of the head (negative after an overrun), +∞ if nowhere
+     */
+    double distanceToStopTargetM() {
+        return onNetwork ? stopTargetM - headAt(model.time()) : 0.0;
+    }
+
     void updateOccupancy() {
         if (onNetwork) {
             model.occupancy().occupy(this, route, headAt(model.time()), lengthM);
@@ -411,7 +449,7 @@ public class Train {
         double now = model.time();
         // Without a move under way a train never speeds up: it stands, or rolls on to where it must stop.
         double v = motion.speedAt(now);
-        double cruise = onArrival == null ? Math.min(cruiseMps, v) : cruiseMps;
+        double cruise = onArrival == null ? Math.min(moveCruiseMps, v) : moveCruiseMps;
         driver.plan(now, headAt(now), v, distanceToStopM(), cruise, accelerationMps2, decelerationMps2);
         motion = driver.motion;
         scheduleMilestone(driver.replanAtS);

@@ -15,9 +15,14 @@ import org.traindyn.physics.CurveResistanceFormula;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.ForceBreakdown;
 import org.traindyn.physics.MassModel;
-import org.traindyn.physics.MotionEquation;
 import org.traindyn.physics.RocklCurveResistance;
 import org.traindyn.physics.TunnelType;
+import org.traindyn.driving.Course;
+import org.traindyn.driving.Driver;
+import org.traindyn.driving.Piece;
+import org.traindyn.driving.SpeedLimitProfile;
+import org.traindyn.network.Direction;
+import org.traindyn.physics.TrackProfile;
 import org.traindyn.physics.integration.MotionIntegrator;
 import org.traindyn.physics.integration.RungeKutta4Integrator;
 
@@ -35,6 +40,9 @@ public final class TrainDynamics {
     /** Period assumed before two calls of {@link #calculateSpeeds(double)} have shown the real one, s (the paper's 1 s). */
     public static final double DEFAULT_PERIOD_S = 1.0;
 
+    /** More pieces than any calculation period needs: each piece is an event or one step. */
+    private static final int MAX_PIECES_PER_PLAN = 100_000;
+
     private static final ThreadLocal<TrainDynamics> OUTSIDE_SIMULATION = ThreadLocal.withInitial(TrainDynamics::new);
 
     /** Registered curves, gradients and tunnels by track: our polylines, or a host tool's track objects. */
@@ -47,7 +55,10 @@ public final class TrainDynamics {
     private MassModel massModel = MassModel.POINT_MASS;
     private Supplier<MotionIntegrator> integratorFactory = RungeKutta4Integrator::new;
     private double maxStepS = 1.0;
-    private SpeedPlanner planner;
+    private Driver driver;
+    /** The trains of the calculation under way, copied so that a train leaving in its callback skips nobody. */
+    private TrainState[] scan = new TrainState[16];
+    private final double[] y = new double[MotionIntegrator.STATE_SIZE];
     private double periodS = DEFAULT_PERIOD_S;
     private double lastCalculationS = Double.NaN;
     /** True once the period has been set or measured between two calculations. */
@@ -171,8 +182,31 @@ public final class TrainDynamics {
      */
     public void addTunnel(Object track, boolean singleTrack) {
         Checks.notNull("track", track);
-        featuresOf(track).tunnel((singleTrack ? TunnelType.SINGLE_TRACK : TunnelType.DOUBLE_TRACK)
-                .specificResistance());
+        featuresOf(track).tunnel(singleTrack ? TunnelType.SINGLE_TRACK : TunnelType.DOUBLE_TRACK);
+    }
+
+    /**
+     * Registers a line speed limit on a polyline: a train obeys it from the moment its head could
+     * see it (it brakes in time on its route) until its rear has left the track.
+     *
+     * @param polyline the track's shape
+     * @param kmh speed limit, km/h, &gt; 0
+     */
+    public void addSpeedLimit(ShapePolyLine polyline, double kmh) {
+        addSpeedLimit((Object) polyline, kmh);
+    }
+
+    /**
+     * Registers a line speed limit on a track of a host tool, matched with
+     * {@link DynamicTrain#getTrackKey()} (for hosts without a route, the limit applies while the
+     * head is on the track).
+     *
+     * @param track the track object, compared by identity
+     * @param kmh speed limit, km/h, &gt; 0
+     */
+    public void addSpeedLimit(Object track, double kmh) {
+        Checks.notNull("track", track);
+        featuresOf(track).speedLimit(Checks.positive("addSpeedLimit: speed limit (km/h)", kmh) / 3.6);
     }
 
     /**
@@ -186,9 +220,15 @@ public final class TrainDynamics {
         featuresVersion++;
     }
 
-    private TrackFeatures featuresOf(Object polyline) {
+    private TrackFeatures featuresOf(Object track) {
+        if (track instanceof CharSequence || track instanceof Number || track instanceof Boolean
+                || track instanceof Character) {
+            throw new IllegalArgumentException("a track feature must be registered on a track (a ShapePolyLine or"
+                    + " the host tool's track object), not on the " + track.getClass().getSimpleName() + " '"
+                    + track + "'");
+        }
         featuresVersion++;
-        return features.computeIfAbsent(polyline, p -> new TrackFeatures());
+        return features.computeIfAbsent(track, p -> new TrackFeatures());
     }
 
     // ---------------------------------------------------------------- settings
@@ -198,6 +238,7 @@ public final class TrainDynamics {
      */
     public void setMassModel(MassModel model) {
         this.massModel = Checks.notNull("mass model", model);
+        featuresVersion++;
     }
 
     /**
@@ -206,7 +247,7 @@ public final class TrainDynamics {
      */
     public void setIntegrator(Supplier<MotionIntegrator> factory) {
         this.integratorFactory = Checks.notNull("integrator", factory);
-        this.planner = null;
+        this.driver = null;
     }
 
     /**
@@ -217,7 +258,6 @@ public final class TrainDynamics {
      */
     public void setMaxStepS(double seconds) {
         this.maxStepS = Checks.positive("max step (s)", seconds);
-        this.planner = null;
     }
 
     /**
@@ -243,6 +283,11 @@ public final class TrainDynamics {
             throw new IllegalArgumentException("addTrain: " + train + " is already moved by this TrainDynamics");
         }
         Checks.notNull("addTrain: " + train + " train characteristics", train.getTrainCharacteristics());
+        if (train instanceof DynTrain && ((DynTrain) train).dynamics() != this) {
+            throw new IllegalStateException("addTrain: " + train + " belongs to another simulation, whose"
+                    + " TrainDynamics moves it; call addTrain inside that simulation (Simulation.runAsCurrent), or"
+                    + " on TrainDynamics.getInstance() there");
+        }
         TrainState st = new TrainState(train);
         states.put(train, st);
         order.add(train);
@@ -292,9 +337,8 @@ public final class TrainDynamics {
         }
         TrainState st = state(train, "accelerate");
         st.requiredMps = speedMps;
-        st.stopping = false;
         // A host that can be planned again starts at once rather than at the next calculation.
-        train.requestRecalculation(0.0);
+        replan(st, 0.0);
     }
 
     /**
@@ -304,9 +348,8 @@ public final class TrainDynamics {
      */
     public void stop(DynamicTrain train) {
         TrainState st = state(train, "stop");
-        st.stopping = true;
         st.requiredMps = 0.0;
-        train.requestRecalculation(0.0);
+        replan(st, 0.0);
     }
 
     /**
@@ -324,7 +367,8 @@ public final class TrainDynamics {
     public ForceBreakdown lastForces(DynamicTrain train) {
         TrainState st = state(train, "lastForces");
         // Computed on request from the state of the last calculation: the step itself allocates nothing.
-        return Double.isNaN(st.lastTimeS) ? null : st.equation().breakdown(st.mode, 0.0, st.speedAtCalculation);
+        return Double.isNaN(st.lastTimeS) ? null
+                : st.course.breakdown(st.mode, st.positionAtCalculation, st.speedAtCalculation);
     }
 
     /**
@@ -363,16 +407,38 @@ public final class TrainDynamics {
      * scanning; call it from a cyclic event: {@code calculateSpeeds(time())}).
      *
      * @param time model time now, s
+     * @throws IllegalArgumentException if the time is before the previous calculation's, or (inside
+     *     one of our simulations) not the simulation's clock
      */
     public void calculateSpeeds(double time) {
         Checks.finite("calculateSpeeds: time (s)", time);
+        if (time < lastCalculationS - 1e-9) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "calculateSpeeds(%s): time goes back; the previous calculation was at %s s", time,
+                    lastCalculationS));
+        }
+        Simulation sim = Simulation.currentIfAny().orElse(null);
+        if (sim != null && sim.attachment(TrainDynamics.class, () -> null) == this
+                && Math.abs(sim.time() - time) > 1e-9 * Math.max(1.0, Math.abs(time))) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "calculateSpeeds(%s): the simulation's clock says %s s; pass time()", time, sim.time()));
+        }
         if (!Double.isNaN(lastCalculationS) && time > lastCalculationS + 1e-9) {
             periodS = time - lastCalculationS;
             periodKnown = true;
         }
         lastCalculationS = time;
-        for (int i = 0; i < stateList.size(); i++) {
-            calculate(stateList.get(i), time, periodS, periodKnown);
+        int n = stateList.size();
+        if (scan.length < n) {
+            scan = new TrainState[Math.max(n, 2 * scan.length)];
+        }
+        stateList.toArray(scan);
+        for (int i = 0; i < n; i++) {
+            TrainState st = scan[i];
+            scan[i] = null;
+            if (states.get(st.train) == st) {
+                calculate(st, time, periodS, periodKnown);
+            }
         }
     }
 
@@ -396,114 +462,212 @@ public final class TrainDynamics {
     }
 
     /**
+     * Plans the train's motion until the horizon with the shared driver, then gives the host the
+     * first piece (a host that can be planned again at its end) or the whole period's mean.
+     *
      * @param periodKnown false until two regular calculations have shown the period: the horizon
      *                    is then a guess, and a host that can be planned again is asked to be
      */
     private void calculate(TrainState st, double time, double horizonS, boolean periodKnown) {
         DynamicTrain train = st.train;
-        MotionEquation eq = st.equation();
-        fillWindow(st, train);
-        double v = Math.max(0.0, train.getSpeed());
-        SpeedPlanner p = planner();
-        p.plan(eq, st.window, v, st.requiredMps, st.stopping, train.getDistanceToStop(), horizonS, st.targetBraking,
-                maxStepS);
-        st.mode = p.firstMode;
+        TrainCharacteristics tc = train.getTrainCharacteristics();
+        TrackRoute route = train.getRoute();
+        double d0 = train.getRouteDistance();
+        boolean onRoute = route != null && !Double.isNaN(d0);
+        Course c = onRoute ? routeCourse(st, route, tc) : trackCourse(st, train, tc);
+        double s0 = onRoute ? d0 : 0.0;
+        double v0 = Math.max(0.0, train.getSpeed());
+        double toStop = train.getDistanceToStop();
+        double toTarget = train.getDistanceToStopTarget();
+        boolean coarse = st.replannable != Boolean.TRUE;
+        Course.StopKind kind = coarse ? Course.StopKind.COARSE
+                : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
+        double stopM = toStop == Double.POSITIVE_INFINITY ? toStop : s0 + toStop;
+        c.setStop(stopM, kind, s0, v0);
+        boolean brakingForStopAtStart = c.isBrakingForStop();
+        Driver d = driver();
+        y[MotionIntegrator.POSITION] = s0;
+        y[MotionIntegrator.SPEED] = v0;
+        y[MotionIntegrator.WORK] = 0.0;
+        double tau = 0.0;
+        double firstS = Double.NaN;
+        double firstEndSpeed = Double.NaN;
+        DrivingMode firstMode = null;
+        int commitmentAfterFirst = 0;
+        boolean holds = true;
+        double haltS = Double.NaN;
+        boolean haltedAtStop = false;
+        for (int guard = 0; tau < horizonS - 1e-12 && guard < MAX_PIECES_PER_PLAN; guard++) {
+            double allowed = Double.isNaN(firstS) ? Math.min(horizonS, maxStepS) - tau : horizonS - tau;
+            Piece p = d.drive(c, y, st.requiredMps, allowed, maxStepS);
+            if (p.ending() == Piece.Ending.STALL || p.ending() == Piece.Ending.LIMIT_NOT_HELD) {
+                throw cannotObey(train, p, time + tau, onRoute);
+            }
+            double dt = p.durationS();
+            if (!(dt > 0.0)) {
+                continue;
+            }
+            if (Double.isNaN(firstS)) {
+                firstS = dt;
+                firstEndSpeed = p.endSpeedMps();
+                firstMode = p.mode();
+                commitmentAfterFirst = c.commitment();
+            } else if ((p.mode() != DrivingMode.CRUISING && p.mode() != DrivingMode.STOPPED)
+                    || p.endSpeedMps() != firstEndSpeed) {
+                holds = false;
+            }
+            if (Double.isNaN(haltS) && p.endSpeedMps() == 0.0) {
+                haltS = p.mode() == DrivingMode.STOPPED ? tau : tau + dt;
+            }
+            haltedAtStop |= p.ending() == Piece.Ending.STOPPED_AT_STOP;
+            tau += dt;
+        }
+        st.course = c;
+        st.mode = firstMode != null ? firstMode : DrivingMode.STOPPED;
         st.lastTimeS = time;
-        st.speedAtCalculation = v;
+        st.positionAtCalculation = s0;
+        st.speedAtCalculation = v0;
         double speed;
         double acceleration;
-        boolean partial = (p.firstPieceS < horizonS - 1e-9 || !periodKnown) && p.firstPieceS > 1e-6;
+        boolean partial = !Double.isNaN(firstS) && (firstS < horizonS - 1e-9 || !periodKnown) && firstS > 1e-6;
         // While the period is a guess the host holding its speed after the plan would wait too long.
-        if (partial && ((p.holdsAfterFirstPiece && periodKnown)
-                || (p.firstPieceEndSpeed > 0.0 && train.requestRecalculation(p.firstPieceS)))) {
+        if (coarse && !brakingForStopAtStart && v0 > 0.0 && stopM > s0 && (c.isBrakingForStop() || haltedAtStop)) {
+            // A host that keeps one acceleration for the period cannot begin braking within it: it
+            // begins now, at the deceleration that stands it exactly at the stop point (less than
+            // the brakes guarantee, since the braking point still lies ahead).
+            c.commitToStop();
+            st.mode = DrivingMode.BRAKING;
+            train.setAcceleration(-v0 * v0 / (2.0 * (stopM - s0)));
+            train.setSpeed(0.0);
+            return;
+        }
+        if (partial && ((holds && periodKnown)
+                || (firstEndSpeed > 0.0 && replan(st, firstS)))) {
             // Exact: the host runs the first piece, then holds its speed or is planned again.
-            speed = p.firstPieceEndSpeed;
-            acceleration = (speed - v) / p.firstPieceS;
-            st.targetBraking = p.targetBrakingAfterFirstPiece;
-        } else if (p.halted) {
-            st.targetBraking = p.targetBraking;
+            speed = firstEndSpeed;
+            acceleration = (speed - v0) / firstS;
+            c.restoreCommitment(commitmentAfterFirst);
+        } else if (!Double.isNaN(haltS)) {
             speed = 0.0;
-            acceleration = p.haltS > 0.0 ? -v / p.haltS : 0.0;
+            acceleration = haltS > 0.0 ? -v0 / haltS : 0.0;
         } else {
-            st.targetBraking = p.targetBraking;
-            speed = p.endSpeed;
-            acceleration = (speed - v) / horizonS;
+            speed = y[MotionIntegrator.SPEED];
+            acceleration = (speed - v0) / horizonS;
         }
         train.setAcceleration(acceleration);
         train.setSpeed(speed);
     }
 
-    private SpeedPlanner planner() {
-        if (planner == null) {
-            planner = new SpeedPlanner(integratorFactory.get(), maxStepS);
-        }
-        return planner;
+    /** Asks the host for a re-plan, and learns from the answer whether it can be. */
+    private static boolean replan(TrainState st, double delayS) {
+        boolean will = st.train.requestRecalculation(delayS);
+        st.replannable = will;
+        return will;
     }
 
-    /** Lays out the registered features under and ahead of the train, relative to its head. */
-    private void fillWindow(TrainState st, DynamicTrain train) {
-        TrainCharacteristics tc = train.getTrainCharacteristics();
-        TrackRoute route = train.getRoute();
-        double d0 = train.getRouteDistance();
-        if (route == null || Double.isNaN(d0)) {
-            Object shape = train.getTrackKey();
-            boolean forward = train.isMovingForward();
-            if (shape == st.windowShape && forward == st.windowForward && shape != null
-                    && st.windowVersion == featuresVersion) {
-                // Same track as last time: the window around the head is the same stretch.
-                return;
-            }
-            st.windowShape = shape;
-            st.windowForward = forward;
-            st.windowVersion = featuresVersion;
-            st.window.reset(MassModel.POINT_MASS, tc.lengthM());
-            TrackFeatures f = shape == null ? null : features.get(shape);
-            if (f != null) {
-                st.window.add(-1e12, 1e12, f.gradientPermille(forward), f.curvePermille(), f.tunnelPermille());
-            }
-            return;
+    private static IllegalStateException cannotObey(DynamicTrain train, Piece p, double timeS, boolean onRoute) {
+        String where = String.format(Locale.ROOT, "%.1f m %s at %.3f s", p.startPositionM(),
+                onRoute ? "along its route" : "ahead of where it was at the calculation", timeS);
+        if (p.ending() == Piece.Ending.STALL) {
+            return new IllegalStateException(train + " stalls at " + where
+                    + ": its tractive effort cannot overcome the resistance there");
         }
-        st.windowShape = null;
-        st.window.reset(massModel, tc.lengthM());
-        for (int i = 0; i < route.legCount(); i++) {
+        return new IllegalStateException(String.format(Locale.ROOT,
+                "%s cannot hold %.1f km/h at %s: its brakes are weaker than the fall there", train,
+                p.startSpeedMps() * 3.6, where));
+    }
+
+    private Driver driver() {
+        if (driver == null) {
+            driver = new Driver(integratorFactory.get());
+        }
+        return driver;
+    }
+
+    /**
+     * The course along a train's route: the features registered on each track (or carried by it),
+     * with the gradient turned into a fall where the train runs against the track's direction.
+     */
+    private Course routeCourse(TrainState st, TrackRoute route, TrainCharacteristics tc) {
+        if (st.course != null && st.courseKey == route && st.courseVersion == featuresVersion
+                && st.courseCharacteristics == tc) {
+            return st.course;
+        }
+        TrackProfile.Builder profile = TrackProfile.builder(curveFormula);
+        int n = route.legCount();
+        double[] starts = new double[n];
+        double[] ends = new double[n];
+        double[] limits = new double[n];
+        for (int i = 0; i < n; i++) {
             TrackRoute.Leg leg = route.leg(i);
+            starts[i] = leg.startM();
+            ends[i] = leg.endM();
+            limits[i] = leg.track().speedLimitMps();
             TrackFeatures f = features.get(leg.track().shape());
-            if (f != null && leg.endM() > d0 - tc.lengthM()) {
-                boolean forward = leg.direction() == org.traindyn.network.Direction.FORWARD;
-                st.window.add(leg.startM() - d0, leg.endM() - d0, f.gradientPermille(forward), f.curvePermille(),
-                        f.tunnelPermille());
+            if (f == null) {
+                f = features.get(leg.track());
             }
+            if (f == null) {
+                continue;
+            }
+            boolean forward = leg.direction() == Direction.FORWARD;
+            if (f.gradientPermille(forward) != 0.0) {
+                profile.gradient(leg.startM(), leg.endM(), f.gradientPermille(forward));
+            }
+            if (f.radiusM() != 0) {
+                profile.curve(leg.startM(), leg.endM(), f.radiusM());
+            }
+            if (f.tunnel() != TunnelType.NONE) {
+                profile.tunnel(leg.startM(), leg.endM(), f.tunnel());
+            }
+            limits[i] = Math.min(limits[i], f.speedLimitMps());
         }
+        Course c = Course.of(tc, profile.build(), massModel,
+                SpeedLimitProfile.of(starts, ends, limits, tc.maxSpeedMps(), tc.lengthM()), new double[0]);
+        st.courseKey = route;
+        st.courseVersion = featuresVersion;
+        st.courseCharacteristics = tc;
+        return c;
     }
 
-    /** Per-train state: the driver's command and what the last calculation found. */
+    /** The course of a host without a route: the track under its head, the same everywhere. */
+    private Course trackCourse(TrainState st, DynamicTrain train, TrainCharacteristics tc) {
+        Object key = train.getTrackKey();
+        boolean forward = train.isMovingForward();
+        if (st.course != null && st.courseKey == key && key != null && st.courseForward == forward
+                && st.courseVersion == featuresVersion && st.courseCharacteristics == tc) {
+            return st.course;
+        }
+        TrackFeatures f = key == null ? null : features.get(key);
+        Course c = f == null ? Course.uniform(tc, 0.0, 0.0, 0.0, Double.POSITIVE_INFINITY)
+                : Course.uniform(tc, f.gradientPermille(forward), f.curvePermille(), f.tunnelPermille(),
+                        f.speedLimitMps());
+        st.courseKey = key;
+        st.courseForward = forward;
+        st.courseVersion = featuresVersion;
+        st.courseCharacteristics = tc;
+        return c;
+    }
+
+    /** Per-train state: the driver's command, the train's course and what the last calculation found. */
     private static final class TrainState {
         final DynamicTrain train;
-        final WindowTrack window = new WindowTrack();
         double requiredMps;
-        boolean stopping;
-        boolean targetBraking;
         DrivingMode mode = DrivingMode.STOPPED;
+        double positionAtCalculation;
         double speedAtCalculation;
-        Object windowShape;
-        boolean windowForward;
-        long windowVersion = -1;
         double lastTimeS = Double.NaN;
-        private TrainCharacteristics characteristics;
-        private MotionEquation equation;
+        /** Whether the host can be planned again within a period: unknown (null) until it has been asked. */
+        Boolean replannable;
+        Course course;
+        Object courseKey;
+        boolean courseForward;
+        long courseVersion = -1;
+        TrainCharacteristics courseCharacteristics;
 
         TrainState(DynamicTrain train) {
             this.train = train;
             this.requiredMps = Math.max(0.0, train.getSpeed());
-        }
-
-        MotionEquation equation() {
-            TrainCharacteristics tc = train.getTrainCharacteristics();
-            if (tc != characteristics) {
-                characteristics = tc;
-                equation = new MotionEquation(tc, window);
-            }
-            return equation;
         }
     }
 }

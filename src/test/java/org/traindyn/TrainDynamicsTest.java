@@ -17,6 +17,7 @@ import org.traindyn.network.ShapePolyLine;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.MotionEquation;
 import org.traindyn.physics.TrackResistance;
+import org.traindyn.physics.integration.MotionEvent;
 import org.traindyn.physics.integration.MotionIntegrator;
 import org.traindyn.physics.integration.MotionPropagator;
 import org.traindyn.physics.integration.PaperEulerIntegrator;
@@ -83,7 +84,7 @@ class TrainDynamicsTest {
                 if (mode == DrivingMode.CRUISING) {
                     y[0] += y[1] * dt;
                 }
-                if (alone.lastEvent() == 0 && mode == DrivingMode.ACCELERATING) {
+                if (alone.lastEvent() != null && alone.lastEvent() != MotionEvent.HALT && mode == DrivingMode.ACCELERATING) {
                     mode = DrivingMode.CRUISING;
                 }
                 left -= dt;

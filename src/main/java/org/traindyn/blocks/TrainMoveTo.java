@@ -114,7 +114,9 @@ public final class TrainMoveTo<T extends Train> extends TrainBlock<T> {
     }
 
     /**
-     * @param speedMps cruise speed, m/s, &gt; 0 (the train's own by default)
+     * @param speedMps cruise speed, m/s, &gt; 0; without it every move runs at the train's own cruise
+     *                 speed ({@link Train#getCruiseSpeedMps()}: a dynamic train's maximum unless set),
+     *                 never at a previous move's. Line limits apply either way.
      * @return this
      */
     public TrainMoveTo<T> cruiseSpeedMps(double speedMps) {

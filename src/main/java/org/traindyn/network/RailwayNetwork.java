@@ -11,6 +11,7 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.PriorityQueue;
+import org.traindyn.units.Speed;
 
 /**
  * Tracks and the switches joining their ends, with route finding. Build it first, then share it:
@@ -58,6 +59,18 @@ public final class RailwayNetwork {
      */
     public RailwayTrack addTrack(String id, ShapePolyLine shape) {
         return addTrack(new RailwayTrack(id, shape));
+    }
+
+    /**
+     * Creates and adds a track with a line speed limit.
+     *
+     * @param id a new track id
+     * @param shape its geometry, metres
+     * @param speedLimit its speed limit, &gt; 0
+     * @return the track
+     */
+    public RailwayTrack addTrack(String id, ShapePolyLine shape, Speed speedLimit) {
+        return addTrack(new RailwayTrack(id, shape, Objects.requireNonNull(speedLimit, "speed limit")));
     }
 
     /**

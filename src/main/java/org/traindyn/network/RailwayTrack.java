@@ -1,6 +1,8 @@
 package org.traindyn.network;
 
 import java.util.Objects;
+import java.util.Optional;
+import org.traindyn.units.Speed;
 
 /**
  * A piece of track: an id and a polyline whose first point is the {@link TrackEnd#START} and last
@@ -13,22 +15,38 @@ public final class RailwayTrack {
     private final ShapePolyLine shape;
     private final TrackEndpoint start;
     private final TrackEndpoint end;
+    private final Speed speedLimit;
 
     /**
-     * Creates a track.
+     * Creates a track without a speed limit of its own.
      *
      * @param id a name, unique within its network
      * @param shape its geometry, points in metres
      */
     public RailwayTrack(String id, ShapePolyLine shape) {
+        this(id, shape, null);
+    }
+
+    /**
+     * Creates a track with a line speed limit, which every train on it obeys until its rear has left it.
+     *
+     * @param id a name, unique within its network
+     * @param shape its geometry, points in metres
+     * @param speedLimit the limit, &gt; 0, or null for none
+     */
+    public RailwayTrack(String id, ShapePolyLine shape, Speed speedLimit) {
         if (id == null || id.isBlank()) {
             throw new IllegalArgumentException("a track needs a non-blank id, got " + (id == null ? "null" : "'" + id + "'"));
         }
         if (shape == null) {
             throw new IllegalArgumentException("track '" + id + "' has no geometry: its ShapePolyLine is null");
         }
+        if (speedLimit != null && !(speedLimit.toMps() > 0.0)) {
+            throw new IllegalArgumentException("track '" + id + "': speed limit must be > 0 km/h, was " + speedLimit);
+        }
         this.id = id;
         this.shape = shape;
+        this.speedLimit = speedLimit;
         this.start = new TrackEndpoint(this, TrackEnd.START);
         this.end = new TrackEndpoint(this, TrackEnd.END);
     }
@@ -36,6 +54,16 @@ public final class RailwayTrack {
     /** @return the id */
     public String id() {
         return id;
+    }
+
+    /** @return the line speed limit on this track, or empty if it has none of its own */
+    public Optional<Speed> speedLimit() {
+        return Optional.ofNullable(speedLimit);
+    }
+
+    /** @return the line speed limit, m/s, +∞ if none */
+    public double speedLimitMps() {
+        return speedLimit == null ? Double.POSITIVE_INFINITY : speedLimit.toMps();
     }
 
     /** @return the geometry */

@@ -93,6 +93,28 @@ public final class TrackProfile {
         return i < 0 ? 0.0 : part[GRADIENT][i];
     }
 
+    /**
+     * The lowest specific resistance at any point of a stretch (the steepest fall there, less any
+     * curve or tunnel), e.g. for a braking distance that must hold wherever the train is on it.
+     *
+     * @param fromM start of the stretch, m
+     * @param toM end of the stretch, m, not before the start
+     * @return the lowest point value, N/kN (0 where the stretch leaves the profile)
+     */
+    public double minSpecificResistance(double fromM, double toM) {
+        int n = x.length - 1;
+        if (n <= 0 || toM < x[0] || fromM >= x[n]) {
+            return 0.0;
+        }
+        double min = fromM < x[0] || toM >= x[n] ? 0.0 : Double.POSITIVE_INFINITY;
+        int i = Arrays.binarySearch(x, Math.max(fromM, x[0]));
+        i = i >= 0 ? i : -i - 2;
+        for (; i < n && x[i] <= toM; i++) {
+            min = Math.min(min, total[i]);
+        }
+        return min;
+    }
+
     /** Interval index holding the position, or -1 outside; starts looking from {@code hint}. */
     int find(double positionM, int hint) {
         int n = x.length - 1;

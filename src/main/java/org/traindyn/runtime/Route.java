@@ -5,6 +5,7 @@ import java.util.Collections;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
+import org.traindyn.driving.SpeedLimitProfile;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.CurveResistanceFormula;
 import org.traindyn.physics.RocklCurveResistance;
@@ -133,6 +134,28 @@ public final class Route {
             }
         }
         return b.build();
+    }
+
+    /**
+     * The limits a train may run at along this route: the sections' limits capped by the train's
+     * maximum, each restriction held until the train's rear has cleared it.
+     *
+     * @param trainMaxSpeedMps the train's own limit, m/s
+     * @param trainLengthM the train's length, m
+     * @return the profile
+     */
+    public SpeedLimitProfile speedLimitProfile(double trainMaxSpeedMps, double trainLengthM) {
+        int n = sections.size();
+        double[] a = new double[n];
+        double[] b = new double[n];
+        double[] v = new double[n];
+        for (int i = 0; i < n; i++) {
+            Section s = sections.get(i);
+            a[i] = s.startM;
+            b[i] = s.endM;
+            v[i] = s.speedLimit.toMps();
+        }
+        return SpeedLimitProfile.of(a, b, v, trainMaxSpeedMps, trainLengthM);
     }
 
     /**

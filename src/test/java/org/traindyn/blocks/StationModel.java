@@ -124,7 +124,7 @@ final class StationModel {
                 + model.occupancy().collisions());
         for (Train t : model.trains()) {
             double v = t.getSpeed();
-            double limit = Math.min(((DynTrain) t).getTrainCharacteristics().maxSpeedMps(), t.getCruiseSpeedMps());
+            double limit = Math.min(((DynTrain) t).getTrainCharacteristics().maxSpeedMps(), t.getMoveCruiseSpeedMps());
             assertTrue(v >= 0.0 && v <= limit + 1e-6, () -> t + " at speed " + v + " m/s, limit " + limit);
             double s = t.getRouteDistance();
             if (lastRoute.get(t) == t.getRoute()) {

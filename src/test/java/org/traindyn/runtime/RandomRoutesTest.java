@@ -52,7 +52,7 @@ class RandomRoutesTest {
     }
 
     private static void check(Route route, TrainCharacteristics train, RunningTimeResult r, String what) {
-        SpeedLimitProfile limits = SpeedLimitProfile.of(route, train.maxSpeedMps(), train.lengthM());
+        org.traindyn.driving.SpeedLimitProfile limits = route.speedLimitProfile(train.maxSpeedMps(), train.lengthM());
         Trajectory tr = r.trajectory();
         int k = 0;
         for (int i = 0; i < tr.size(); i++) {

@@ -102,7 +102,7 @@ class RunningTimeCalculatorTest {
         Route r = Route.builder("limits").section(0, 3000, Speed.ofKmh(160), 0)
                 .section(3000, 3500, Speed.ofKmh(60), 0).section(3500, 8000, Speed.ofKmh(120), -8)
                 .section(8000, 9000, Speed.ofKmh(80), 10).section(9000, 12_000, Speed.ofKmh(160), 0).build();
-        SpeedLimitProfile limits = SpeedLimitProfile.of(r, train.maxSpeedMps(), train.lengthM());
+        org.traindyn.driving.SpeedLimitProfile limits = r.speedLimitProfile(train.maxSpeedMps(), train.lengthM());
         Trajectory tr = CALC.calculate(train, r).trajectory();
         int k = 0;
         for (int i = 0; i < tr.size(); i++) {

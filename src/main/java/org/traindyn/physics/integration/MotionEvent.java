@@ -3,11 +3,35 @@ package org.traindyn.physics.integration;
 import org.traindyn.physics.Checks;
 
 /**
- * Something that happens when a function of the state crosses zero: reaching a target speed, a
- * position (a braking point, a change of gradient), or a halt. The propagator locates the crossing
- * by root finding within the step, not at the next sample. Immutable.
+ * An event detector in the manner of Hipparchus and Orekit: a switching function of the state that
+ * changes sign at the event (reaching a target speed, a position such as a braking point or a change
+ * of gradient, a halt), and a handler that the propagator calls once the crossing has been located
+ * by root finding within the step. The handler may adjust the state (snap a speed reached to its
+ * exact value) and says what the propagation does next. Immutable, though a switching function may
+ * read thresholds that its owner changes between steps.
  */
 public final class MotionEvent {
+
+    /** What the propagation does once an event has happened (Hipparchus' {@code Action}). */
+    public enum Action {
+        /** Ignore the event: the step goes on past it. */
+        CONTINUE,
+        /** End the step at the event with the state as located. */
+        STOP,
+        /** End the step at the event with the state as the handler has changed it. */
+        RESET_STATE
+    }
+
+    /** Called when the event happens. */
+    @FunctionalInterface
+    public interface Handler {
+        /**
+         * @param event the event that happened
+         * @param y the state at the event {s (m), v (m/s), W (J)}, which the handler may change
+         * @return what the propagation does next
+         */
+        Action eventOccurred(MotionEvent event, double[] y);
+    }
 
     /** What the event watches. */
     public enum Kind {
@@ -19,7 +43,7 @@ public final class MotionEvent {
         CUSTOM
     }
 
-    /** A switching function of the state, zero at the event; it may read state its owner changes between steps. */
+    /** A switching function of the state, zero at the event. */
     @FunctionalInterface
     public interface SwitchingFunction {
         /**
@@ -29,12 +53,6 @@ public final class MotionEvent {
          */
         double g(double positionM, double speedMps);
     }
-
-    private final Kind kind;
-    private final double value;
-    private final String name;
-    private final SwitchingFunction function;
-    private final Rate rate;
 
     /** The time derivative of a switching function, for locating the event by Newton's method. */
     @FunctionalInterface
@@ -48,26 +66,56 @@ public final class MotionEvent {
         double dgdt(double positionM, double speedMps, double accelerationMps2);
     }
 
-    private MotionEvent(Kind kind, double value, String name) {
-        this(kind, value, name, null);
-    }
+    /** Snaps a speed or position event to its exact value; a custom event ends the step as located. */
+    public static final Handler SNAP = (event, y) -> {
+        if (event.kind == Kind.SPEED) {
+            y[MotionIntegrator.SPEED] = event.value;
+            return Action.RESET_STATE;
+        }
+        if (event.kind == Kind.POSITION) {
+            y[MotionIntegrator.POSITION] = event.value;
+            return Action.RESET_STATE;
+        }
+        return Action.STOP;
+    };
 
-    private MotionEvent(Kind kind, double value, String name, SwitchingFunction function) {
-        this(kind, value, name, function, kind == Kind.SPEED ? (s, v, a) -> a
-                : kind == Kind.POSITION ? (s, v, a) -> v : null);
-    }
+    /** The halt: speed reaches 0 m/s, after which the train stands at exactly 0 m/s. Always watched. */
+    public static final MotionEvent HALT = new MotionEvent(Kind.SPEED, 0.0, "halt", null, (s, v, a) -> a, SNAP);
 
-    private MotionEvent(Kind kind, double value, String name, SwitchingFunction function, Rate rate) {
+    private final Kind kind;
+    private final double value;
+    private final String name;
+    private final SwitchingFunction function;
+    private final Rate rate;
+    private final Handler handler;
+
+    private MotionEvent(Kind kind, double value, String name, SwitchingFunction function, Rate rate,
+                        Handler handler) {
         this.kind = kind;
         this.value = value;
         this.name = name;
         this.function = function;
         this.rate = rate;
+        this.handler = Checks.notNull("event handler", handler);
     }
 
     /**
-     * Like {@link #when(String, SwitchingFunction)}, with the function's time derivative so that the
+     * An event where a function of the state crosses zero, with its time derivative so that the
      * crossing is found in two or three Newton iterations instead of a dozen Brent evaluations.
+     *
+     * @param name a name for messages
+     * @param function the switching function
+     * @param rate its derivative with respect to time, or null if unknown (Brent's method then)
+     * @param handler what happens at the event
+     * @return the event
+     */
+    public static MotionEvent when(String name, SwitchingFunction function, Rate rate, Handler handler) {
+        return new MotionEvent(Kind.CUSTOM, Double.NaN, name, Checks.notNull("switching function", function), rate,
+                handler);
+    }
+
+    /**
+     * An event where a function of the state crosses zero; the step ends there, the state as located.
      *
      * @param name a name for messages
      * @param function the switching function
@@ -75,54 +123,51 @@ public final class MotionEvent {
      * @return the event
      */
     public static MotionEvent when(String name, SwitchingFunction function, Rate rate) {
-        return new MotionEvent(Kind.CUSTOM, Double.NaN, name, Checks.notNull("switching function", function),
-                Checks.notNull("rate", rate));
-    }
-
-    /** @return the derivative of the switching function, or null if unknown */
-    public Rate rate() {
-        return rate;
+        return when(name, function, Checks.notNull("rate", rate), SNAP);
     }
 
     /**
-     * An event where a function of the state crosses zero (e.g. meeting a braking curve). The
-     * propagator does not adjust the state after locating it.
+     * An event where a function of the state crosses zero (located by Brent's method); the step
+     * ends there, the state as located.
      *
      * @param name a name for messages
      * @param function the switching function
      * @return the event
      */
     public static MotionEvent when(String name, SwitchingFunction function) {
-        return new MotionEvent(Kind.CUSTOM, Double.NaN, name, Checks.notNull("switching function", function));
+        return when(name, function, null, SNAP);
     }
 
     /**
-     * The speed reaches a value, from above or below.
+     * The speed reaches a value, from above or below; the step ends with exactly that speed.
      *
      * @param targetMps target speed, m/s, not negative
      * @return the event
      */
     public static MotionEvent speedReaches(double targetMps) {
-        return new MotionEvent(Kind.SPEED, Checks.notNegative("target speed (m/s)", targetMps), "speed");
+        return new MotionEvent(Kind.SPEED, Checks.notNegative("target speed (m/s)", targetMps), "speed", null,
+                (s, v, a) -> a, SNAP);
     }
 
     /**
-     * The train comes to a halt (speed reaches zero).
-     *
-     * @return the event
-     */
-    public static MotionEvent halt() {
-        return new MotionEvent(Kind.SPEED, 0.0, "halt");
-    }
-
-    /**
-     * The head reaches a position.
+     * The head reaches a position; the step ends with the head exactly there.
      *
      * @param positionM position, m
      * @return the event
      */
     public static MotionEvent positionReaches(double positionM) {
-        return new MotionEvent(Kind.POSITION, Checks.finite("event position (m)", positionM), "position");
+        return new MotionEvent(Kind.POSITION, Checks.finite("event position (m)", positionM), "position", null,
+                (s, v, a) -> v, SNAP);
+    }
+
+    /**
+     * The same detector with another handler.
+     *
+     * @param newHandler what happens at the event
+     * @return the event
+     */
+    public MotionEvent withHandler(Handler newHandler) {
+        return new MotionEvent(kind, value, name, function, rate, newHandler);
     }
 
     /** @return what the event watches */
@@ -130,14 +175,19 @@ public final class MotionEvent {
         return kind;
     }
 
-    /** @return the target speed (m/s) or position (m) */
+    /** @return the target speed (m/s) or position (m); NaN for a custom event */
     public double value() {
         return value;
     }
 
-    /** @return true for the halt event */
-    public boolean isHalt() {
-        return kind == Kind.SPEED && value == 0.0;
+    /** @return the derivative of the switching function, or null if unknown */
+    public Rate rate() {
+        return rate;
+    }
+
+    /** @return what happens at the event */
+    public Handler handler() {
+        return handler;
     }
 
     /**
@@ -159,7 +209,7 @@ public final class MotionEvent {
 
     @Override
     public String toString() {
-        if (kind == Kind.CUSTOM) {
+        if (kind == Kind.CUSTOM || this == HALT) {
             return name;
         }
         return name + (kind == Kind.SPEED ? " " + value + " m/s" : " " + value + " m");

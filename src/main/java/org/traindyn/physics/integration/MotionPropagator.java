@@ -1,5 +1,6 @@
 package org.traindyn.physics.integration;
 
+import java.util.Arrays;
 import org.apache.commons.math3.analysis.UnivariateFunction;
 import org.apache.commons.math3.analysis.solvers.BrentSolver;
 import org.traindyn.physics.Checks;
@@ -7,28 +8,29 @@ import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.MotionEquation;
 
 /**
- * Advances a train's state by one step of an integrator and stops exactly at the first event inside
- * the step: the crossing is located with a Brent solver on the length of a partial step, and the
- * watched quantity is then set to its target (a speed reached is that speed, a halt is 0 m/s).
+ * Advances a train's state by one step of an integrator and handles the events inside the step in
+ * the order they happen: each crossing is located by root finding on the length of a partial step
+ * (Newton where the switching function's rate is known, Brent otherwise), the state is replayed to
+ * it, and the event's handler says whether the step goes on ({@link MotionEvent.Action#CONTINUE}) or
+ * ends there.
  *
- * <p>A halt is always watched: whatever the mode, speed never goes negative; a train that comes to
- * rest is left at exactly 0 m/s. Not thread-safe; allocation-free on steps without an event.
+ * <p>The halt ({@link MotionEvent#HALT}) is always watched: whatever the mode, speed never goes
+ * negative, and a train that comes to rest is left at exactly 0 m/s. Not thread-safe;
+ * allocation-free.
  */
 public final class MotionPropagator {
 
-    /** {@link #lastEvent()} when the step ended without an event. */
-    public static final int NO_EVENT = -1;
-    /** {@link #lastEvent()} when the train came to a halt. */
-    public static final int HALT = -2;
-
     private static final double TIME_ACCURACY_S = 1e-10;
     private static final int MAX_EVALUATIONS = 200;
+    private static final int MAX_EVENTS = 16;
 
     private final MotionIntegrator integrator;
     private final BrentSolver solver = new BrentSolver(TIME_ACCURACY_S);
     private final PartialStep partial = new PartialStep();
     private final double[] start = new double[MotionIntegrator.STATE_SIZE];
-    private int lastEvent = NO_EVENT;
+    private final double[] crossingS = new double[MAX_EVENTS + 1];
+    private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
+    private MotionEvent lastEvent;
 
     /**
      * @param integrator the numerical method
@@ -48,52 +50,82 @@ public final class MotionPropagator {
      * @param equation the forces
      * @param mode what the driver does, held during the step
      * @param y state {s (m), v (m/s), W (J)}, advanced in place
-     * @param stepS step length, s, > 0
-     * @param events events to stop at (may be empty)
-     * @return the time advanced, s: {@code stepS}, or less if an event or a halt happened first
+     * @param stepS step length, s, &gt; 0
+     * @param events events to watch besides the halt (at most 16)
+     * @return the time advanced, s: {@code stepS}, or less if an event ended the step
      */
     public double advance(MotionEquation equation, DrivingMode mode, double[] y, double stepS, MotionEvent... events) {
-        lastEvent = NO_EVENT;
+        lastEvent = null;
         if (mode == DrivingMode.STOPPED) {
             y[MotionIntegrator.SPEED] = 0.0;
             return stepS;
         }
+        if (events.length > MAX_EVENTS) {
+            throw new IllegalArgumentException("at most " + MAX_EVENTS + " events, got " + events.length);
+        }
         System.arraycopy(y, 0, start, 0, MotionIntegrator.STATE_SIZE);
         integrator.step(equation, mode, y, stepS);
-        double earliest = stepS;
-        int which = NO_EVENT;
-        for (int i = 0; i < events.length; i++) {
-            double t = crossing(equation, mode, events[i], stepS, y);
-            if (t <= earliest && (which == NO_EVENT || t < earliest)) {
-                earliest = t;
-                which = i;
+        int n = 0;
+        for (MotionEvent e : events) {
+            double t = crossing(equation, mode, e, stepS, y);
+            if (t <= stepS) {
+                crossingS[n] = t;
+                crossed[n++] = e;
             }
         }
-        boolean negative = y[MotionIntegrator.SPEED] < 0.0;
-        // A step can end at exactly 0 m/s (constant deceleration, v0/b a multiple of h): that is a halt
-        // too, reported now rather than on the next call as a zero-length step.
-        boolean haltAtEnd = y[MotionIntegrator.SPEED] == 0.0 && start[MotionIntegrator.SPEED] > 0.0;
-        if (negative || haltAtEnd || which != NO_EVENT) {
-            double tHalt = negative ? locate(equation, mode, MotionEvent.halt(), stepS)
-                    : haltAtEnd ? stepS : Double.POSITIVE_INFINITY;
-            if (tHalt <= earliest) {
-                earliest = tHalt;
-                which = HALT;
-            }
-            replay(equation, mode, y, earliest);
-            if (which == HALT) {
+        if (y[MotionIntegrator.SPEED] < 0.0) {
+            crossingS[n] = locate(equation, mode, MotionEvent.HALT, stepS);
+            crossed[n++] = MotionEvent.HALT;
+        } else if (y[MotionIntegrator.SPEED] == 0.0 && start[MotionIntegrator.SPEED] > 0.0) {
+            // A step can end at exactly 0 m/s (constant deceleration, v0/b a multiple of h): a halt
+            // too, reported now rather than on the next call as a step of 0 s.
+            crossingS[n] = stepS;
+            crossed[n++] = MotionEvent.HALT;
+        }
+        if (n == 0) {
+            return stepS;
+        }
+        sortByTime(n);
+        for (int i = 0; i < n; i++) {
+            replay(equation, mode, y, crossingS[i]);
+            MotionEvent e = crossed[i];
+            MotionEvent.Action action = e.handler().eventOccurred(e, y);
+            if (e == MotionEvent.HALT) {
                 y[MotionIntegrator.SPEED] = 0.0;
-            } else {
-                snap(events[which], y);
+            }
+            if (y[MotionIntegrator.SPEED] < 0.0) {
+                y[MotionIntegrator.SPEED] = 0.0;
+            }
+            if (action != MotionEvent.Action.CONTINUE || e == MotionEvent.HALT) {
+                lastEvent = e;
+                Arrays.fill(crossed, 0, n, null);
+                return crossingS[i];
             }
         }
-        lastEvent = which;
-        return earliest;
+        Arrays.fill(crossed, 0, n, null);
+        replay(equation, mode, y, stepS);
+        return stepS;
     }
 
-    /** @return the index of the event that ended the last step, {@link #HALT} or {@link #NO_EVENT} */
-    public int lastEvent() {
+    /** @return the event that ended the last step ({@link MotionEvent#HALT} for a halt), or null if none did */
+    public MotionEvent lastEvent() {
         return lastEvent;
+    }
+
+    /** Insertion sort of the few crossings, earliest first; ties keep the order the events were given in. */
+    private void sortByTime(int n) {
+        for (int i = 1; i < n; i++) {
+            double t = crossingS[i];
+            MotionEvent e = crossed[i];
+            int j = i - 1;
+            while (j >= 0 && crossingS[j] > t) {
+                crossingS[j + 1] = crossingS[j];
+                crossed[j + 1] = crossed[j];
+                j--;
+            }
+            crossingS[j + 1] = t;
+            crossed[j + 1] = e;
+        }
     }
 
     private boolean crossed(MotionEvent event, double[] end) {
@@ -165,17 +197,6 @@ public final class MotionPropagator {
         System.arraycopy(start, 0, y, 0, MotionIntegrator.STATE_SIZE);
         if (duration > 0.0) {
             integrator.step(equation, mode, y, duration);
-        }
-    }
-
-    private static void snap(MotionEvent event, double[] y) {
-        if (event.kind() == MotionEvent.Kind.SPEED) {
-            y[MotionIntegrator.SPEED] = event.value();
-        } else if (event.kind() == MotionEvent.Kind.POSITION) {
-            y[MotionIntegrator.POSITION] = event.value();
-        }
-        if (y[MotionIntegrator.SPEED] < 0.0) {
-            y[MotionIntegrator.SPEED] = 0.0;
         }
     }
 

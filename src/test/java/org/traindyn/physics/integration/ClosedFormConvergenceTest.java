@@ -128,10 +128,10 @@ class ClosedFormConvergenceTest {
             MotionPropagator propagator = new MotionPropagator(method.factory.get());
             double[] y = {0.0, v0, 0.0};
             double t = 0.0;
-            for (int i = 0; i < 1000 && propagator.lastEvent() != MotionPropagator.HALT; i++) {
+            for (int i = 0; i < 1000 && propagator.lastEvent() != MotionEvent.HALT; i++) {
                 t += propagator.advance(eq, DrivingMode.BRAKING, y, STEPS_S[k]);
             }
-            assertEquals(MotionPropagator.HALT, propagator.lastEvent(), "the train halts");
+            assertEquals(MotionEvent.HALT, propagator.lastEvent(), "the train halts");
             assertEquals(0.0, y[MotionIntegrator.SPEED], 0.0, "halted means exactly 0 m/s");
             err[0][k] = Math.abs(y[MotionIntegrator.POSITION] - distance);
             err[1][k] = Math.abs(t - time);

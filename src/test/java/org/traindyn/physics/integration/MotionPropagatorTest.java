@@ -44,7 +44,7 @@ class MotionPropagatorTest {
         for (int i = 0; i < 100_000; i++) {
             t += p.advance(eq, mode, y, h, events);
             assertTrue(y[MotionIntegrator.SPEED] >= 0.0, "speed never negative, was " + y[MotionIntegrator.SPEED]);
-            if (p.lastEvent() != MotionPropagator.NO_EVENT) {
+            if (p.lastEvent() != null) {
                 return t;
             }
         }
@@ -60,7 +60,7 @@ class MotionPropagatorTest {
         MotionPropagator p = new MotionPropagator(method.get());
         double[] y = {1_000.0, v0, 0.0};
         double t = runUntilEvent(p, eq, DrivingMode.BRAKING, y, h);
-        assertEquals(MotionPropagator.HALT, p.lastEvent());
+        assertEquals(MotionEvent.HALT, p.lastEvent());
         // Closed form under constant deceleration b: distance v0²/(2b), time v0/b.
         assertEquals(1_000.0 + v0 * v0 / (2 * BRAKING_MPS2), y[MotionIntegrator.POSITION], 0.01, "stop position, m");
         assertEquals(v0 / BRAKING_MPS2, t, 1e-6, "stopping time, s");
@@ -74,7 +74,7 @@ class MotionPropagatorTest {
         }
         for (int i = 0; i < 5; i++) {
             p.advance(eq, DrivingMode.BRAKING, y, h);
-            assertEquals(MotionPropagator.HALT, p.lastEvent(), "braking at rest is a halt at once");
+            assertEquals(MotionEvent.HALT, p.lastEvent(), "braking at rest is a halt at once");
             assertEquals(0.0, y[MotionIntegrator.SPEED], 0.0, "still exactly 0 m/s");
             assertEquals(stopAt, y[MotionIntegrator.POSITION], 0.0, "and not moving");
         }
@@ -91,7 +91,7 @@ class MotionPropagatorTest {
         MotionPropagator p = new MotionPropagator(method.get());
         double[] y = {0.0, 20.0, 0.0};
         runUntilEvent(p, eq, DrivingMode.COASTING, y, h);
-        assertEquals(MotionPropagator.HALT, p.lastEvent());
+        assertEquals(MotionEvent.HALT, p.lastEvent());
         assertEquals(0.0, y[MotionIntegrator.SPEED], 0.0);
         // On a 25 ‰ climb the train would roll back; the propagator keeps it at the halt instead.
         double stopAt = y[MotionIntegrator.POSITION];
@@ -110,8 +110,9 @@ class MotionPropagatorTest {
         MotionPropagator p = new MotionPropagator(method.get());
         double target = 80.0 / 3.6;
         double[] y = {0.0, 0.0, 0.0};
-        double t = runUntilEvent(p, eq, DrivingMode.ACCELERATING, y, h, MotionEvent.speedReaches(target));
-        assertEquals(0, p.lastEvent());
+        MotionEvent reached = MotionEvent.speedReaches(target);
+        double t = runUntilEvent(p, eq, DrivingMode.ACCELERATING, y, h, reached);
+        assertEquals(reached, p.lastEvent());
         assertEquals(target, y[MotionIntegrator.SPEED], 0.0, "exactly the target speed");
         // Closed form under the constant net force: a = (F − A)/(m·ρ), t = v*/a, s = v*²/(2a).
         double a = (effort - resistance) / TestTrains.EQUIVALENT_MASS_KG;
@@ -125,8 +126,9 @@ class MotionPropagatorTest {
         MotionEquation eq = levelTrain(200_000.0, new DavisResistance(5_000.0, 100.0, 5.0));
         MotionPropagator p = new MotionPropagator(method.get());
         double[] y = {0.0, 30.0, 0.0};
-        double t = runUntilEvent(p, eq, DrivingMode.BRAKING, y, h, MotionEvent.speedReaches(10.0));
-        assertEquals(0, p.lastEvent());
+        MotionEvent reached = MotionEvent.speedReaches(10.0);
+        double t = runUntilEvent(p, eq, DrivingMode.BRAKING, y, h, reached);
+        assertEquals(reached, p.lastEvent());
         assertEquals(10.0, y[MotionIntegrator.SPEED], 0.0);
         // Constant deceleration: t = (v0 − v*)/b, s = (v0² − v*²)/(2b).
         assertEquals(20.0 / BRAKING_MPS2, t, 1e-8);
@@ -168,10 +170,10 @@ class MotionPropagatorTest {
         double[] y = {0.0, 30.0, 0.0};
         for (int i = 1; i < 60; i++) {
             assertEquals(1.0, p.advance(eq, DrivingMode.BRAKING, y, 1.0), 0.0);
-            assertEquals(MotionPropagator.NO_EVENT, p.lastEvent(), "still moving after step " + i);
+            assertEquals(null, p.lastEvent(), "still moving after step " + i);
         }
         assertEquals(1.0, p.advance(eq, DrivingMode.BRAKING, y, 1.0), 0.0, "the whole last step is used");
-        assertEquals(MotionPropagator.HALT, p.lastEvent(), "the halt is reported in the step that reaches 0");
+        assertEquals(MotionEvent.HALT, p.lastEvent(), "the halt is reported in the step that reaches 0");
         assertEquals(0.0, y[MotionIntegrator.SPEED], 0.0);
         assertEquals(900.0, y[MotionIntegrator.POSITION], 1e-9, "v0²/(2b)");
     }
@@ -190,7 +192,7 @@ class MotionPropagatorTest {
         MotionEvent far = MotionEvent.positionReaches(400.0);
         MotionEvent near = MotionEvent.positionReaches(100.0);
         double t = runUntilEvent(p, eq, DrivingMode.ACCELERATING, y, 5.0, far, near);
-        assertEquals(1, p.lastEvent(), "the nearer position comes first");
+        assertEquals(near, p.lastEvent(), "the nearer position comes first");
         assertEquals(100.0, y[MotionIntegrator.POSITION], 0.0);
         // s = a·t²/2 ⇒ t = √(2s/a), v = a·t.
         assertEquals(Math.sqrt(2 * 100.0 / a), t, 1e-8);
@@ -207,7 +209,7 @@ class MotionPropagatorTest {
         MotionPropagator p = new MotionPropagator(new RungeKutta4Integrator());
         double[] y = {0.0, 30.0, 0.0};
         runUntilEvent(p, eq, DrivingMode.BRAKING, y, 2.0);
-        assertEquals(MotionPropagator.HALT, p.lastEvent());
+        assertEquals(MotionEvent.HALT, p.lastEvent());
         assertEquals(0.0, y[MotionIntegrator.SPEED], 0.0);
     }
 }

@@ -1,4 +1,4 @@
-package org.traindyn.runtime;
+package org.traindyn.driving;
 
 import org.traindyn.physics.TrackResistance;
 
@@ -17,9 +17,10 @@ final class OneSidedTrack implements TrackResistance {
         this.track = track;
     }
 
-    /** @param breakpointM the breakpoint the coming step ends at or before, m */
+    /** @param breakpointM the breakpoint the coming step ends at or before, m (+∞: no limit) */
     void limitTo(double breakpointM) {
-        this.limitM = breakpointM - 1e-9 * Math.max(1.0, Math.abs(breakpointM));
+        this.limitM = Double.isInfinite(breakpointM) ? breakpointM
+                : breakpointM - 1e-9 * Math.max(1.0, Math.abs(breakpointM));
     }
 
     @Override

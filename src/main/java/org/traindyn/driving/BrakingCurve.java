@@ -1,7 +1,7 @@
-package org.traindyn.runtime;
+package org.traindyn.driving;
 
 import java.util.Arrays;
-import org.traindyn.physics.ConstantDecelerationBraking;
+import java.util.Locale;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.MotionEquation;
 
@@ -11,13 +11,11 @@ import org.traindyn.physics.MotionEquation;
  */
 abstract class BrakingCurve {
 
-    final double targetM;
-    final double targetSpeedMps;
+    /** @return where the target speed must be reached, m */
+    abstract double targetM();
 
-    BrakingCurve(double targetM, double targetSpeedMps) {
-        this.targetM = targetM;
-        this.targetSpeedMps = targetSpeedMps;
-    }
+    /** @return the speed to have there, m/s */
+    abstract double targetSpeedMps();
 
     /**
      * @param positionM a position at or before the target, m
@@ -26,57 +24,104 @@ abstract class BrakingCurve {
     abstract double speedAt(double positionM);
 
     /**
-     * The braking curve for a target, analytic under constant deceleration, numeric otherwise.
-     *
-     * @param eq the train's equation of motion (for numeric curves)
-     * @param targetM target position, m
-     * @param targetSpeedMps speed to have at the target, m/s
-     * @param fromM where the curve may start at the earliest, m
-     * @param capMps speed above which the curve is of no interest, m/s
-     * @param breakpointsM positions where the track resistance changes, m, sorted
-     * @return the curve
+     * v(s) = sqrt(v_t² + 2·b·(x_t − s)) under a constant deceleration b (Wende 2003, p. 37). Its
+     * target can be moved, so that one object serves a stop point that changes every calculation.
      */
-    static BrakingCurve of(MotionEquation eq, double targetM, double targetSpeedMps, double fromM, double capMps,
-                           double[] breakpointsM) {
-        if (eq.train().braking() instanceof ConstantDecelerationBraking) {
-            double b = ((ConstantDecelerationBraking) eq.train().braking()).decelerationMps2();
-            return new Analytic(targetM, targetSpeedMps, b);
-        }
-        return new Numeric(eq, targetM, targetSpeedMps, fromM, capMps, breakpointsM);
-    }
-
-    /** v(s) = sqrt(v_t² + 2·b·(x_t − s)) under constant deceleration b (Wende 2003, p. 37). */
     static final class Analytic extends BrakingCurve {
-        private final double twoB;
-        private final double v2;
+        private double targetM;
+        private double targetSpeedMps;
+        private double decelerationMps2;
 
         Analytic(double targetM, double targetSpeedMps, double decelerationMps2) {
-            super(targetM, targetSpeedMps);
-            this.twoB = 2.0 * decelerationMps2;
-            this.v2 = targetSpeedMps * targetSpeedMps;
+            set(targetM, targetSpeedMps, decelerationMps2);
+        }
+
+        void set(double newTargetM, double newTargetSpeedMps, double newDecelerationMps2) {
+            this.targetM = newTargetM;
+            this.targetSpeedMps = newTargetSpeedMps;
+            this.decelerationMps2 = newDecelerationMps2;
+        }
+
+        double decelerationMps2() {
+            return decelerationMps2;
+        }
+
+        @Override
+        double targetM() {
+            return targetM;
+        }
+
+        @Override
+        double targetSpeedMps() {
+            return targetSpeedMps;
         }
 
         @Override
         double speedAt(double positionM) {
-            return Math.sqrt(v2 + twoB * (targetM - positionM));
+            double d = targetM - positionM;
+            return d <= 0.0 ? targetSpeedMps : Math.sqrt(targetSpeedMps * targetSpeedMps + 2.0 * decelerationMps2 * d);
+        }
+    }
+
+    /** Another curve moved along the line: on a uniform line a curve keeps its shape wherever its target is. */
+    static final class Shifted extends BrakingCurve {
+        private final BrakingCurve base;
+        private double shiftM;
+
+        Shifted(BrakingCurve base) {
+            this.base = base;
+        }
+
+        void moveTargetTo(double newTargetM) {
+            this.shiftM = newTargetM - base.targetM();
+        }
+
+        @Override
+        double targetM() {
+            return base.targetM() + shiftM;
+        }
+
+        @Override
+        double targetSpeedMps() {
+            return base.targetSpeedMps();
+        }
+
+        @Override
+        double speedAt(double positionM) {
+            return base.speedAt(positionM - shiftM);
         }
     }
 
     /**
      * Integrated backwards in distance with RK4 on E = v²/2 (dE/ds = a while braking), sampled on a
      * grid that includes every change of track resistance, and interpolated by cubic Hermite
-     * polynomials using the known slopes dE/ds.
+     * polynomials using the known slopes dE/ds. Immutable.
      */
     static final class Numeric extends BrakingCurve {
         private static final double GRID_M = 5.0;
+        /** More grid points than any line of this world needs (10,000 km at 5 m). */
+        private static final int MAX_POINTS = 2_000_000;
+        private final double targetM;
+        private final double targetSpeedMps;
         private final double[] s;
         private final double[] e;
         private final double[] slope;
         private final int n;
+        /** Before this position even a standstill cannot be braked to the target (brakes weaker than the fall), m. */
+        private final double unbrakeableBeforeM;
 
+        /**
+         * @param eq the train's equation of motion, reading the track on both sides of a breakpoint
+         * @param targetM target position, m
+         * @param targetSpeedMps speed to have at the target, m/s
+         * @param fromM where the curve may start at the earliest, m (may be −∞)
+         * @param capMps speed above which the curve is of no interest, m/s
+         * @param breakpointsM positions where the track resistance changes, m, sorted
+         */
         Numeric(MotionEquation eq, double targetM, double targetSpeedMps, double fromM, double capMps,
                 double[] breakpointsM) {
-            super(targetM, targetSpeedMps);
+            this.targetM = targetM;
+            this.targetSpeedMps = targetSpeedMps;
             int cap = 64;
             double[] ss = new double[cap];
             double[] ee = new double[cap];
@@ -87,8 +132,14 @@ abstract class BrakingCurve {
             int bp = Arrays.binarySearch(breakpointsM, targetM);
             bp = bp >= 0 ? bp - 1 : -bp - 2;
             double capE = 0.5 * capMps * capMps;
+            double unbrakeable = Double.NEGATIVE_INFINITY;
             while (true) {
                 if (k == cap) {
+                    if (cap >= MAX_POINTS) {
+                        throw new IllegalStateException(String.format(Locale.ROOT,
+                                "braking curve to %.1f m at %.3f m/s did not reach %.3f m/s within %.0f m",
+                                targetM, targetSpeedMps, capMps, targetM - pos));
+                    }
                     cap *= 2;
                     ss = Arrays.copyOf(ss, cap);
                     ee = Arrays.copyOf(ee, cap);
@@ -97,9 +148,14 @@ abstract class BrakingCurve {
                 ss[k] = pos;
                 ee[k] = energy;
                 // Slope from the side before the position: the curve is followed towards it.
-                dd[k] = deriv(eq, pos - 1e-9, energy);
+                dd[k] = deriv(eq, pos - 1e-9 * Math.max(1.0, Math.abs(pos)), energy);
                 k++;
                 if (pos <= fromM || energy > capE) {
+                    break;
+                }
+                if (energy <= 0.0 && k > 1) {
+                    // Braking still speeds the train up here: nothing before this point can meet the target.
+                    unbrakeable = pos;
                     break;
                 }
                 double next = Math.max(pos - GRID_M, fromM);
@@ -109,13 +165,14 @@ abstract class BrakingCurve {
                 if (bp >= 0 && breakpointsM[bp] > next) {
                     next = breakpointsM[bp];
                 }
-                energy = rk4Back(eq, pos, energy, pos - next);
+                energy = Math.max(0.0, rk4Back(eq, pos, energy, pos - next));
                 pos = next;
             }
             this.s = ss;
             this.e = ee;
             this.slope = dd;
             this.n = k;
+            this.unbrakeableBeforeM = unbrakeable;
         }
 
         /** dE/ds = a(s, v) while braking; positive slope backwards means E grows as s falls. */
@@ -126,14 +183,29 @@ abstract class BrakingCurve {
 
         private static double rk4Back(MotionEquation eq, double pos, double energy, double ds) {
             // Integrate dE/ds from pos down to pos - ds; evaluate just inside the interval.
-            double p0 = pos - 1e-9;
+            double p0 = pos - 1e-9 * Math.max(1.0, Math.abs(pos));
             double p1 = pos - 0.5 * ds;
-            double p2 = pos - ds + 1e-9;
+            double p2 = pos - ds + 1e-9 * Math.max(1.0, Math.abs(pos));
             double k1 = deriv(eq, p0, energy);
             double k2 = deriv(eq, p1, energy - 0.5 * ds * k1);
             double k3 = deriv(eq, p1, energy - 0.5 * ds * k2);
             double k4 = deriv(eq, p2, energy - ds * k3);
             return energy - ds / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+        }
+
+        /** @return where the curve reaches zero going backwards (brakes weaker than the fall), or −∞ */
+        double unbrakeableBeforeM() {
+            return unbrakeableBeforeM;
+        }
+
+        @Override
+        double targetM() {
+            return targetM;
+        }
+
+        @Override
+        double targetSpeedMps() {
+            return targetSpeedMps;
         }
 
         @Override
@@ -142,7 +214,7 @@ abstract class BrakingCurve {
                 return targetSpeedMps;
             }
             if (positionM < s[n - 1]) {
-                return Double.POSITIVE_INFINITY;
+                return positionM < unbrakeableBeforeM ? 0.0 : Double.POSITIVE_INFINITY;
             }
             // Samples run backwards from the target: find i with s[i+1] <= pos < s[i].
             int lo = 0;

@@ -1,0 +1,419 @@
+package org.traindyn.driving;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.traindyn.physics.BrakingModel;
+import org.traindyn.physics.Checks;
+import org.traindyn.physics.ConstantDecelerationBraking;
+import org.traindyn.physics.DrivingMode;
+import org.traindyn.physics.ForceBreakdown;
+import org.traindyn.physics.MassModel;
+import org.traindyn.physics.MotionEquation;
+import org.traindyn.physics.PhysicalConstants;
+import org.traindyn.physics.TrackProfile;
+import org.traindyn.physics.TrackResistance;
+import org.traindyn.physics.TrainModel;
+
+/**
+ * One train's way as its driver sees it, in metres along the way: the track resistance (point mass
+ * or homogeneous strip), the line limits with the train's maximum and the rear-clearing rule, the
+ * places where either changes, the braking curves of every lower limit, and the point where the
+ * train must stand. It also remembers what the driver has committed to (braking for a target), so
+ * that a drive interrupted by the end of a calculation period goes on as it would have.
+ *
+ * <p>Made once per train and way; mutable and not thread-safe (it keeps cursors along the way).
+ */
+public final class Course {
+
+    /** How the train brakes for its stop point. */
+    public enum StopKind {
+        /**
+         * A point that stays where it is (a stop, the end of a movement authority), for a host that
+         * can be planned again within a period: full service braking along the exact braking curve
+         * of the train's braking model, the last piece at the constant deceleration that stands the
+         * train exactly there.
+         */
+        EXACT,
+        /**
+         * A point that may move (the rear of the train ahead): a constant deceleration that the
+         * brakes give everywhere on the way to it, so that the halt is exact wherever the point has got to.
+         */
+        MOVING,
+        /**
+         * Any point, for a host that keeps one acceleration for a whole calculation period (the
+         * paper's): as {@link #MOVING}, and once braking has begun it goes on to the halt.
+         */
+        COARSE
+    }
+
+    static final int NO_COMMITMENT = 0;
+    static final int BRAKING_FOR_STOP = 1;
+    static final int BRAKING_FOR_LIMIT = 2;
+
+    /** Speeds above every limit by this factor are of no interest to braking curves. */
+    private static final double CURVE_CAP_FACTOR = 1.01;
+    private static final double EPS_M = 1e-9;
+
+    private final TrainModel train;
+    private final TrackProfile profile;
+    private final OneSidedTrack track;
+    private final MotionEquation equation;
+    private final MotionEquation brakingEquation;
+    private final SpeedLimitProfile limits;
+    private final double[] breakpoints;
+    private final double[] trackBreakpoints;
+    private final BrakingEnvelope limitEnvelope;
+    private final BrakingCurve[] limitTargets;
+    private final double capMps;
+    private final double uniformTrackPermille;
+    private final boolean uniform;
+    private final double constantDecelerationMps2;
+
+    private int breakpointCursor;
+    private int limitCursor;
+
+    private double stopM = Double.POSITIVE_INFINITY;
+    private BrakingCurve stopCurve;
+    private StopKind stopKind = StopKind.EXACT;
+    private final BrakingCurve.Analytic movingStop = new BrakingCurve.Analytic(0.0, 0.0, 1.0);
+    private BrakingCurve.Numeric fixedStop;
+    private BrakingCurve.Shifted uniformStop;
+
+    private int commitment = NO_COMMITMENT;
+    private BrakingCurve committedLimit;
+
+    private Course(TrainModel train, TrackProfile profile, TrackResistance resistance, SpeedLimitProfile limits,
+                   double[] trackBreakpoints, double[] extraBreakpointsM, double uniformTrackPermille) {
+        this.train = Checks.notNull("train", train);
+        this.profile = profile;
+        this.uniform = profile == null;
+        this.uniformTrackPermille = uniformTrackPermille;
+        this.track = new OneSidedTrack(resistance);
+        this.equation = new MotionEquation(train, track);
+        this.brakingEquation = new MotionEquation(train, resistance);
+        this.limits = Checks.notNull("speed limits", limits);
+        this.trackBreakpoints = trackBreakpoints;
+        BrakingModel braking = train.braking();
+        this.constantDecelerationMps2 = braking instanceof ConstantDecelerationBraking
+                ? ((ConstantDecelerationBraking) braking).decelerationMps2() : Double.NaN;
+        this.capMps = CURVE_CAP_FACTOR * limits.maxLimitMps();
+        double[] all = new double[trackBreakpoints.length + limits.size() + 1 + extraBreakpointsM.length];
+        int k = 0;
+        for (double x : trackBreakpoints) {
+            all[k++] = x;
+        }
+        for (int i = 0; i < limits.size(); i++) {
+            all[k++] = limits.startM(i);
+        }
+        all[k++] = limits.endM(limits.size() - 1);
+        for (double x : extraBreakpointsM) {
+            all[k++] = Checks.finite("breakpoint (m)", x);
+        }
+        this.breakpoints = Arrays.stream(all).sorted().distinct().toArray();
+        this.limitTargets = lowerLimitCurves();
+        this.limitEnvelope = BrakingEnvelope.of(Arrays.asList(limitTargets));
+    }
+
+    /**
+     * The course of a train over a line described by its track profile and speed limits.
+     *
+     * @param train the train
+     * @param profile gradients, curves and tunnels along the way
+     * @param massModel point mass at the head or homogeneous strip
+     * @param limits the line limits for this train (see {@link SpeedLimitProfile#of})
+     * @param extraBreakpointsM further positions where every step must end (stops, points of interest), m
+     * @return the course
+     */
+    public static Course of(TrainModel train, TrackProfile profile, MassModel massModel, SpeedLimitProfile limits,
+                            double[] extraBreakpointsM) {
+        Checks.notNull("track profile", profile);
+        Checks.notNull("mass model", massModel);
+        TrackResistance resistance = profile.resistance(massModel, train.lengthM());
+        return new Course(train, profile, resistance, limits, trackBreakpoints(profile, massModel, train.lengthM()),
+                extraBreakpointsM.clone(), 0.0);
+    }
+
+    /**
+     * The course of a train on a line that is the same everywhere, e.g. a host train whose way
+     * ahead is unknown and which feels only the track it is on. Positions may then be relative to
+     * anything: every braking curve keeps its shape wherever its target is.
+     *
+     * @param train the train
+     * @param gradientPermille gradient felt, ‰ (positive uphill)
+     * @param curvePermille curve resistance, N/kN
+     * @param tunnelPermille tunnel resistance, N/kN
+     * @param lineLimitMps the line's limit, m/s (+∞ for none)
+     * @return the course
+     */
+    public static Course uniform(TrainModel train, double gradientPermille, double curvePermille,
+                                 double tunnelPermille, double lineLimitMps) {
+        double total = gradientPermille + curvePermille + tunnelPermille;
+        TrackResistance resistance = new TrackResistance() {
+            @Override
+            public double specificResistance(double headPositionM) {
+                return total;
+            }
+
+            @Override
+            public void components(double headPositionM, double[] permille) {
+                permille[0] = gradientPermille;
+                permille[1] = curvePermille;
+                permille[2] = tunnelPermille;
+            }
+        };
+        double far = 1e15;
+        SpeedLimitProfile limits = SpeedLimitProfile.of(new double[] {-far}, new double[] {far},
+                new double[] {lineLimitMps}, train.maxSpeedMps(), train.lengthM());
+        return new Course(train, null, resistance, limits, new double[0], new double[0], total);
+    }
+
+    private static double[] trackBreakpoints(TrackProfile profile, MassModel massModel, double lengthM) {
+        double[] x = profile.breakpointsM();
+        if (massModel == MassModel.POINT_MASS) {
+            return x;
+        }
+        // The strip's resistance changes slope when the rear passes a change too.
+        double[] both = Arrays.copyOf(x, 2 * x.length);
+        for (int i = 0; i < x.length; i++) {
+            both[x.length + i] = x[i] + lengthM;
+        }
+        return Arrays.stream(both).sorted().distinct().toArray();
+    }
+
+    private BrakingCurve[] lowerLimitCurves() {
+        List<BrakingCurve> targets = new ArrayList<>();
+        double from = limits.startM(0);
+        for (int i = 1; i < limits.size(); i++) {
+            if (limits.limitMps(i) < limits.limitMps(i - 1)) {
+                targets.add(curve(limits.startM(i), limits.limitMps(i), from));
+            }
+        }
+        return targets.toArray(new BrakingCurve[0]);
+    }
+
+    private BrakingCurve curve(double targetM, double targetSpeedMps, double fromM) {
+        if (!Double.isNaN(constantDecelerationMps2)) {
+            return new BrakingCurve.Analytic(targetM, targetSpeedMps, constantDecelerationMps2);
+        }
+        return new BrakingCurve.Numeric(brakingEquation, targetM, targetSpeedMps, fromM, capMps, trackBreakpoints);
+    }
+
+    // ---------------------------------------------------------------- what the user sets
+
+    /**
+     * Where the train must stand, and how it brakes for it (see {@link StopKind}).
+     *
+     * @param positionM where the head must stand, m (+∞: nowhere)
+     * @param kind how to brake for it
+     * @param headM where the head is now, m (for a constant deceleration)
+     * @param speedMps the speed now, m/s (for a constant deceleration)
+     */
+    public void setStop(double positionM, StopKind kind, double headM, double speedMps) {
+        if (Double.isNaN(positionM)) {
+            throw new IllegalArgumentException("stop position must be a number of metres or +inf, was NaN");
+        }
+        stopM = positionM;
+        stopKind = Checks.notNull("stop kind", kind);
+        if (positionM == Double.POSITIVE_INFINITY) {
+            stopCurve = null;
+            return;
+        }
+        if (!Double.isNaN(constantDecelerationMps2)) {
+            movingStop.set(positionM, 0.0, constantDecelerationMps2);
+            stopCurve = movingStop;
+            return;
+        }
+        if (kind != StopKind.EXACT) {
+            movingStop.set(positionM, 0.0, guaranteedDecelerationMps2(headM, positionM, speedMps));
+            stopCurve = movingStop;
+            return;
+        }
+        if (uniform) {
+            if (uniformStop == null) {
+                uniformStop = new BrakingCurve.Shifted(new BrakingCurve.Numeric(brakingEquation, 0.0, 0.0,
+                        Double.NEGATIVE_INFINITY, capMps, trackBreakpoints));
+            }
+            uniformStop.moveTargetTo(positionM);
+            stopCurve = uniformStop;
+            return;
+        }
+        if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > EPS_M * Math.max(1.0, Math.abs(positionM))) {
+            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, limits.startM(0), capMps,
+                    trackBreakpoints);
+        }
+        stopCurve = fixedStop;
+    }
+
+    /**
+     * The lowest deceleration full service braking gives anywhere between the train and a point
+     * ahead, at any speed up to the present one (resistance grows with speed), m/s².
+     */
+    private double guaranteedDecelerationMps2(double headM, double toM, double speedMps) {
+        double permille = uniform ? uniformTrackPermille
+                : profile.minSpecificResistance(headM - train.lengthM(), Math.max(headM, toM));
+        double trackN = permille * train.massKg() * PhysicalConstants.STANDARD_GRAVITY / PhysicalConstants.PERMILLE;
+        double r0 = train.vehicleResistance().forceN(0.0);
+        double r1 = train.vehicleResistance().forceN(Math.max(0.0, speedMps));
+        double decel = -train.braking().brakingAcceleration(-(Math.min(r0, r1) + trackN), train.equivalentMassKg());
+        return Math.max(1e-3, decel);
+    }
+
+    /** @return where the train must stand, m (+∞ if nowhere) */
+    public double stopM() {
+        return stopM;
+    }
+
+    /** @return the train */
+    public TrainModel train() {
+        return train;
+    }
+
+    /**
+     * The highest speed the line and the train allow at a position: the lowest limit under the
+     * whole train, capped by its maximum.
+     *
+     * @param positionM head position, m
+     * @return the limit, m/s
+     */
+    public double limitAt(double positionM) {
+        limitCursor = limits.indexAt(positionM + EPS_M, limitCursor);
+        return limits.limitMps(limitCursor);
+    }
+
+    /** @return the line limits this course was made with */
+    public SpeedLimitProfile limits() {
+        return limits;
+    }
+
+    /**
+     * Every force on the train at a state, as the driver sees it.
+     *
+     * @param mode what the driver does
+     * @param positionM head position, m
+     * @param speedMps speed, m/s
+     * @return the breakdown
+     */
+    public ForceBreakdown breakdown(DrivingMode mode, double positionM, double speedMps) {
+        return brakingEquation.breakdown(mode, positionM, speedMps);
+    }
+
+    /**
+     * The acceleration under full service braking at a state: what the brakes can give there.
+     *
+     * @param positionM head position, m
+     * @param speedMps speed, m/s
+     * @return acceleration, m/s², negative
+     */
+    public double brakingAccelerationMps2(double positionM, double speedMps) {
+        return brakingEquation.acceleration(DrivingMode.BRAKING, positionM, speedMps);
+    }
+
+    /**
+     * What the driver has committed to, to be restored with {@link #restoreCommitment} when a
+     * plan is rewound to an earlier point.
+     *
+     * @return an opaque code
+     */
+    public int commitment() {
+        if (commitment != BRAKING_FOR_LIMIT) {
+            return commitment;
+        }
+        return BRAKING_FOR_LIMIT + 4 * Arrays.asList(limitTargets).indexOf(committedLimit);
+    }
+
+    /**
+     * @param code a value returned by {@link #commitment()} on this course
+     */
+    public void restoreCommitment(int code) {
+        commitment = code >= BRAKING_FOR_LIMIT ? BRAKING_FOR_LIMIT : code;
+        committedLimit = code >= BRAKING_FOR_LIMIT ? limitTargets[(code - BRAKING_FOR_LIMIT) / 4] : null;
+    }
+
+    // ---------------------------------------------------------------- for the driver
+
+    MotionEquation equation() {
+        return equation;
+    }
+
+    /** Positions at or beyond the breakpoint read the value just before it, until cleared with +∞. */
+    void limitTrackTo(double breakpointM) {
+        track.limitTo(breakpointM);
+    }
+
+    /** The first place after a position where a step must end: a change of resistance or limit, or the stop. */
+    double nextBreakpointAfter(double positionM) {
+        int i = breakpointCursor;
+        while (i > 0 && breakpoints[i - 1] > positionM + EPS_M) {
+            i--;
+        }
+        while (i < breakpoints.length && breakpoints[i] <= positionM + EPS_M) {
+            i++;
+        }
+        breakpointCursor = i;
+        double next = i < breakpoints.length ? breakpoints[i] : Double.POSITIVE_INFINITY;
+        return stopM > positionM + EPS_M ? Math.min(next, stopM) : next;
+    }
+
+    /** Moves the envelope of the lower limits to a position; call before {@link #envelopeAt} in a step. */
+    void locate(double positionM) {
+        limitEnvelope.advanceTo(positionM + EPS_M);
+    }
+
+    /** The lowest braking curve ahead (lower limits and the stop) at a position, m/s. */
+    double envelopeAt(double positionM) {
+        double limit = limitEnvelope.speedAt(positionM);
+        return stopCurve == null || positionM >= stopM ? limit : Math.min(limit, stopCurve.speedAt(positionM));
+    }
+
+    /** The curve that governs {@link #envelopeAt} there: the stop's or a lower limit's. */
+    boolean stopGoverns(double positionM) {
+        return stopCurve != null && stopCurve.speedAt(positionM) <= limitEnvelope.speedAt(positionM);
+    }
+
+    BrakingCurve governingLimitCurve(double positionM) {
+        return limitEnvelope.advanceTo(positionM + EPS_M);
+    }
+
+    BrakingCurve stopCurve() {
+        return stopCurve;
+    }
+
+    StopKind stopKind() {
+        return stopKind;
+    }
+
+    /** The deceleration of the stop's curve when it is one of constant deceleration, m/s² (NaN otherwise). */
+    double stopDecelerationMps2() {
+        return stopCurve == movingStop ? movingStop.decelerationMps2() : Double.NaN;
+    }
+
+    int committedTo() {
+        return commitment;
+    }
+
+    BrakingCurve committedLimit() {
+        return committedLimit;
+    }
+
+    /** @return true if the driver has begun braking for the stop point and goes on doing so */
+    public boolean isBrakingForStop() {
+        return commitment == BRAKING_FOR_STOP;
+    }
+
+    /** Brakes for the stop point from now on, e.g. for a host that cannot change its deceleration within a period. */
+    public void commitToStop() {
+        commitment = BRAKING_FOR_STOP;
+        committedLimit = null;
+    }
+
+    void commitToLimit(BrakingCurve curve) {
+        commitment = BRAKING_FOR_LIMIT;
+        committedLimit = curve;
+    }
+
+    void release() {
+        commitment = NO_COMMITMENT;
+        committedLimit = null;
+    }
+}

@@ -1,0 +1,96 @@
+package org.traindyn.driving;
+
+import org.traindyn.physics.DrivingMode;
+
+/**
+ * One piece of a drive: a stretch of time in one driving mode, from one state to the next, and
+ * what ended it. The {@link Driver} reuses one object for every piece; read it before the next drive.
+ */
+public final class Piece {
+
+    /** What ended a piece. */
+    public enum Ending {
+        /** The piece ran as long as it was allowed to (one integration step, or the time left). */
+        TIME,
+        /** The head reached a change of track resistance, of limit, or a given breakpoint. */
+        BREAKPOINT,
+        /** The train reached the allowed speed, accelerating or braking to it. */
+        LIMIT_REACHED,
+        /** The train met the braking curve of a lower limit or of the stop point. */
+        BRAKING_POINT,
+        /** Braking for a lower limit, the head reached its start. */
+        TARGET_REACHED,
+        /** The train came to rest exactly at the stop point. */
+        STOPPED_AT_STOP,
+        /** The train came to rest elsewhere (told to, or at the end of an overrun). */
+        HALT,
+        /** The train stood still for the whole piece. */
+        STANDING,
+        /** Full traction cannot move the train on, or start it: it stands on a climb. */
+        STALL,
+        /** The brakes cannot hold the limit on a fall: the speed would rise above it. */
+        LIMIT_NOT_HELD
+    }
+
+    DrivingMode mode;
+    Ending ending;
+    double durationS;
+    double startPositionM;
+    double startSpeedMps;
+    double endPositionM;
+    double endSpeedMps;
+    boolean constantAcceleration;
+
+    void begin(double positionM, double speedMps) {
+        startPositionM = positionM;
+        startSpeedMps = speedMps;
+        constantAcceleration = false;
+        ending = Ending.TIME;
+    }
+
+    /** @return what the driver did */
+    public DrivingMode mode() {
+        return mode;
+    }
+
+    /** @return what ended the piece */
+    public Ending ending() {
+        return ending;
+    }
+
+    /** @return how long the piece lasted, s */
+    public double durationS() {
+        return durationS;
+    }
+
+    /** @return head position at the start, m */
+    public double startPositionM() {
+        return startPositionM;
+    }
+
+    /** @return speed at the start, m/s */
+    public double startSpeedMps() {
+        return startSpeedMps;
+    }
+
+    /** @return head position at the end, m */
+    public double endPositionM() {
+        return endPositionM;
+    }
+
+    /** @return speed at the end, m/s */
+    public double endSpeedMps() {
+        return endSpeedMps;
+    }
+
+    /** @return true if the speed changed at a constant rate (a cruise, or braking along a curve kinematically) */
+    public boolean isConstantAcceleration() {
+        return constantAcceleration;
+    }
+
+    @Override
+    public String toString() {
+        return String.format(java.util.Locale.ROOT, "%s %.6f s: %.6f m %.6f m/s -> %.6f m %.6f m/s (%s)", mode,
+                durationS, startPositionM, startSpeedMps, endPositionM, endSpeedMps, ending);
+    }
+}
