@@ -5,18 +5,25 @@ import java.util.HashSet;
 import java.util.Map;
 import java.util.Set;
 
-/** Command-line options of the form {@code --name value} and {@code --flag}, checked for typos. */
-final class Arguments {
+/**
+ * Command-line options of the form {@code --name value} and {@code --flag}, checked for typos. Public so that a
+ * command outside the library (the examples module's {@code ./traindyn example}) parses its options the same way;
+ * every problem is a {@link UsageException} whose message says what is wrong.
+ */
+public final class Arguments {
 
     private final Map<String, String> values = new HashMap<>();
     private final Set<String> flags = new HashSet<>();
     private final Set<String> used = new HashSet<>();
 
     /**
+     * Reads the options; which of them are known is checked later, by {@link #rejectUnused}.
+     *
      * @param args the arguments after the sub-command
      * @param flagNames options that take no value
+     * @throws UsageException if an argument is not an option, an option is given twice or lacks its value
      */
-    Arguments(String[] args, Set<String> flagNames) {
+    public Arguments(String[] args, Set<String> flagNames) {
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
             if (!a.startsWith("--")) {
@@ -34,17 +41,36 @@ final class Arguments {
         }
     }
 
-    boolean flag(String name) {
+    /**
+     * Whether a flag was given.
+     *
+     * @param name the flag, with its {@code --}
+     * @return true if it was given
+     */
+    public boolean flag(String name) {
         used.add(name);
         return flags.contains(name);
     }
 
-    String optional(String name) {
+    /**
+     * The value of an optional option.
+     *
+     * @param name the option, with its {@code --}
+     * @return its value, or null if it was not given
+     */
+    public String optional(String name) {
         used.add(name);
         return values.get(name);
     }
 
-    String required(String name) {
+    /**
+     * The value of a required option.
+     *
+     * @param name the option, with its {@code --}
+     * @return its value
+     * @throws UsageException if it was not given
+     */
+    public String required(String name) {
         String v = optional(name);
         if (v == null) {
             throw new UsageException(name + " is required");
@@ -52,7 +78,12 @@ final class Arguments {
         return v;
     }
 
-    void rejectUnused() {
+    /**
+     * Refuses every option that was given but never asked for: call it once all options have been read.
+     *
+     * @throws UsageException naming the first unknown option
+     */
+    public void rejectUnused() {
         for (String k : values.keySet()) {
             if (!used.contains(k)) {
                 throw new UsageException("unknown option " + k);

@@ -4,14 +4,20 @@ import java.io.PrintStream;
 import java.io.UncheckedIOException;
 import java.util.Arrays;
 import java.util.Set;
-import org.traindyn.examples.casestudy.CaseStudy;
 import org.traindyn.io.DataFormatException;
 
-/** Entry point of {@code ./traindyn}: dispatches to the sub-commands. */
+/**
+ * Entry point of the library's command line ({@code java -jar traindyn.jar}, {@code traindyn-standalone.jar}):
+ * dispatches to the sub-commands. {@code ./traindyn} starts the examples module's main class, which runs the
+ * example itself and hands every other command to {@link #run}; the library holds no example.
+ */
 public final class Main {
 
     /** Exit code for bad input or bad usage. */
     public static final int EXIT_BAD_INPUT = 2;
+    /** What the library says when asked for the example (no command, or {@code example}). */
+    static final String NO_EXAMPLE = "the example topology is not part of this JAR, which holds the library only:"
+            + " ./traindyn in the repository runs it (module examples); traindyn --help lists the commands here";
 
     private Main() {
     }
@@ -45,7 +51,8 @@ public final class Main {
                 case "runtime":
                     return RuntimeCommand.run(new Arguments(rest, Set.of("--json", "--help")), out, err);
                 case "example":
-                    return CaseStudy.run(rest, out, err);
+                    err.println("traindyn: " + NO_EXAMPLE);
+                    return EXIT_BAD_INPUT;
                 default:
                     throw new UsageException("unknown command '" + command + "'");
             }
@@ -63,9 +70,19 @@ public final class Main {
     }
 
     static void usage(PrintStream out) {
-        out.println("usage: traindyn                      run the example topology, outputs under out/");
-        out.println("       traindyn example [--scenario FILE] [--out DIR] [--seed N] [--duration S]");
-        out.println("                                     the same with options (traindyn example --help)");
+        out.println("usage: traindyn COMMAND [OPTIONS]");
+        printCommands(out);
+        out.println("The example topology (traindyn alone, traindyn example) is run by ./traindyn in the repository;");
+        out.println("it is not part of the library.");
+    }
+
+    /**
+     * Prints the library's commands as lines of a usage text, each indented to follow a first {@code usage:}
+     * line; the examples module's {@code --help} lists its own commands first, then these.
+     *
+     * @param out where the lines go
+     */
+    public static void printCommands(PrintStream out) {
         out.println("       traindyn runtime --train FILE --path FILE [--json] [--out DIR]");
         out.println("                                     fastest running time of a train over a path");
         out.println("       traindyn --help               this text");

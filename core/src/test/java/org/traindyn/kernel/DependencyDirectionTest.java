@@ -14,7 +14,7 @@ import org.junit.jupiter.api.Test;
 /** The kernel and the network know nothing of the physics, and the physics nothing of them (DESIGN.md). */
 class DependencyDirectionTest {
 
-    private static final Path MAIN = Path.of("src", "main", "java", "org", "traindyn");
+    private static final Path MAIN = Path.of("core", "src", "main", "java", "org", "traindyn");
 
     private static List<String> offending(String pkg, String... forbidden) throws IOException {
         List<String> bad = new ArrayList<>();
@@ -35,7 +35,7 @@ class DependencyDirectionTest {
 
     @Test
     void kernelAndNetworkDoNotImportThePhysicsNorTheOtherWayRound() throws IOException {
-        assertTrue(Files.isDirectory(MAIN.resolve("kernel")), "run from the project directory");
+        assertTrue(Files.isDirectory(MAIN.resolve("kernel")), "run from the repository root");
         assertEquals(List.of(), offending("kernel", "physics", "network"));
         assertEquals(List.of(), offending("network", "physics", "kernel"));
         assertEquals(List.of(), offending("physics", "kernel", "network"));

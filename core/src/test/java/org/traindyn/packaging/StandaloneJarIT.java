@@ -50,7 +50,8 @@ class StandaloneJarIT {
     /** Class-file major version of Java 11, the release of AnyLogic 8.7/8.8 (DESIGN.md §4.4). */
     private static final int JAVA_11 = 55;
     private static final long TIMEOUT_S = 120;
-    private static final Path BASEDIR = Paths.get(System.getProperty("basedir", "")).toAbsolutePath();
+    /** The repository root, where the tests run (root POM): README.md, examples/data and ../shared are there. */
+    private static final Path BASEDIR = Paths.get("").toAbsolutePath();
 
     /** A class or two of each bundled library, to be loadable only under its relocated name. */
     private static final List<String> ONE_CLASS_PER_LIBRARY = List.of(
@@ -116,7 +117,7 @@ class StandaloneJarIT {
     @BeforeAll
     static void copyTheJarAlone() throws IOException {
         String property = System.getProperty("traindyn.standaloneJar");
-        Path built = property != null ? Paths.get(property) : BASEDIR.resolve("target/traindyn-standalone.jar");
+        Path built = property != null ? Paths.get(property) : BASEDIR.resolve("core/target/traindyn-standalone.jar");
         if (!Files.isRegularFile(built)) {
             fail(built + " is missing: run mvn verify, which builds it in package before this test");
         }

@@ -6,7 +6,10 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import java.util.function.DoubleConsumer;
+import org.traindyn.cli.Arguments;
+import org.traindyn.cli.UsageException;
 import org.traindyn.io.DataFormatException;
 
 /**
@@ -47,7 +50,7 @@ public final class CaseStudy {
             }
             execute(sc, o.outDir, out, err);
             return 0;
-        } catch (IllegalArgumentException | DataFormatException | UncheckedIOException e) {
+        } catch (UsageException | IllegalArgumentException | DataFormatException | UncheckedIOException e) {
             err.println("traindyn example: " + oneLine(e.getMessage()) + " (traindyn example --help lists the options)");
             return EXIT_BAD_INPUT;
         }
@@ -115,36 +118,20 @@ public final class CaseStudy {
         Double durationS;
         boolean help;
 
+        /** Reads the options with the library's parser, as {@code traindyn runtime} does. */
         static Options parse(String[] args) {
+            Arguments a = new Arguments(args, Set.of("--help"));
             Options o = new Options();
-            for (int i = 0; i < args.length; i++) {
-                String a = args[i];
-                if (a.equals("--help") || a.equals("-h")) {
-                    o.help = true;
-                    continue;
-                }
-                if (!List.of("--scenario", "--out", "--seed", "--duration").contains(a)) {
-                    throw new IllegalArgumentException("unknown option '" + a + "'");
-                }
-                if (i + 1 >= args.length) {
-                    throw new IllegalArgumentException(a + " needs a value");
-                }
-                String v = args[++i];
-                switch (a) {
-                    case "--scenario":
-                        o.scenarioFile = Path.of(v);
-                        break;
-                    case "--out":
-                        o.outDir = Path.of(v);
-                        break;
-                    case "--seed":
-                        o.seed = parse(a, v, Long::parseLong);
-                        break;
-                    default:
-                        o.durationS = parse(a, v, Double::parseDouble);
-                        break;
-                }
-            }
+            o.help = a.flag("--help");
+            String scenario = a.optional("--scenario");
+            String out = a.optional("--out");
+            String seed = a.optional("--seed");
+            String duration = a.optional("--duration");
+            a.rejectUnused();
+            o.scenarioFile = scenario == null ? null : Path.of(scenario);
+            o.outDir = out == null ? o.outDir : Path.of(out);
+            o.seed = seed == null ? null : parse("--seed", seed, Long::parseLong);
+            o.durationS = duration == null ? null : parse("--duration", duration, Double::parseDouble);
             return o;
         }
 

@@ -10,7 +10,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.traindyn.cli.Main;
+import org.traindyn.examples.Main;
 
 /** {@code ./traindyn example}: the default run, the options and bad input. */
 class CommandLineTest {
