@@ -164,11 +164,13 @@
       <build>
         <plugins>
           <plugin>
-            <!-- exec:exec runs in every module of the build: only benchmarks/ starts JMH (its POM sets skip to false). -->
+            <!-- exec:exec runs in every module of the build: only benchmarks/ starts JMH (its POM sets skip to false).
+                 The executable is a required parameter even where the goal is skipped. -->
             <groupId>org.codehaus.mojo</groupId>
             <artifactId>exec-maven-plugin</artifactId>
             <configuration>
               <skip>true</skip>
+              <executable>java</executable>
             </configuration>
           </plugin>
         </plugins>
