@@ -1,2 +1,2 @@
-/** The {@code traindyn} command line: the example topology and running-time calculation. */
+/** The library's {@code traindyn} command line: running-time calculation (the example is in the examples module). */
 package org.traindyn.cli;
