@@ -6,9 +6,9 @@ import java.util.Map;
 import java.util.Set;
 
 /**
- * Command-line options of the form {@code --name value} and {@code --flag}, checked for typos. Public so that a
- * command outside the library (the examples module's {@code ./traindyn example}) parses its options the same way;
- * every problem is a {@link UsageException} whose message says what is wrong.
+ * Command-line options of the form {@code --name value} and {@code --flag}, checked for typos. Public for the
+ * examples module, whose {@code ./traindyn example} parses its options the same way; errors are
+ * {@link UsageException}s.
  */
 public final class Arguments {
 
@@ -17,11 +17,10 @@ public final class Arguments {
     private final Set<String> used = new HashSet<>();
 
     /**
-     * Reads the options; which of them are known is checked later, by {@link #rejectUnused}.
+     * Reads the options (whether each is known is checked by {@link #rejectUnused}).
      *
      * @param args the arguments after the sub-command
      * @param flagNames options that take no value
-     * @throws UsageException if an argument is not an option, an option is given twice or lacks its value
      */
     public Arguments(String[] args, Set<String> flagNames) {
         for (int i = 0; i < args.length; i++) {
@@ -41,35 +40,19 @@ public final class Arguments {
         }
     }
 
-    /**
-     * Whether a flag was given.
-     *
-     * @param name the flag, with its {@code --}
-     * @return true if it was given
-     */
+    /** Whether the flag {@code name} (with its {@code --}) was given. */
     public boolean flag(String name) {
         used.add(name);
         return flags.contains(name);
     }
 
-    /**
-     * The value of an optional option.
-     *
-     * @param name the option, with its {@code --}
-     * @return its value, or null if it was not given
-     */
+    /** The value of the option {@code name}, or null if it was not given. */
     public String optional(String name) {
         used.add(name);
         return values.get(name);
     }
 
-    /**
-     * The value of a required option.
-     *
-     * @param name the option, with its {@code --}
-     * @return its value
-     * @throws UsageException if it was not given
-     */
+    /** The value of the option {@code name}; a {@link UsageException} if it was not given. */
     public String required(String name) {
         String v = optional(name);
         if (v == null) {
@@ -78,11 +61,7 @@ public final class Arguments {
         return v;
     }
 
-    /**
-     * Refuses every option that was given but never asked for: call it once all options have been read.
-     *
-     * @throws UsageException naming the first unknown option
-     */
+    /** Refuses with a {@link UsageException} every option given but never read: call it after reading them all. */
     public void rejectUnused() {
         for (String k : values.keySet()) {
             if (!used.contains(k)) {
