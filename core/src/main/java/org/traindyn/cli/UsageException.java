@@ -1,7 +1,7 @@
 package org.traindyn.cli;
 
 /** A command line that cannot be understood; the message says what is wrong. */
-final class UsageException extends RuntimeException {
+public final class UsageException extends RuntimeException {
 
     private static final long serialVersionUID = 1L;
 

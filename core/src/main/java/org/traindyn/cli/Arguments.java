@@ -5,18 +5,24 @@ import java.util.HashSet;
 import java.util.Map;
 import java.util.Set;
 
-/** Command-line options of the form {@code --name value} and {@code --flag}, checked for typos. */
-final class Arguments {
+/**
+ * Command-line options of the form {@code --name value} and {@code --flag}, checked for typos. Public for the
+ * examples module, whose {@code ./traindyn example} parses its options the same way; errors are
+ * {@link UsageException}s.
+ */
+public final class Arguments {
 
     private final Map<String, String> values = new HashMap<>();
     private final Set<String> flags = new HashSet<>();
     private final Set<String> used = new HashSet<>();
 
     /**
+     * Reads the options (whether each is known is checked by {@link #rejectUnused}).
+     *
      * @param args the arguments after the sub-command
      * @param flagNames options that take no value
      */
-    Arguments(String[] args, Set<String> flagNames) {
+    public Arguments(String[] args, Set<String> flagNames) {
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
             if (!a.startsWith("--")) {
@@ -34,17 +40,20 @@ final class Arguments {
         }
     }
 
-    boolean flag(String name) {
+    /** Whether the flag {@code name} (with its {@code --}) was given. */
+    public boolean flag(String name) {
         used.add(name);
         return flags.contains(name);
     }
 
-    String optional(String name) {
+    /** The value of the option {@code name}, or null if it was not given. */
+    public String optional(String name) {
         used.add(name);
         return values.get(name);
     }
 
-    String required(String name) {
+    /** The value of the option {@code name}; a {@link UsageException} if it was not given. */
+    public String required(String name) {
         String v = optional(name);
         if (v == null) {
             throw new UsageException(name + " is required");
@@ -52,7 +61,8 @@ final class Arguments {
         return v;
     }
 
-    void rejectUnused() {
+    /** Refuses with a {@link UsageException} every option given but never read: call it after reading them all. */
+    public void rejectUnused() {
         for (String k : values.keySet()) {
             if (!used.contains(k)) {
                 throw new UsageException("unknown option " + k);

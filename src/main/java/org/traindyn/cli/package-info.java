@@ -1,2 +1,0 @@
-/** The {@code traindyn} command line: the example topology and running-time calculation. */
-package org.traindyn.cli;
