@@ -492,6 +492,8 @@ public final class TrainDynamics {
         double tau = 0.0;
         double firstS = Double.NaN;
         double firstEndSpeed = Double.NaN;
+        double firstEndM = Double.NaN;
+        double haltM = Double.NaN;
         DrivingMode firstMode = null;
         int commitmentAfterFirst = 0;
         boolean holds = true;
@@ -510,6 +512,7 @@ public final class TrainDynamics {
             if (Double.isNaN(firstS)) {
                 firstS = dt;
                 firstEndSpeed = p.endSpeedMps();
+                firstEndM = p.endPositionM();
                 firstMode = p.mode();
                 commitmentAfterFirst = c.commitment();
             } else if ((p.mode() != DrivingMode.CRUISING && p.mode() != DrivingMode.STOPPED)
@@ -518,6 +521,7 @@ public final class TrainDynamics {
             }
             if (Double.isNaN(haltS) && p.endSpeedMps() == 0.0) {
                 haltS = p.mode() == DrivingMode.STOPPED ? tau : tau + dt;
+                haltM = p.endPositionM();
             }
             haltedAtStop |= p.ending() == Piece.Ending.STOPPED_AT_STOP;
             tau += dt;
@@ -527,8 +531,6 @@ public final class TrainDynamics {
         st.lastTimeS = time;
         st.positionAtCalculation = s0;
         st.speedAtCalculation = v0;
-        double speed;
-        double acceleration;
         boolean partial = !Double.isNaN(firstS) && (firstS < horizonS - 1e-9 || !periodKnown) && firstS > 1e-6;
         // While the period is a guess the host holding its speed after the plan would wait too long.
         if (coarse && !brakingForStopAtStart && v0 > 0.0 && stopM > s0 && (c.isBrakingForStop() || haltedAtStop)) {
@@ -544,18 +546,34 @@ public final class TrainDynamics {
         if (partial && ((holds && periodKnown)
                 || (firstEndSpeed > 0.0 && replan(st, firstS)))) {
             // Exact: the host runs the first piece, then holds its speed or is planned again.
-            speed = firstEndSpeed;
-            acceleration = (speed - v0) / firstS;
             c.restoreCommitment(commitmentAfterFirst);
+            instruct(train, v0, firstEndSpeed, firstS, firstEndM - s0);
         } else if (!Double.isNaN(haltS)) {
-            speed = 0.0;
-            acceleration = haltS > 0.0 ? -v0 / haltS : 0.0;
+            instruct(train, v0, 0.0, haltS, haltM - s0);
         } else {
-            speed = y[MotionIntegrator.SPEED];
-            acceleration = (speed - v0) / horizonS;
+            instruct(train, v0, y[MotionIntegrator.SPEED], horizonS, y[MotionIntegrator.POSITION] - s0);
         }
-        train.setAcceleration(acceleration);
-        train.setSpeed(speed);
+    }
+
+    /**
+     * Tells the host to run a piece of the plan: from v0 to v1 over T seconds and D metres. The
+     * host changes its speed at a constant acceleration and then holds the new speed; choosing when
+     * it reaches v1 (the acceleration), it ends the piece where the plan does as well as at its
+     * speed, whenever the plan's distance lies between the straight change and the sudden one
+     * (a speed curve that flattens out, as under traction or braking against growing resistance).
+     * Otherwise the change takes the whole piece.
+     */
+    private static void instruct(DynamicTrain train, double v0, double v1, double durationS, double distanceM) {
+        double a = 0.0;
+        if (v1 != v0 && durationS > 0.0) {
+            double straight = 0.5 * (v0 + v1) * durationS;
+            double reach = 2.0 * (v1 * durationS - distanceM) / (v1 - v0);
+            // Within a nanometre of the straight change (rounding), the straight change: its acceleration is exact.
+            a = Math.abs(distanceM - straight) > 1e-9 && reach > 1e-12 && reach < durationS
+                    ? (v1 - v0) / reach : (v1 - v0) / durationS;
+        }
+        train.setAcceleration(a);
+        train.setSpeed(v1);
     }
 
     /** Asks the host for a re-plan, and learns from the answer whether it can be. */

@@ -99,13 +99,16 @@ abstract class BrakingCurve {
      */
     static final class Numeric extends BrakingCurve {
         private static final double GRID_M = 5.0;
+        private static final double FIRST_GRID_M = 1e-3;
         /** More grid points than any line of this world needs (10,000 km at 5 m). */
         private static final int MAX_POINTS = 2_000_000;
         private final double targetM;
         private final double targetSpeedMps;
         private final double[] s;
         private final double[] e;
-        private final double[] slope;
+        /** dE/ds at each sample, read just before it (the interval towards the target) and just after it. */
+        private final double[] slopeBefore;
+        private final double[] slopeAfter;
         private final int n;
         /** Before this position even a standstill cannot be braked to the target (brakes weaker than the fall), m. */
         private final double unbrakeableBeforeM;
@@ -126,6 +129,7 @@ abstract class BrakingCurve {
             double[] ss = new double[cap];
             double[] ee = new double[cap];
             double[] dd = new double[cap];
+            double[] da = new double[cap];
             double pos = targetM;
             double energy = 0.5 * targetSpeedMps * targetSpeedMps;
             int k = 0;
@@ -144,11 +148,15 @@ abstract class BrakingCurve {
                     ss = Arrays.copyOf(ss, cap);
                     ee = Arrays.copyOf(ee, cap);
                     dd = Arrays.copyOf(dd, cap);
+                    da = Arrays.copyOf(da, cap);
                 }
                 ss[k] = pos;
                 ee[k] = energy;
-                // Slope from the side before the position: the curve is followed towards it.
-                dd[k] = deriv(eq, pos - 1e-9 * Math.max(1.0, Math.abs(pos)), energy);
+                // At a change of resistance the slope jumps: each interval interpolates with the
+                // slopes read inside it.
+                double eps = 1e-9 * Math.max(1.0, Math.abs(pos));
+                dd[k] = deriv(eq, pos - eps, energy);
+                da[k] = deriv(eq, pos + eps, energy);
                 k++;
                 if (pos <= fromM || energy > capE) {
                     break;
@@ -158,7 +166,11 @@ abstract class BrakingCurve {
                     unbrakeable = pos;
                     break;
                 }
-                double next = Math.max(pos - GRID_M, fromM);
+                // Near a target speed of 0 the slope dE/ds holds sqrt(E) (resistance grows with speed):
+                // a step that starts there must be short to keep RK4's accuracy, so the grid grows
+                // geometrically from a millimetre to its full spacing.
+                double grid = targetSpeedMps > 0.0 ? GRID_M : Math.min(GRID_M, FIRST_GRID_M * Math.pow(2.0, k - 1));
+                double next = Math.max(pos - grid, fromM);
                 while (bp >= 0 && breakpointsM[bp] >= pos) {
                     bp--;
                 }
@@ -170,7 +182,8 @@ abstract class BrakingCurve {
             }
             this.s = ss;
             this.e = ee;
-            this.slope = dd;
+            this.slopeBefore = dd;
+            this.slopeAfter = da;
             this.n = k;
             this.unbrakeableBeforeM = unbrakeable;
         }
@@ -233,7 +246,7 @@ abstract class BrakingCurve {
             double h10 = u * (1 - u) * (1 - u);
             double h01 = u * u * (3 - 2 * u);
             double h11 = u * u * (u - 1);
-            double energy = h00 * e[hi] + h10 * h * slope[hi] + h01 * e[lo] + h11 * h * slope[lo];
+            double energy = h00 * e[hi] + h10 * h * slopeAfter[hi] + h01 * e[lo] + h11 * h * slopeBefore[lo];
             return Math.sqrt(Math.max(0.0, 2.0 * energy));
         }
     }

@@ -341,6 +341,22 @@ public final class Course {
         track.limitTo(breakpointM);
     }
 
+    /**
+     * A position within rounding (a nanometre) of a breakpoint is taken to be at it, so that the
+     * track is read on the side it will be driven on.
+     *
+     * @param positionM head position, m
+     * @return the breakpoint, or the position itself
+     */
+    double snapToBreakpoint(double positionM) {
+        nextBreakpointAfter(positionM - 2 * EPS_M);
+        int i = breakpointCursor;
+        if (i < breakpoints.length && Math.abs(breakpoints[i] - positionM) <= EPS_M) {
+            return breakpoints[i];
+        }
+        return Math.abs(stopM - positionM) <= EPS_M ? stopM : positionM;
+    }
+
     /** The first place after a position where a step must end: a change of resistance or limit, or the stop. */
     double nextBreakpointAfter(double positionM) {
         int i = breakpointCursor;

@@ -33,6 +33,8 @@ public final class Driver {
     private static final double COMMITMENT_BAND_M = 0.01;
     /** A host that keeps one acceleration per period stops braking for a stop once it needs less than this share. */
     private static final double RELEASE_FRACTION = 0.5;
+    /** The last piece to a stop begins when the brakes need this long to halt the train, s. */
+    private static final double LANDING_S = 1.0;
     /** The last piece to a stop may ask this much more of the brakes than full braking at its start, relative. */
     private static final double LANDING_SLACK = 1e-6;
 
@@ -41,6 +43,7 @@ public final class Driver {
     private final Piece piece = new Piece();
     private final double[] saved = new double[MotionIntegrator.STATE_SIZE];
     private final MotionEvent[] toLimit;
+    private final MotionEvent[] brakingToLimit;
     private final MotionEvent[] watchCurves;
     private final MotionEvent[] onlyBreakpoints;
     private final UnivariateFunction envelopeMinusSpeed;
@@ -71,6 +74,7 @@ public final class Driver {
                     return MotionEvent.Action.STOP;
                 });
         this.toLimit = new MotionEvent[] {breakpoint, limit, brakingPoint};
+        this.brakingToLimit = new MotionEvent[] {breakpoint, limit};
         this.watchCurves = new MotionEvent[] {breakpoint, brakingPoint};
         this.onlyBreakpoints = new MotionEvent[] {breakpoint};
         this.envelopeMinusSpeed = x -> course.envelopeAt(x) - cruiseMps;
@@ -89,7 +93,8 @@ public final class Driver {
      */
     public Piece drive(Course c, double[] y, double speedCapMps, double maxDurationS, double stepS) {
         this.course = c;
-        double s = y[MotionIntegrator.POSITION];
+        double s = c.snapToBreakpoint(y[MotionIntegrator.POSITION]);
+        y[MotionIntegrator.POSITION] = s;
         double v = Math.max(0.0, y[MotionIntegrator.SPEED]);
         y[MotionIntegrator.SPEED] = v;
         piece.begin(s, v);
@@ -276,7 +281,7 @@ public final class Driver {
 
     private Piece brakeTo(double[] y, double limit, double h) {
         limitMps = limit;
-        double dt = integrate(DrivingMode.BRAKING, y, h, toLimit);
+        double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.HALT;
         }
@@ -316,33 +321,52 @@ public final class Driver {
         double full = -course.brakingAccelerationMps2(s, v);
         if (course.stopKind() != Course.StopKind.EXACT) {
             if (landing <= full * (1.0 + LANDING_SLACK)) {
-                return land(y, landing, maxDurationS);
+                return land(y, Math.min(landing, full), maxDurationS);
+            }
+            return brakeToHalt(y, h);
+        }
+        // The last piece begins where the brakes would need about LANDING_S more to halt (at their
+        // deceleration at rest here): at the same point of the curve whatever the step, so that
+        // every user of the driver lands alike.
+        double landingSpeed = -course.brakingAccelerationMps2(s, 0.0) * LANDING_S;
+        if (v <= landingSpeed * (1.0 + 1e-12)) {
+            if (landing <= full * (1.0 + LANDING_SLACK)) {
+                return land(y, Math.min(landing, full), maxDurationS);
             }
             return brakeToHalt(y, h);
         }
         System.arraycopy(y, 0, saved, 0, saved.length);
-        double dt = integrate(DrivingMode.BRAKING, y, h, onlyBreakpoints);
+        limitMps = landingSpeed;
+        double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         boolean halted = propagator.lastEvent() == MotionEvent.HALT;
         boolean atStop = y[MotionIntegrator.POSITION] >= course.stopM() - 1e-9 * Math.max(1.0, Math.abs(s));
         if ((halted || atStop) && landing <= full * (1.0 + LANDING_SLACK)) {
             System.arraycopy(saved, 0, y, 0, saved.length);
-            return land(y, landing, maxDurationS);
+            return land(y, Math.min(landing, full), maxDurationS);
         }
         if (halted) {
             piece.ending = Piece.Ending.HALT;
             course.release();
+        } else if (piece.ending == Piece.Ending.LIMIT_REACHED) {
+            piece.ending = Piece.Ending.TIME;
         }
         return finish(y, DrivingMode.BRAKING, dt, piece.ending);
     }
 
+    /**
+     * The last piece to the stop at a constant deceleration. Where standing exactly at the stop
+     * would ask a hair more than the brakes give (rounding of positions near the halt, at most the
+     * landing slack), the brakes' own deceleration is kept and the train stands that hair beyond.
+     */
     private Piece land(double[] y, double decelerationMps2, double maxDurationS) {
         double s = y[MotionIntegrator.POSITION];
         double v = y[MotionIntegrator.SPEED];
         double stop = course.stopM();
-        double t = 2.0 * (stop - s) / v;
+        double reach = v * v / (2.0 * decelerationMps2);
+        double t = v / decelerationMps2;
         piece.constantAcceleration = true;
         if (t <= maxDurationS) {
-            y[MotionIntegrator.POSITION] = stop;
+            y[MotionIntegrator.POSITION] = Math.max(stop, s + reach);
             y[MotionIntegrator.SPEED] = 0.0;
             course.release();
             return finish(y, DrivingMode.BRAKING, t, Piece.Ending.STOPPED_AT_STOP);

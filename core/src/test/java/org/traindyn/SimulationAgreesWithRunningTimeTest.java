@@ -1,0 +1,275 @@
+package org.traindyn;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.traindyn.blocks.TrainDelay;
+import org.traindyn.blocks.TrainDispose;
+import org.traindyn.blocks.TrainMoveTo;
+import org.traindyn.blocks.TrainSource;
+import org.traindyn.kernel.Simulation;
+import org.traindyn.network.Direction;
+import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.RailwayTrack;
+import org.traindyn.network.ShapePolyLine;
+import org.traindyn.physics.DrivingMode;
+import org.traindyn.physics.MassModel;
+import org.traindyn.physics.MotionEquation;
+import org.traindyn.physics.TunnelType;
+import org.traindyn.runtime.Route;
+import org.traindyn.runtime.RunningTimeCalculator;
+import org.traindyn.runtime.RunningTimeResult;
+import org.traindyn.runtime.TimedPoint;
+import org.traindyn.runtime.TestTrains;
+import org.traindyn.runtime.Trajectory;
+import org.traindyn.units.Speed;
+
+/**
+ * A DynTrain in a simulation runs as the running-time calculation says, because both drive with
+ * the same driver: on a line with climbs and falls, curves of both Röckl branches, a tunnel, five
+ * speed limits and two stops, under both braking models and both mass models, for calculation
+ * periods of 0.1 to 5 s. And its brakes never give more than its braking model allows.
+ */
+class SimulationAgreesWithRunningTimeTest {
+
+    /** The line: track id, length (m), gradient (‰), curve radius (m, 0 straight), tunnel, limit (km/h). */
+    private static final Object[][] LINE = {
+        {"entry", 1000.0, 0.0, 0, TunnelType.NONE, 100.0},
+        {"climb", 1500.0, 6.0, 0, TunnelType.NONE, 120.0},
+        {"wide curve", 800.0, 0.0, 600, TunnelType.NONE, 100.0},
+        {"tunnel", 1200.0, -4.0, 0, TunnelType.SINGLE_TRACK, 120.0},
+        {"tight curve", 700.0, 2.0, 250, TunnelType.NONE, 60.0},
+        {"fall", 2500.0, -8.0, 0, TunnelType.NONE, 140.0},
+        {"station", 1500.0, 3.0, 0, TunnelType.DOUBLE_TRACK, 80.0},
+        {"last", 2500.0, 0.0, 0, TunnelType.NONE, 120.0},
+    };
+    /** The train's head starts here on the entry track, its 400 m behind it. */
+    private static final double START_OFFSET_M = 500.0;
+    /** The first stop: on "fall", this far from its start; dwell. */
+    private static final double STOP_OFFSET_M = 1800.0;
+    private static final double DWELL_S = 30.0;
+
+    private static final List<String> SUMMARY = new ArrayList<>();
+
+    static Stream<Arguments> cases() {
+        Stream.Builder<Arguments> b = Stream.builder();
+        for (boolean force : new boolean[] {false, true}) {
+            for (MassModel m : MassModel.values()) {
+                for (double period : new double[] {0.1, 1.0, 2.0, 5.0}) {
+                    b.add(Arguments.of(force, m, period));
+                }
+            }
+        }
+        return b.build();
+    }
+
+    private static TrainCharacteristics train(boolean forceBraking) {
+        return forceBraking ? TestTrains.osrdStandardForceBraking() : TestTrains.osrdStandard();
+    }
+
+    /** One recorded instruction to the host: from (t, s, v) at acceleration a until the speed vEnd, then hold. */
+    private static final class Instruction {
+        final double t;
+        final double s;
+        final double v;
+        final double a;
+        final double vEnd;
+
+        Instruction(double t, double s, double v, double a, double vEnd) {
+            this.t = t;
+            this.s = s;
+            this.v = v;
+            this.a = a;
+            this.vEnd = vEnd;
+        }
+    }
+
+    /** A DynTrain that records every instruction the dynamics gives it. */
+    private static final class RecordedTrain extends DynTrain {
+        final List<Instruction> log = new ArrayList<>();
+        private double pending;
+
+        RecordedTrain(RailModel model, TrainCharacteristics tc) {
+            super(model, "recorded", tc);
+        }
+
+        @Override
+        public void setAcceleration(double a) {
+            pending = a;
+            super.setAcceleration(a);
+        }
+
+        @Override
+        public void setSpeed(double v) {
+            if (isOnNetwork()) {
+                log.add(new Instruction(getModel().time(), getRouteDistance(), getSpeed(), pending, v));
+            }
+            super.setSpeed(v);
+        }
+    }
+
+    @ParameterizedTest(name = "force braking {0}, {1}, period {2} s")
+    @MethodSource("cases")
+    void aDynTrainRunsAsTheCalculationSaysAndNeverBrakesHarderThanItsBrakes(boolean forceBraking, MassModel massModel,
+            double periodS) {
+        TrainCharacteristics tc = train(forceBraking);
+        Simulation sim = new Simulation(1);
+        RailwayNetwork net = new RailwayNetwork();
+        List<RailwayTrack> tracks = new ArrayList<>();
+        double x = 0.0;
+        for (Object[] row : LINE) {
+            double len = (Double) row[1];
+            RailwayTrack t = net.addTrack((String) row[0], ShapePolyLine.of(x, 0, x + len, 0));
+            if (!tracks.isEmpty()) {
+                net.addSwitch("s" + tracks.size(), tracks.get(tracks.size() - 1).end(), t.start());
+            }
+            tracks.add(t);
+            x += len;
+        }
+        RailModel model = RailModel.create(sim, net);
+        RecordedTrain[] made = new RecordedTrain[1];
+        double[] arrivals = {Double.NaN, Double.NaN};
+        TrainSource<RecordedTrain> source = new TrainSource<>(model, "source", () -> {
+            made[0] = new RecordedTrain(model, tc);
+            return made[0];
+        }).entry(tracks.get(0), START_OFFSET_M, Direction.FORWARD).arrivalTimes(0.0)
+                .onExit(t -> TrainDynamics.getInstance().addTrain(t));
+        source.connect(new TrainMoveTo<RecordedTrain>(model, "to the stop").target(tracks.get(5), STOP_OFFSET_M)
+                        .onArrival(t -> arrivals[0] = sim.time()))
+                .connect(new TrainDelay<RecordedTrain>(model, "dwell", DWELL_S))
+                .connect(new TrainMoveTo<RecordedTrain>(model, "to the end").target(tracks.get(tracks.size() - 1))
+                        .onArrival(t -> arrivals[1] = sim.time()))
+                .connect(new TrainDispose<RecordedTrain>(model, "exit")
+                        .onEnter(t -> TrainDynamics.getInstance().removeTrain(t)));
+        sim.runAsCurrent(() -> {
+            TrainDynamics td = TrainDynamics.getInstance();
+            td.setMassModel(massModel);
+            for (int i = 0; i < LINE.length; i++) {
+                ShapePolyLine shape = tracks.get(i).shape();
+                double gradient = (Double) LINE[i][2];
+                int radius = (Integer) LINE[i][3];
+                TunnelType tunnel = (TunnelType) LINE[i][4];
+                if (gradient != 0.0) {
+                    td.addGradient(shape, gradient);
+                }
+                if (radius != 0) {
+                    td.addArc(shape, radius);
+                }
+                if (tunnel != TunnelType.NONE) {
+                    td.addTunnel(shape, tunnel == TunnelType.SINGLE_TRACK);
+                }
+                td.addSpeedLimit(shape, (Double) LINE[i][5]);
+            }
+        });
+        sim.scheduleCyclic(0.0, periodS, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        sim.runUntil(2000.0);
+
+        // The same line for the running-time calculation, in the route distances of the train's
+        // first route (its head starts at START_OFFSET_M on the entry track, at route distance 500).
+        Route route = route(tracks);
+        RunningTimeResult calc = RunningTimeCalculator.withDefaults().withMassModel(massModel).calculate(tc, route);
+        TimedPoint stop = calc.points().stream().filter(p -> p.name().equals("stop")).findFirst().orElseThrow();
+        double stopError = arrivals[0] - stop.timeS();
+        double endError = arrivals[1] - calc.runningTimeS();
+        // Issue 9 asks for 1 ms; the runs agree to 0.25 ms (table printed below).
+        assertEquals(stop.timeS(), arrivals[0], 5e-4, "arrival at the stop");
+        assertEquals(calc.runningTimeS(), arrivals[1], 5e-4, "arrival at the end");
+
+        // Speed over distance, against a fine calculation (0.05 s steps), at every instruction.
+        RunningTimeResult fine = RunningTimeCalculator.withDefaults().withMassModel(massModel).withStepS(0.05)
+                .calculate(tc, route);
+        MotionEquation brakes = new MotionEquation(tc, route.trackProfile().resistance(massModel, tc.lengthM()));
+        double worstSpeed = 0.0;
+        double worstBrake = Double.NEGATIVE_INFINITY;
+        List<Instruction> log = made[0].log;
+        double stopAt = stop.positionM();
+        double offset = 0.0;
+        double lastS = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < log.size(); i++) {
+            Instruction in = log.get(i);
+            // The second move's route starts under the tail again: put it back into the first's distances.
+            if (in.s < lastS - 1.0) {
+                offset = lastS - in.s;
+            }
+            double s = in.s + offset;
+            lastS = in.s;
+            // Within a millimetre of the stop the calculation's samples arrive, stand and leave at
+            // one position, so speed over distance says nothing there (the arrivals are checked above).
+            if (Math.abs(s - stopAt) > 1e-3) {
+                worstSpeed = Math.max(worstSpeed, Math.abs(in.v - speedAt(fine.trajectory(), s)));
+            }
+            if (in.a < 0.0) {
+                double until = i + 1 < log.size() ? log.get(i + 1).t : Double.POSITIVE_INFINITY;
+                double reach = in.t + (in.vEnd - in.v) / in.a;
+                double end = Math.min(until, reach);
+                double v1 = in.v + in.a * (end - in.t);
+                double s1 = s + 0.5 * (in.v + v1) * (end - in.t);
+                // The brakes at either end of the piece (the higher speed end gives more).
+                double allowed = Math.max(-brakes.acceleration(DrivingMode.BRAKING, s, in.v),
+                        -brakes.acceleration(DrivingMode.BRAKING, s1 - 1e-6, Math.max(0.0, v1)));
+                worstBrake = Math.max(worstBrake, -in.a - allowed);
+                assertTrue(-in.a <= allowed + 1e-9, String.format(Locale.ROOT,
+                        "at %.3f s, %.3f m, %.6f m/s: deceleration %.12f m/s2 where the brakes give %.12f",
+                        in.t, s, in.v, -in.a, allowed));
+            }
+        }
+        assertTrue(worstSpeed < 0.005, "speed differs from the calculation by " + worstSpeed + " m/s");
+        SUMMARY.add(String.format(Locale.ROOT, "| %-5s | %-17s | %4.1f | %+.6f | %+.6f | %.6f | %+.3e |",
+                forceBraking ? "force" : "decel", massModel, periodS, stopError, endError, worstSpeed, worstBrake));
+    }
+
+    @AfterAll
+    static void printSummary() {
+        System.out.println("DynTrain in the simulation against RunningTimeCalculator (s; m/s; m/s2)");
+        System.out.println("| brakes | mass model | period | stop arrival diff | end arrival diff | max speed diff"
+                + " | max (deceleration - brakes) |");
+        System.out.println("|---|---|---|---|---|---|---|");
+        SUMMARY.forEach(System.out::println);
+    }
+
+    /** The speed of a finely sampled run at a position: E = v²/2 is nearly linear in position between samples. */
+    private static double speedAt(Trajectory tr, double s) {
+        int lo = 0;
+        int hi = tr.size() - 1;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (tr.positionM(mid) <= s) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        double s0 = tr.positionM(lo);
+        double s1 = tr.positionM(hi);
+        double e0 = 0.5 * tr.speedMps(lo) * tr.speedMps(lo);
+        double e1 = 0.5 * tr.speedMps(hi) * tr.speedMps(hi);
+        double u = s1 > s0 ? (s - s0) / (s1 - s0) : 0.0;
+        return Math.sqrt(Math.max(0.0, 2.0 * (e0 + u * (e1 - e0))));
+    }
+
+    private static Route route(List<RailwayTrack> tracks) {
+        Route.Builder b = Route.builder("agreement line");
+        double start = 0.0;
+        for (int i = 0; i < LINE.length; i++) {
+            double len = (Double) LINE[i][1];
+            double from = i == 0 ? START_OFFSET_M : start;
+            b.section(Route.Section.of(from, start + len, Speed.ofKmh((Double) LINE[i][5]), (Double) LINE[i][2],
+                    (Integer) LINE[i][3], (TunnelType) LINE[i][4]));
+            start += len;
+        }
+        double stopAt = 0.0;
+        for (int i = 0; i < 5; i++) {
+            stopAt += (Double) LINE[i][1];
+        }
+        b.stop("stop", stopAt + STOP_OFFSET_M, DWELL_S);
+        return b.build();
+    }
+}
