@@ -7,6 +7,11 @@ import java.util.Locale;
 import org.traindyn.physics.BrakingModel;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.CombinedResistance;
+import org.traindyn.physics.ConstantDecelerationBraking;
+import org.traindyn.physics.ConstantForceBraking;
+import org.traindyn.physics.PhysicalConstants;
+import org.traindyn.physics.PhysicalRange;
+import org.traindyn.physics.TabulatedTractiveEffort;
 import org.traindyn.physics.TractiveEffort;
 import org.traindyn.physics.TrainModel;
 import org.traindyn.physics.VehicleResistance;
@@ -20,7 +25,9 @@ import org.traindyn.units.Speed;
  *
  * <p>The train's rotating-mass coefficient is the mean of the vehicles' weighted by their loaded
  * masses, unless given explicitly; its resistance is the train's own if given, else the sum of the
- * vehicles'; its maximum speed is the lowest of the train's and the vehicles' limits.
+ * vehicles'; its maximum speed is the lowest of the train's and the vehicles' limits. Every value must
+ * lie in its {@link PhysicalRange}; a constant braking model must give a deceleration in
+ * {@link PhysicalRange#BRAKING_DECELERATION_MPS2}, and no tractive effort may exceed the train's weight.
  */
 public final class TrainCharacteristics implements TrainModel {
 
@@ -39,6 +46,10 @@ public final class TrainCharacteristics implements TrainModel {
         if (b.vehicles.isEmpty()) {
             throw new IllegalArgumentException("train '" + name + "': vehicles must list at least one vehicle");
         }
+        if (b.vehicles.size() > PhysicalRange.MAX_VEHICLES) {
+            throw new IllegalArgumentException("train '" + name + "': " + b.vehicles.size() + " vehicles, more than the "
+                    + PhysicalRange.MAX_VEHICLES + " a train may have");
+        }
         this.vehicles = Collections.unmodifiableList(new ArrayList<>(b.vehicles));
         this.tractiveEffort = Checks.notNull("train '" + name + "': tractiveEffort", b.tractiveEffort);
         this.braking = Checks.notNull("train '" + name + "': braking", b.braking);
@@ -55,14 +66,71 @@ public final class TrainCharacteristics implements TrainModel {
                 vmax = Math.min(vmax, v.maxSpeed().toMps());
             }
         }
-        this.massKg = mass;
+        String t = "train '" + name + "': ";
+        this.massKg = PhysicalRange.TRAIN_MASS_KG.check(t + "total mass (kg)", mass);
         this.rotatingMassFactor = Double.isNaN(b.rotatingMassFactor) ? rotating / mass
-                : Checks.atLeast("train '" + name + "': rotating mass factor", b.rotatingMassFactor, 1.0);
-        this.lengthM = Double.isNaN(b.lengthM) ? length : Checks.positive("train '" + name + "': length (m)", b.lengthM);
+                : PhysicalRange.ROTATING_MASS_FACTOR.check(t + "rotating mass factor", b.rotatingMassFactor);
+        this.lengthM = PhysicalRange.LENGTH_M.check(t + "length (m)", Double.isNaN(b.lengthM) ? length : b.lengthM);
         if (Double.isInfinite(vmax)) {
-            throw new IllegalArgumentException("train '" + name + "': maxSpeed is required when no vehicle has one");
+            throw new IllegalArgumentException(t + "maxSpeed is required when no vehicle has one");
         }
-        this.maxSpeedMps = Checks.positive("train '" + name + "': max speed (m/s)", vmax);
+        PhysicalRange.SPEED_LIMIT_KMH.check(t + "max speed (km/h)", vmax * PhysicalConstants.KMH_PER_MPS);
+        this.maxSpeedMps = vmax;
+        checkBraking(t, braking, massKg * rotatingMassFactor);
+        checkTractiveEffort(t, tractiveEffort, massKg, maxSpeedMps);
+    }
+
+    /** Refuses a constant braking model whose deceleration lies outside {@link PhysicalRange#BRAKING_DECELERATION_MPS2}. */
+    private static void checkBraking(String t, BrakingModel braking, double equivalentMassKg) {
+        if (braking instanceof ConstantDecelerationBraking) {
+            PhysicalRange.BRAKING_DECELERATION_MPS2.check(t + "braking deceleration (m/s^2)",
+                    ((ConstantDecelerationBraking) braking).decelerationMps2());
+        } else if (braking instanceof ConstantForceBraking) {
+            // A constant-force model returns its force whatever the arguments.
+            double forceN = PhysicalRange.BRAKING_FORCE_N.check(t + "braking force (N)", braking.brakingForceN(0.0, 1.0));
+            double deceleration = forceN / equivalentMassKg;
+            if (!PhysicalRange.BRAKING_DECELERATION_MPS2.contains(deceleration)) {
+                throw new IllegalArgumentException(String.format(Locale.ROOT, "%sbraking force %s N gives this train"
+                        + " (m·ρ = %.1f t) a deceleration of %.3g m/s^2; it must be %s", t, forceN,
+                        equivalentMassKg / 1000.0, deceleration,
+                        PhysicalRange.BRAKING_DECELERATION_MPS2.describe(1.0, "m/s^2")));
+            }
+        }
+    }
+
+    /**
+     * Refuses a tabulated characteristic with too many points, speeds or forces out of range, and any
+     * characteristic whose largest force exceeds the train's weight (no adhesion coefficient reaches 1).
+     */
+    private static void checkTractiveEffort(String t, TractiveEffort effort, double massKg, double maxSpeedMps) {
+        double largestN = 0.0;
+        if (effort instanceof TabulatedTractiveEffort) {
+            TabulatedTractiveEffort table = (TabulatedTractiveEffort) effort;
+            double[] v = table.speedsMps();
+            double[] f = table.forcesN();
+            if (v.length > PhysicalRange.MAX_TABLE_POINTS) {
+                throw new IllegalArgumentException(t + "the tractive-effort table has " + v.length
+                        + " points, more than the " + PhysicalRange.MAX_TABLE_POINTS + " allowed");
+            }
+            for (int i = 0; i < v.length; i++) {
+                PhysicalRange.TABLE_SPEED_KMH.check(t + "tractiveEffort[" + i + "].speed (km/h)",
+                        v[i] * PhysicalConstants.KMH_PER_MPS);
+                largestN = Math.max(largestN, PhysicalRange.TRACTIVE_EFFORT_N.check(t + "tractiveEffort[" + i
+                        + "].force (N)", f[i]));
+            }
+        } else {
+            for (int i = 0; i <= 64; i++) {
+                double speed = maxSpeedMps * i / 64.0;
+                largestN = Math.max(largestN, PhysicalRange.TRACTIVE_EFFORT_N.check(String.format(Locale.ROOT,
+                        "%stractive effort at %.1f m/s (N)", t, speed), effort.maxForceN(speed)));
+            }
+        }
+        double weightN = massKg * PhysicalConstants.STANDARD_GRAVITY;
+        if (largestN > weightN) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT, "%sthe largest tractive effort, %s N, exceeds"
+                    + " the train's weight %.0f N (%.1f t): no adhesion coefficient reaches 1", t, largestN, weightN,
+                    massKg / 1000.0));
+        }
     }
 
     private static VehicleResistance vehicleResistances(List<Vehicle> vehicles, String name) {
@@ -257,7 +325,8 @@ public final class TrainCharacteristics implements TrainModel {
          * @return this builder
          */
         public Builder rotatingMassFactor(double rho) {
-            this.rotatingMassFactor = Checks.atLeast("train '" + name + "': rotating mass factor", rho, 1.0);
+            this.rotatingMassFactor = PhysicalRange.ROTATING_MASS_FACTOR.check("train '" + name
+                    + "': rotating mass factor", rho);
             return this;
         }
 
@@ -266,7 +335,7 @@ public final class TrainCharacteristics implements TrainModel {
          * @return this builder
          */
         public Builder lengthM(double metres) {
-            this.lengthM = Checks.positive("train '" + name + "': length (m)", metres);
+            this.lengthM = PhysicalRange.LENGTH_M.check("train '" + name + "': length (m)", metres);
             return this;
         }
 

@@ -1,7 +1,7 @@
 package org.traindyn;
 
 import java.util.Objects;
-import org.traindyn.physics.Checks;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.VehicleResistance;
 import org.traindyn.units.Speed;
 
@@ -9,6 +9,7 @@ import org.traindyn.units.Speed;
  * One vehicle of a train: a traction unit (locomotive, multiple unit) or a hauled vehicle (coach,
  * wagon), with its masses, rotating-mass coefficient, length, optional own speed limit and optional
  * own running resistance. Immutable; build with {@link #tractionUnit(String)} or {@link #hauled(String)}.
+ * Every value must lie in its {@link PhysicalRange}.
  */
 public final class Vehicle {
 
@@ -25,13 +26,14 @@ public final class Vehicle {
         this.name = b.name;
         this.tractionUnit = b.tractionUnit;
         String f = "vehicle '" + b.name + "' ";
-        this.emptyMassKg = Checks.positive(f + "mass (kg)", b.emptyMassKg);
-        this.loadKg = Checks.notNegative(f + "load (kg)", b.loadKg);
-        this.rotatingMassFactor = Checks.atLeast(f + "rotating mass factor", b.rotatingMassFactor, 1.0);
-        this.lengthM = Checks.positive(f + "length (m)", b.lengthM);
+        this.emptyMassKg = PhysicalRange.VEHICLE_MASS_KG.check(f + "mass (kg)", b.emptyMassKg);
+        this.loadKg = PhysicalRange.LOAD_KG.check(f + "load (kg)", b.loadKg);
+        this.rotatingMassFactor = PhysicalRange.ROTATING_MASS_FACTOR.check(f + "rotating mass factor",
+                b.rotatingMassFactor);
+        this.lengthM = PhysicalRange.LENGTH_M.check(f + "length (m)", b.lengthM);
         this.maxSpeed = b.maxSpeed;
         if (maxSpeed != null) {
-            Checks.positive(f + "max speed (m/s)", maxSpeed.toMps());
+            PhysicalRange.SPEED_LIMIT_KMH.check(f + "max speed (km/h)", maxSpeed.toKmh());
         }
         this.resistance = b.resistance;
     }

@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Locale;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.CurveResistanceFormula;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.RocklCurveResistance;
 import org.traindyn.physics.TrackProfile;
 import org.traindyn.physics.TunnelType;
@@ -15,7 +16,9 @@ import org.traindyn.units.Speed;
 /**
  * A train's way for a running-time calculation: consecutive sections (each with a speed limit,
  * gradient, curve radius and tunnel), stops with dwell times, and points of interest. The run starts
- * at rest at the start of the first section and ends at rest at the end of the last. Immutable.
+ * at rest at the start of the first section and ends at rest at the end of the last. Immutable. Every
+ * value must lie in its {@link PhysicalRange} (positions, lengths, limits, gradients, radii, dwell times,
+ * the number of sections, stops and points of interest); points of interest lie on the route.
  */
 public final class Route {
 
@@ -30,6 +33,7 @@ public final class Route {
         if (b.sections.isEmpty()) {
             throw new IllegalArgumentException("route '" + name + "': sections must list at least one section");
         }
+        // The builder refuses the element past each maximum, so that no list grows without bound.
         for (int i = 1; i < b.sections.size(); i++) {
             Section prev = b.sections.get(i - 1);
             Section cur = b.sections.get(i);
@@ -40,6 +44,7 @@ public final class Route {
             }
         }
         this.sections = Collections.unmodifiableList(new ArrayList<>(b.sections));
+        PhysicalRange.ROUTE_LENGTH_M.check("route '" + name + "': length (m)", endM() - startM());
         this.curveFormula = b.curveFormula;
         for (int i = 0; i < sections.size(); i++) {
             Section s = sections.get(i);
@@ -65,6 +70,13 @@ public final class Route {
         this.stops = Collections.unmodifiableList(st);
         List<PointOfInterest> pts = new ArrayList<>(b.points);
         pts.sort(Comparator.comparingDouble(PointOfInterest::positionM));
+        for (PointOfInterest p : pts) {
+            if (p.positionM < startM() || p.positionM > endM()) {
+                throw new IllegalArgumentException(String.format(Locale.ROOT,
+                        "route '%s': point of interest '%s' at %s m lies outside the route [%s m, %s m]", name, p.name,
+                        p.positionM, startM(), endM()));
+            }
+        }
         this.points = Collections.unmodifiableList(pts);
     }
 
@@ -193,17 +205,18 @@ public final class Route {
          */
         public static Section of(double startM, double endM, Speed speedLimit, double gradientPermille,
                                  double curveRadiusM, TunnelType tunnel) {
-            Checks.finite("section start (m)", startM);
-            Checks.finite("section end (m)", endM);
-            if (!(endM > startM)) {
-                throw new IllegalArgumentException("section end " + endM + " m must be after its start " + startM + " m");
+            PhysicalRange.POSITION_M.check("section start (m)", startM);
+            PhysicalRange.POSITION_M.check("section end (m)", endM);
+            if (!(endM - startM >= PhysicalRange.SECTION_LENGTH_M.min())) {
+                throw new IllegalArgumentException("section end " + endM + " m must be at least "
+                        + PhysicalRange.SECTION_LENGTH_M.min() + " m after its start " + startM + " m");
             }
             Checks.notNull("section speed limit", speedLimit);
-            if (!(speedLimit.toMps() > 0.0)) {
-                throw new IllegalArgumentException("section speed limit must be > 0 km/h, was " + speedLimit.toKmh());
+            PhysicalRange.SPEED_LIMIT_KMH.check("section speed limit (km/h)", speedLimit.toKmh());
+            PhysicalRange.GRADIENT_PERMILLE.check("section gradient (permille)", gradientPermille);
+            if (curveRadiusM != 0.0) {
+                PhysicalRange.CURVE_RADIUS_M.check("section curve radius (m, 0 for straight track)", curveRadiusM);
             }
-            Checks.finite("section gradient (permille)", gradientPermille);
-            Checks.notNegative("section curve radius (m)", curveRadiusM);
             return new Section(startM, endM, speedLimit, gradientPermille, curveRadiusM,
                     Checks.notNull("section tunnel", tunnel));
         }
@@ -340,7 +353,12 @@ public final class Route {
          * @return this builder
          */
         public Builder section(Section section) {
-            sections.add(Checks.notNull("section", section));
+            Checks.notNull("section", section);
+            if (sections.size() >= PhysicalRange.MAX_SECTIONS) {
+                throw new IllegalArgumentException("route '" + name + "': more than " + PhysicalRange.MAX_SECTIONS
+                        + " sections");
+            }
+            sections.add(section);
             return this;
         }
 
@@ -366,8 +384,11 @@ public final class Route {
          * @return this builder
          */
         public Builder stop(String stopName, double positionM, double dwellS) {
-            stops.add(new Stop(stopName, Checks.finite("stop position (m)", positionM),
-                    Checks.notNegative("stop dwell (s)", dwellS)));
+            if (stops.size() >= PhysicalRange.MAX_STOPS) {
+                throw new IllegalArgumentException("route '" + name + "': more than " + PhysicalRange.MAX_STOPS + " stops");
+            }
+            stops.add(new Stop(stopName, PhysicalRange.POSITION_M.check("stop position (m)", positionM),
+                    PhysicalRange.DWELL_S.check("stop dwell (s)", dwellS)));
             return this;
         }
 
@@ -380,6 +401,10 @@ public final class Route {
          * @return this builder
          */
         public Builder pointOfInterest(String pointName, double positionM, Measure measuredAt) {
+            if (points.size() >= PhysicalRange.MAX_POINTS_OF_INTEREST) {
+                throw new IllegalArgumentException("route '" + name + "': more than "
+                        + PhysicalRange.MAX_POINTS_OF_INTEREST + " points of interest");
+            }
             points.add(new PointOfInterest(pointName, Checks.finite("point of interest position (m)", positionM),
                     Checks.notNull("point of interest measure", measuredAt)));
             return this;
