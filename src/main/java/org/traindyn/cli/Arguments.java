@@ -15,15 +15,20 @@ final class Arguments {
     /**
      * @param args the arguments after the sub-command
      * @param flagNames options that take no value
+     * @param valueNames options that take a value
+     * @throws UsageException for an unknown option, a value option without its value, an option given twice
+     *         or an argument that is no option
      */
-    Arguments(String[] args, Set<String> flagNames) {
+    Arguments(String[] args, Set<String> flagNames, Set<String> valueNames) {
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
             if (!a.startsWith("--")) {
-                throw new UsageException("unexpected argument '" + a + "'");
+                throw new UsageException("unexpected argument '" + abbreviated(a) + "'");
             }
             if (flagNames.contains(a)) {
                 flags.add(a);
+            } else if (!valueNames.contains(a)) {
+                throw new UsageException("unknown option " + abbreviated(a));
             } else if (i + 1 < args.length && !args[i + 1].startsWith("--")) {
                 if (values.put(a, args[++i]) != null) {
                     throw new UsageException(a + " is given twice");
@@ -32,6 +37,11 @@ final class Arguments {
                 throw new UsageException(a + " needs a value");
             }
         }
+    }
+
+    /** An argument for a message: at most 60 characters of it. */
+    static String abbreviated(String a) {
+        return a.length() > 60 ? a.substring(0, 60) + "..." : a;
     }
 
     boolean flag(String name) {
@@ -52,6 +62,7 @@ final class Arguments {
         return v;
     }
 
+    /** Refuses an option that was understood but not asked for (a programming error if ever). */
     void rejectUnused() {
         for (String k : values.keySet()) {
             if (!used.contains(k)) {

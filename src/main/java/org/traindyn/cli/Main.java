@@ -13,6 +13,10 @@ public final class Main {
     /** Exit code for bad input or bad usage. */
     public static final int EXIT_BAD_INPUT = 2;
 
+    /** The commands, each with its own {@code --help}. */
+    private static final Set<String> COMMANDS = Set.of("example", "runtime");
+    private static final Set<String> HELP = Set.of("--help", "-h", "help");
+
     private Main() {
     }
 
@@ -34,7 +38,11 @@ public final class Main {
      * @return the exit status: 0 on success, 2 on bad input or usage
      */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length > 0 && (args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help"))) {
+        if (args.length > 0 && HELP.contains(args[0])) {
+            if (args.length > 1 && COMMANDS.contains(args[1])) {
+                // traindyn help COMMAND: the command's own help
+                return run(new String[] {args[1], "--help"}, out, err);
+            }
             usage(out);
             return 0;
         }
@@ -43,14 +51,21 @@ public final class Main {
         try {
             switch (command) {
                 case "runtime":
-                    return RuntimeCommand.run(new Arguments(rest, Set.of("--json", "--help")), out, err);
+                    if (Arrays.asList(rest).contains("--help") || Arrays.asList(rest).contains("-h")) {
+                        RuntimeCommand.usage(out);
+                        return 0;
+                    }
+                    return RuntimeCommand.run(new Arguments(rest, RuntimeCommand.FLAGS, RuntimeCommand.OPTIONS), out, err);
                 case "example":
                     return CaseStudy.run(rest, out, err);
                 default:
-                    throw new UsageException("unknown command '" + command + "'");
+                    throw new UsageException(command.startsWith("-") ? "unknown option " + Arguments.abbreviated(command)
+                            + " (options follow a command)" : "unknown command '" + Arguments.abbreviated(command) + "'");
             }
         } catch (UsageException e) {
-            err.println("traindyn: " + e.getMessage() + " (traindyn --help lists the options)");
+            String help = COMMANDS.contains(command) ? "traindyn " + command + " --help lists its options"
+                    : "traindyn --help lists the commands";
+            err.println("traindyn: " + oneLine(e.getMessage()) + " (" + help + ")");
             return EXIT_BAD_INPUT;
         } catch (DataFormatException | UncheckedIOException e) {
             err.println("traindyn: " + oneLine(e.getMessage()));
@@ -63,11 +78,14 @@ public final class Main {
     }
 
     static void usage(PrintStream out) {
-        out.println("usage: traindyn                      run the example topology, outputs under out/");
-        out.println("       traindyn example [--scenario FILE] [--out DIR] [--seed N] [--duration S]");
-        out.println("                                     the same with options (traindyn example --help)");
-        out.println("       traindyn runtime --train FILE --path FILE [--json] [--out DIR]");
-        out.println("                                     fastest running time of a train over a path");
-        out.println("       traindyn --help               this text");
+        out.println("usage: traindyn [COMMAND [OPTIONS]]");
+        out.println("commands:");
+        out.println("  example    the paper's case study (three stations, one direction) with the dynamics and at");
+        out.println("             constant rates; writes its outputs under out/. The command run when none is given.");
+        out.println("             Options: traindyn example --help");
+        out.println("  runtime    fastest running time of one train over a path (train and path files).");
+        out.println("             Options: traindyn runtime --help");
+        out.println("  help       this text (also --help or -h); traindyn help COMMAND shows a command's options");
+        out.println("Bad input or usage exits with status 2 and one line on stderr naming the file, field and reason.");
     }
 }

@@ -7,15 +7,18 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.PrintStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.Locale;
+import java.util.Set;
 import org.traindyn.TrainCharacteristics;
 import org.traindyn.io.AtomicFiles;
 import org.traindyn.io.DataFiles;
 import org.traindyn.io.DataFormatException;
 import org.traindyn.io.RunningTimeOutput;
 import org.traindyn.physics.MassModel;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.integration.DormandPrinceIntegrator;
 import org.traindyn.physics.integration.PaperEulerIntegrator;
 import org.traindyn.physics.integration.RungeKutta4Integrator;
@@ -28,6 +31,11 @@ import org.traindyn.runtime.TimedPoint;
 /** {@code traindyn runtime}: the fastest running time of a train over a path. */
 final class RuntimeCommand {
 
+    /** The options that take no value. */
+    static final Set<String> FLAGS = Set.of("--json", "--help");
+    /** The options that take a value. */
+    static final Set<String> OPTIONS = Set.of("--train", "--path", "--out", "--mass-model", "--step", "--integrator");
+
     private RuntimeCommand() {
     }
 
@@ -36,11 +44,14 @@ final class RuntimeCommand {
         out.println("                        [--mass-model point|strip] [--step SECONDS] [--integrator rk4|euler|dp]");
         out.println("  --train FILE     train: TrainDyn JSON, railtoolkit YAML (2022.05) or OSRD rolling-stock JSON");
         out.println("  --path FILE      path: TrainDyn route JSON or railtoolkit running-path YAML (2022.05)");
+        out.println("                   (each a regular file of at most 16 MiB; values in the README's ranges)");
         out.println("  --json           print one JSON object instead of the readable summary");
-        out.println("  --out DIR        write DIR/trajectory.csv and DIR/speed-distance.svg");
+        out.println("  --out DIR        write DIR/trajectory.csv and DIR/speed-distance.svg (both or neither)");
         out.println("  --mass-model M   point (default) or strip (homogeneous strip over the train's length)");
-        out.println("  --step SECONDS   longest integration step (default 2; events are located exactly)");
+        out.println("  --step SECONDS   longest integration step, " + PhysicalRange.STEP_S.describe(1.0, "s")
+                + " (default 2; events are located exactly)");
         out.println("  --integrator I   rk4 (default), euler (the paper's eqs. 21-22) or dp (Dormand-Prince)");
+        out.println("  --help           this text");
     }
 
     /** Runs the command; returns the exit status. */
@@ -49,10 +60,16 @@ final class RuntimeCommand {
             usage(out);
             return 0;
         }
-        Path trainFile = Paths.get(args.required("--train"));
-        Path pathFile = Paths.get(args.required("--path"));
+        Path trainFile = path(args.required("--train"), "--train");
+        Path pathFile = path(args.required("--path"), "--path");
         boolean json = args.flag("--json");
         String outDir = args.optional("--out");
+        if (outDir != null) {
+            Path dir = path(outDir, "--out");
+            if (Files.exists(dir) && !Files.isDirectory(dir)) {
+                throw new UsageException("--out " + outDir + " is not a directory");
+            }
+        }
         RunningTimeCalculator calc = calculator(args);
         args.rejectUnused();
 
@@ -86,6 +103,16 @@ final class RuntimeCommand {
         return 0;
     }
 
+    /** A file or directory name from the command line; one the platform cannot express is a usage error. */
+    private static Path path(String name, String option) {
+        try {
+            return Paths.get(name);
+        } catch (InvalidPathException e) {
+            throw new UsageException(option + " '" + Arguments.abbreviated(name) + "' is no valid file name: "
+                    + e.getReason());
+        }
+    }
+
     private static RunningTimeCalculator calculator(Arguments args) {
         RunningTimeCalculator calc = RunningTimeCalculator.withDefaults();
         String model = args.optional("--mass-model");
@@ -98,7 +125,8 @@ final class RuntimeCommand {
                     calc = calc.withMassModel(MassModel.HOMOGENEOUS_STRIP);
                     break;
                 default:
-                    throw new UsageException("--mass-model must be point or strip, was '" + model + "'");
+                    throw new UsageException("--mass-model must be point or strip, was '" + Arguments.abbreviated(model)
+                            + "'");
             }
         }
         String step = args.optional("--step");
@@ -107,10 +135,10 @@ final class RuntimeCommand {
             try {
                 h = Double.parseDouble(step);
             } catch (NumberFormatException e) {
-                throw new UsageException("--step must be a number of seconds, was '" + step + "'");
+                throw new UsageException("--step must be a number of seconds, was '" + Arguments.abbreviated(step) + "'");
             }
-            if (!(h > 0.0) || h > 60.0) {
-                throw new UsageException("--step must be > 0 and <= 60 s, was " + step);
+            if (!PhysicalRange.STEP_S.contains(h)) {
+                throw new UsageException("--step " + PhysicalRange.STEP_S.refusal(h, 1.0, "s"));
             }
             calc = calc.withStepS(h);
         }
@@ -127,7 +155,8 @@ final class RuntimeCommand {
                     calc = calc.withIntegrator(DormandPrinceIntegrator::new);
                     break;
                 default:
-                    throw new UsageException("--integrator must be rk4, euler or dp, was '" + integrator + "'");
+                    throw new UsageException("--integrator must be rk4, euler or dp, was '"
+                            + Arguments.abbreviated(integrator) + "'");
             }
         }
         return calc;

@@ -98,6 +98,19 @@ public final class DataFiles {
     }
 
     /**
+     * Parses a JSON file of another format (the case study's scenario, say) with the limits of every
+     * data file: a regular file of at most 16 MiB of UTF-8, bounded nesting, tokens and lengths, no key
+     * given twice.
+     *
+     * @param file the file
+     * @return its root node, never missing
+     * @throws DataFormatException naming the file and the reason when it cannot be read or parsed
+     */
+    public static JsonNode readJsonTree(Path file) {
+        return TreeFiles.parseJson(file);
+    }
+
+    /**
      * Recognises a file's kind from its content.
      *
      * @param file the file

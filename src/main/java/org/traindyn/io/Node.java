@@ -8,6 +8,7 @@ import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.Supplier;
+import org.traindyn.physics.PhysicalRange;
 
 /**
  * A node of a parsed file together with its path inside the file ({@code vehicles[2].mass}), so
@@ -152,6 +153,18 @@ final class Node {
         return out;
     }
 
+    /**
+     * @param min the smallest number of elements allowed
+     * @param max the largest number of elements allowed (checked before any element is looked at)
+     * @return the elements of this array, refused when it has fewer or more
+     */
+    List<Node> elements(int min, int max) {
+        if (value.isArray() && value.size() > max) {
+            throw error("expected at most %d elements, found %d", max, value.size());
+        }
+        return elements(min);
+    }
+
     /** @return this node's number, refused unless it is a finite number */
     double number() {
         if (!value.isNumber()) {
@@ -190,6 +203,28 @@ final class Node {
         double d = number();
         if (d < min) {
             throw error("must be >= " + min + ", was " + d);
+        }
+        return d;
+    }
+
+    /**
+     * @param range the range of physical sense, in its own unit, which the file's unit is too
+     * @return this node's number, refused outside the range with a message that gives the range
+     */
+    double within(PhysicalRange range) {
+        return within(range, 1.0, range.unit());
+    }
+
+    /**
+     * @param range the range of physical sense, in its own unit
+     * @param rangeUnitsPerFileUnit how many of the range's units one unit of the file is (1000 for t against kg)
+     * @param fileUnit the unit of the file's value, for the message
+     * @return this node's number in the file's unit, refused outside the range
+     */
+    double within(PhysicalRange range, double rangeUnitsPerFileUnit, String fileUnit) {
+        double d = number();
+        if (!range.contains(d * rangeUnitsPerFileUnit)) {
+            throw error(range.refusal(d, rangeUnitsPerFileUnit, fileUnit));
         }
         return d;
     }
@@ -238,6 +273,17 @@ final class Node {
                         + String.join(", ", names) + ")");
             }
         }
+    }
+
+    /**
+     * Like {@link #allowOnly}, for use in a chain.
+     *
+     * @param known the field names this object may have
+     * @return this node
+     */
+    Node allowing(String... known) {
+        allowOnly(known);
+        return this;
     }
 
     /** @return the field names of this object, in file order */

@@ -9,6 +9,8 @@ import org.traindyn.TrainCharacteristics;
 import org.traindyn.Vehicle;
 import org.traindyn.physics.BrakingModel;
 import org.traindyn.physics.DavisResistance;
+import org.traindyn.physics.PhysicalConstants;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.TabulatedTractiveEffort;
 import org.traindyn.units.Speed;
 
@@ -43,19 +45,20 @@ public final class OsrdRollingStockReader {
     static TrainCharacteristics read(Path file, JsonNode tree) {
         Node root = Node.root(file, tree).object();
         String name = root.has("name") ? root.get("name").raw() : String.valueOf(file.getFileName());
-        double massKg = root.get("mass").positive();
-        double lengthM = root.get("length").positive();
-        double maxSpeedMps = root.get("max_speed").positive();
-        double rho = root.get("inertia_coefficient").atLeast(1.0);
+        double massKg = root.get("mass").within(PhysicalRange.TRAIN_MASS_KG);
+        double lengthM = root.get("length").within(PhysicalRange.LENGTH_M);
+        double maxSpeedMps = root.get("max_speed").within(PhysicalRange.SPEED_LIMIT_KMH, PhysicalConstants.KMH_PER_MPS,
+                "m/s");
+        double rho = root.get("inertia_coefficient").within(PhysicalRange.ROTATING_MASS_FACTOR);
         Node rr = root.get("rolling_resistance").object();
         rr.get("type").oneOf("davis");
-        double a = rr.get("A").notNegative();
-        double bb = rr.get("B").number();
-        double c = rr.get("C").notNegative();
+        double a = rr.get("A").within(PhysicalRange.DAVIS_A_N);
+        double bb = rr.get("B").within(PhysicalRange.DAVIS_B_NS_PER_M);
+        double c = rr.get("C").within(PhysicalRange.DAVIS_C_NS2_PER_M2);
         Node gamma = root.get("gamma").object();
         gamma.get("type").oneOf("CONST", "MAX");
-        double deceleration = gamma.get("value").positive();
-        TabulatedTractiveEffort effort = effort(root.get("effort_curves").object());
+        double deceleration = gamma.get("value").within(PhysicalRange.BRAKING_DECELERATION_MPS2);
+        TabulatedTractiveEffort effort = effort(root.get("effort_curves").object(), massKg);
 
         Vehicle unit = root.build(() -> Vehicle.tractionUnit(name).massKg(massKg).rotatingMassFactor(rho)
                 .lengthM(lengthM).maxSpeed(Speed.ofMps(maxSpeedMps)).build());
@@ -67,14 +70,15 @@ public final class OsrdRollingStockReader {
         return root.build(b::build);
     }
 
-    private static TabulatedTractiveEffort effort(Node curves) {
+    private static TabulatedTractiveEffort effort(Node curves, double massKg) {
         Node modeName = curves.get("default_mode");
         Node modes = curves.get("modes").object();
         if (!modes.has(modeName.text())) {
             throw modeName.error("no mode \"%s\" in effort_curves.modes (modes: %s)", modeName.text(), names(modes));
         }
         Node curve = modes.get(modeName.text()).object().get("default_curve").object();
-        EffortTable table = EffortTable.read(curve, "speeds", "max_efforts", "m/s");
+        EffortTable table = EffortTable.read(curve, "speeds", "max_efforts", "m/s", PhysicalConstants.KMH_PER_MPS);
+        table.notAboveWeight(massKg);
         return curve.build(() -> TabulatedTractiveEffort.ofMpsNewtons(table.speeds, table.forces));
     }
 

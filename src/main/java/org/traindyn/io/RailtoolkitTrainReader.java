@@ -10,6 +10,7 @@ import org.traindyn.TrainCharacteristics;
 import org.traindyn.Vehicle;
 import org.traindyn.physics.CombinedResistance;
 import org.traindyn.physics.PhysicalConstants;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.SauthoffPassengerCarResistance;
 import org.traindyn.physics.StrahlFreightWagonResistance;
 import org.traindyn.physics.TabulatedTractiveEffort;
@@ -43,6 +44,8 @@ public final class RailtoolkitTrainReader {
     private static final double PASSENGER_BRAKING_MPS2 = 0.375;
     /** TrainRuns.jl's traction unit air resistance when {@code air_resistance} is absent, N. */
     private static final double DEFAULT_AIR_FORCE_N = 3000.0;
+    /** Most trains in one file (only the first is read). */
+    private static final int MAX_TRAINS = 1_000;
 
     private RailtoolkitTrainReader() {
     }
@@ -65,16 +68,16 @@ public final class RailtoolkitTrainReader {
             throw new DataFormatException(file, "trains",
                     "required field is missing (a file of single vehicles without a train is not a train)");
         }
-        Node train = root.get("trains").elements(1).get(0).object();
+        Node train = root.get("trains").elements(1, MAX_TRAINS).get(0).object();
         Map<String, RailtoolkitVehicle> byId = new LinkedHashMap<>();
-        for (Node v : root.get("vehicles").elements(1)) {
+        for (Node v : root.get("vehicles").elements(1, PhysicalRange.MAX_VEHICLES)) {
             RailtoolkitVehicle rv = RailtoolkitVehicle.parse(v.object());
             if (byId.put(rv.id, rv) != null) {
                 throw v.get("id").error("vehicle id \"%s\" is defined twice", rv.id);
             }
         }
         List<RailtoolkitVehicle> formation = new ArrayList<>();
-        for (Node entry : train.get("formation").elements(1)) {
+        for (Node entry : train.get("formation").elements(1, PhysicalRange.MAX_VEHICLES)) {
             RailtoolkitVehicle rv = byId.get(entry.text());
             if (rv == null) {
                 throw entry.error("unknown vehicle id \"%s\" (the file defines %s)", entry.text(), byId.keySet());
@@ -109,7 +112,18 @@ public final class RailtoolkitTrainReader {
             }
         }
         b.rotatingMassFactor(rotatingKg / emptyKg);
-        b.tractiveEffort(unit.node.get("tractive_effort").build(() -> tractiveEffort(unit.node)));
+        double loadedKg = 0.0;
+        for (RailtoolkitVehicle rv : formation) {
+            loadedKg += (rv.massT + rv.loadT) * TONNE_KG;
+        }
+        if (!PhysicalRange.TRAIN_MASS_KG.contains(loadedKg)) {
+            throw train.get("formation").error("the train's loaded mass "
+                    + PhysicalRange.TRAIN_MASS_KG.refusal(loadedKg / TONNE_KG, TONNE_KG, "t"));
+        }
+        EffortTable effort = tractiveEffort(unit.node);
+        effort.notAboveWeight(loadedKg);
+        b.tractiveEffort(unit.node.get("tractive_effort").build(() -> TabulatedTractiveEffort.ofKmhNewtons(effort.speeds,
+                effort.forces)));
         b.resistance(cars.isEmpty() ? unitResistance(unit) : new CombinedResistance(unitResistance(unit),
                 carResistance(train, cars, passenger)));
         double braking = !Double.isNaN(unit.aBrakingMps2) ? -unit.aBrakingMps2
@@ -167,19 +181,21 @@ public final class RailtoolkitTrainReader {
                 : new StrahlFreightWagonResistance(mass, f0, f2));
     }
 
-    private static TabulatedTractiveEffort tractiveEffort(Node unit) {
-        List<Node> rows = unit.get("tractive_effort").elements(1);
+    private static EffortTable tractiveEffort(Node unit) {
+        List<Node> rows = unit.get("tractive_effort").elements(1, PhysicalRange.MAX_TABLE_POINTS);
         double[] speedsKmh = new double[rows.size()];
         double[] forcesN = new double[rows.size()];
+        List<Node> forceNodes = new ArrayList<>();
         for (int i = 0; i < rows.size(); i++) {
             List<Node> pair = rows.get(i).tuple(2);
-            speedsKmh[i] = pair.get(0).notNegative();
-            forcesN[i] = pair.get(1).notNegative();
+            speedsKmh[i] = pair.get(0).within(PhysicalRange.TABLE_SPEED_KMH);
+            forcesN[i] = pair.get(1).within(PhysicalRange.TRACTIVE_EFFORT_N);
+            forceNodes.add(pair.get(1));
             if (i > 0 && !(speedsKmh[i] > speedsKmh[i - 1])) {
                 throw pair.get(0).error("speeds must increase strictly: %s km/h follows %s km/h",
                         speedsKmh[i], speedsKmh[i - 1]);
             }
         }
-        return TabulatedTractiveEffort.ofKmhNewtons(speedsKmh, forcesN);
+        return new EffortTable(speedsKmh, forcesN, forceNodes);
     }
 }

@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.traindyn.physics.CombinedResistance;
 import org.traindyn.physics.DavisResistance;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.SauthoffPassengerCarResistance;
 import org.traindyn.physics.SpecificQuadraticResistance;
 import org.traindyn.physics.StrahlFreightWagonResistance;
@@ -24,6 +25,8 @@ final class ResistanceJson {
     private static final double V1 = 20.0;
     private static final double V2 = 40.0;
     private static final double[] CHECK_SPEEDS = {5.0, 60.0, 90.0};
+    /** Most parts of one {@code sum} (its parts may be sums again, down to the parser's nesting limit). */
+    private static final int MAX_PARTS = 1_000;
 
     private ResistanceJson() {
     }
@@ -40,32 +43,39 @@ final class ResistanceJson {
         switch (type) {
             case "davis":
                 n.allowOnly("type", "aN", "bNsPerM", "cNs2PerM2");
-                return n.build(() -> new DavisResistance(n.get("aN").notNegative(), n.get("bNsPerM").number(),
-                        n.get("cNs2PerM2").notNegative()));
+                return n.build(() -> new DavisResistance(n.get("aN").within(PhysicalRange.DAVIS_A_N),
+                        n.get("bNsPerM").within(PhysicalRange.DAVIS_B_NS_PER_M),
+                        n.get("cNs2PerM2").within(PhysicalRange.DAVIS_C_NS2_PER_M2)));
             case "specific":
                 n.allowOnly("type", "massKg", "aPermille", "bPermillePerKmh", "cPermillePerKmh2");
-                double mass = n.has("massKg") ? n.get("massKg").positive() : defaultMassKg;
-                return n.build(() -> new SpecificQuadraticResistance(mass, n.get("aPermille").notNegative(),
-                        n.get("bPermillePerKmh").number(), n.get("cPermillePerKmh2").notNegative()));
+                double mass = n.has("massKg") ? n.get("massKg").within(PhysicalRange.TRAIN_MASS_KG) : defaultMassKg;
+                return n.build(() -> new SpecificQuadraticResistance(mass,
+                        n.get("aPermille").within(PhysicalRange.BASE_RESISTANCE_PERMILLE),
+                        n.get("bPermillePerKmh").within(PhysicalRange.LINEAR_RESISTANCE_PERMILLE_PER_KMH),
+                        n.get("cPermillePerKmh2").within(PhysicalRange.QUADRATIC_RESISTANCE_PERMILLE_PER_KMH2)));
             case "wende":
                 n.allowOnly("type", "drivenMassKg", "carryingMassKg", "drivenPermille", "carryingPermille",
                         "airPermille");
-                return n.build(() -> new WendeTractionUnitResistance(n.get("drivenMassKg").notNegative(),
-                        n.get("carryingMassKg").notNegative(), n.get("drivenPermille").notNegative(),
-                        n.get("carryingPermille").notNegative(), n.get("airPermille").notNegative()));
+                return n.build(() -> new WendeTractionUnitResistance(n.get("drivenMassKg").within(PhysicalRange.PART_MASS_KG),
+                        n.get("carryingMassKg").within(PhysicalRange.PART_MASS_KG),
+                        n.get("drivenPermille").within(PhysicalRange.BASE_RESISTANCE_PERMILLE),
+                        n.get("carryingPermille").within(PhysicalRange.BASE_RESISTANCE_PERMILLE),
+                        n.get("airPermille").within(PhysicalRange.AIR_RESISTANCE_PERMILLE)));
             case "strahl":
                 n.allowOnly("type", "massKg", "basePermille", "airPermille");
-                return n.build(() -> new StrahlFreightWagonResistance(n.get("massKg").positive(),
-                        n.get("basePermille").notNegative(), n.get("airPermille").notNegative()));
+                return n.build(() -> new StrahlFreightWagonResistance(n.get("massKg").within(PhysicalRange.TRAIN_MASS_KG),
+                        n.get("basePermille").within(PhysicalRange.BASE_RESISTANCE_PERMILLE),
+                        n.get("airPermille").within(PhysicalRange.AIR_RESISTANCE_PERMILLE)));
             case "sauthoff":
                 n.allowOnly("type", "massKg", "basePermille", "rollingPermille", "airPermille");
-                return n.build(() -> new SauthoffPassengerCarResistance(n.get("massKg").positive(),
-                        n.get("basePermille").notNegative(), n.get("rollingPermille").notNegative(),
-                        n.get("airPermille").notNegative()));
+                return n.build(() -> new SauthoffPassengerCarResistance(n.get("massKg").within(PhysicalRange.TRAIN_MASS_KG),
+                        n.get("basePermille").within(PhysicalRange.BASE_RESISTANCE_PERMILLE),
+                        n.get("rollingPermille").within(PhysicalRange.BASE_RESISTANCE_PERMILLE),
+                        n.get("airPermille").within(PhysicalRange.AIR_RESISTANCE_PERMILLE)));
             default:
                 n.allowOnly("type", "parts");
                 List<VehicleResistance> parts = new ArrayList<>();
-                for (Node p : n.get("parts").elements(1)) {
+                for (Node p : n.get("parts").elements(1, MAX_PARTS)) {
                     parts.add(read(p, defaultMassKg));
                 }
                 return new CombinedResistance(parts.toArray(new VehicleResistance[0]));

@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.RocklCurveResistance;
 import org.traindyn.physics.TunnelType;
 import org.traindyn.runtime.Route;
@@ -42,28 +43,38 @@ public final class RouteJson {
         TrainJson.checkFormat(root, FORMAT);
         root.allowOnly("format", "name", "description", "sections", "stops", "pointsOfInterest");
         Route.Builder b = Route.builder(root.has("name") ? root.get("name").text() : "route");
-        List<Node> sections = root.get("sections").elements(1);
+        List<Node> sections = root.get("sections").elements(1, PhysicalRange.MAX_SECTIONS);
         double previousEnd = Double.NaN;
         double first = Double.NaN;
         for (Node s : sections) {
             s.object().allowOnly("startM", "endM", "speedLimitKmh", "gradientPermille", "curveRadiusM", "tunnel");
-            double start = s.get("startM").number();
+            double start = s.get("startM").within(PhysicalRange.POSITION_M);
             if (!Double.isNaN(previousEnd) && start != previousEnd) {
                 throw s.get("startM").error("must equal the previous section's endM %s m (sections must be"
                         + " consecutive and sorted)", previousEnd);
             }
-            double end = s.get("endM").number();
+            double end = s.get("endM").within(PhysicalRange.POSITION_M);
             if (!(end > start)) {
                 throw s.get("endM").error("must be greater than startM %s m, was %s m", start, end);
             }
-            double limit = s.get("speedLimitKmh").positive();
-            double gradient = s.has("gradientPermille") ? s.get("gradientPermille").number() : 0.0;
+            if (!PhysicalRange.SECTION_LENGTH_M.contains(end - start)) {
+                throw s.get("endM").error("makes the section %s m long; a section must be %s", end - start,
+                        PhysicalRange.SECTION_LENGTH_M.describe(1.0, "m"));
+            }
+            if (!Double.isNaN(first) && !PhysicalRange.ROUTE_LENGTH_M.contains(end - first)) {
+                throw s.get("endM").error("makes the route %s m long; a route must be %s", end - first,
+                        PhysicalRange.ROUTE_LENGTH_M.describe(1.0, "m"));
+            }
+            double limit = s.get("speedLimitKmh").within(PhysicalRange.SPEED_LIMIT_KMH);
+            double gradient = s.has("gradientPermille") ? s.get("gradientPermille").within(PhysicalRange.GRADIENT_PERMILLE)
+                    : 0.0;
             double radius = 0.0;
             if (s.has("curveRadiusM")) {
                 Node r = s.get("curveRadiusM");
                 radius = r.notNegative();
                 double checked = radius;
                 if (radius != 0.0) {
+                    r.within(PhysicalRange.CURVE_RADIUS_M);
                     r.build(() -> {
                         RocklCurveResistance.standardGauge().checkRadius(checked);
                         return checked;
@@ -77,21 +88,27 @@ public final class RouteJson {
             previousEnd = end;
         }
         if (root.has("stops")) {
-            for (Node st : root.get("stops").elements()) {
+            for (Node st : root.get("stops").elements(0, PhysicalRange.MAX_STOPS)) {
                 st.object().allowOnly("name", "positionM", "dwellS");
                 Node p = st.get("positionM");
                 double position = p.number();
                 if (!(position > first && position <= previousEnd)) {
                     throw p.error("must lie in the route (%s m, %s m], was %s m", first, previousEnd, position);
                 }
-                b.stop(st.get("name").text(), position, st.has("dwellS") ? st.get("dwellS").notNegative() : 0.0);
+                b.stop(st.get("name").text(), position, st.has("dwellS") ? st.get("dwellS").within(PhysicalRange.DWELL_S)
+                        : 0.0);
             }
         }
         if (root.has("pointsOfInterest")) {
-            for (Node p : root.get("pointsOfInterest").elements()) {
+            for (Node p : root.get("pointsOfInterest").elements(0, PhysicalRange.MAX_POINTS_OF_INTEREST)) {
                 p.object().allowOnly("name", "positionM", "measuredAt");
                 String at = p.has("measuredAt") ? p.get("measuredAt").oneOf("front", "rear") : "front";
-                b.pointOfInterest(p.get("name").text(), p.get("positionM").number(),
+                Node position = p.get("positionM");
+                if (!(position.number() >= first && position.number() <= previousEnd)) {
+                    throw position.error("must lie on the route [%s m, %s m], was %s m", first, previousEnd,
+                            position.number());
+                }
+                b.pointOfInterest(p.get("name").text(), position.number(),
                         at.equals("front") ? Route.Measure.FRONT : Route.Measure.REAR);
             }
         }

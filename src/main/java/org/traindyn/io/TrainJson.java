@@ -10,6 +10,7 @@ import org.traindyn.physics.BrakingModel;
 import org.traindyn.physics.ConstantDecelerationBraking;
 import org.traindyn.physics.ConstantForceBraking;
 import org.traindyn.physics.PhysicalConstants;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.TabulatedTractiveEffort;
 import org.traindyn.physics.VehicleResistance;
 import org.traindyn.units.Speed;
@@ -49,24 +50,36 @@ public final class TrainJson {
         String name = root.has("name") ? root.get("name").text() : "train";
         TrainCharacteristics.Builder b = TrainCharacteristics.builder(name);
         double loadedKg = 0.0;
-        for (Node v : root.get("vehicles").elements(1)) {
+        double rotatingKg = 0.0;
+        Node vehicles = root.get("vehicles");
+        for (Node v : vehicles.elements(1, PhysicalRange.MAX_VEHICLES)) {
             Vehicle vehicle = vehicle(v.object());
             b.vehicle(vehicle);
             loadedKg += vehicle.totalMassKg();
+            rotatingKg += vehicle.totalMassKg() * vehicle.rotatingMassFactor();
         }
-        b.tractiveEffort(tractiveEffort(root.get("tractiveEffort").object()));
+        if (!PhysicalRange.TRAIN_MASS_KG.contains(loadedKg)) {
+            throw vehicles.error("the train's loaded mass " + PhysicalRange.TRAIN_MASS_KG.refusal(loadedKg, 1.0, "kg"));
+        }
+        EffortTable effort = EffortTable.read(root.get("tractiveEffort").object().allowing("speedsKmh", "forcesN"),
+                "speedsKmh", "forcesN", "km/h", 1.0);
+        effort.notAboveWeight(loadedKg);
+        b.tractiveEffort(root.get("tractiveEffort").build(() -> TabulatedTractiveEffort.ofKmhNewtons(effort.speeds,
+                effort.forces)));
         if (root.has("resistance")) {
             b.resistance(ResistanceJson.read(root.get("resistance"), loadedKg));
         }
-        b.braking(braking(root));
+        double rho = rotatingKg / loadedKg;
         if (root.has("rotatingMassFactor")) {
-            b.rotatingMassFactor(root.get("rotatingMassFactor").atLeast(1.0));
+            rho = root.get("rotatingMassFactor").within(PhysicalRange.ROTATING_MASS_FACTOR);
+            b.rotatingMassFactor(rho);
         }
+        b.braking(braking(root, loadedKg * rho));
         if (root.has("maxSpeedKmh")) {
-            b.maxSpeed(Speed.ofKmh(root.get("maxSpeedKmh").positive()));
+            b.maxSpeed(Speed.ofKmh(root.get("maxSpeedKmh").within(PhysicalRange.SPEED_LIMIT_KMH)));
         }
         if (root.has("lengthM")) {
-            b.lengthM(root.get("lengthM").positive());
+            b.lengthM(root.get("lengthM").within(PhysicalRange.LENGTH_M));
         }
         return root.build(b::build);
     }
@@ -86,14 +99,14 @@ public final class TrainJson {
         String name = v.get("name").text();
         boolean traction = v.has("tractionUnit") && v.get("tractionUnit").bool();
         Vehicle.Builder b = traction ? Vehicle.tractionUnit(name) : Vehicle.hauled(name);
-        double massKg = v.get("massKg").positive();
-        double loadKg = v.has("loadKg") ? v.get("loadKg").notNegative() : 0.0;
-        b.massKg(massKg).loadKg(loadKg).lengthM(v.get("lengthM").positive());
+        double massKg = v.get("massKg").within(PhysicalRange.VEHICLE_MASS_KG);
+        double loadKg = v.has("loadKg") ? v.get("loadKg").within(PhysicalRange.LOAD_KG) : 0.0;
+        b.massKg(massKg).loadKg(loadKg).lengthM(v.get("lengthM").within(PhysicalRange.LENGTH_M));
         if (v.has("rotatingMassFactor")) {
-            b.rotatingMassFactor(v.get("rotatingMassFactor").atLeast(1.0));
+            b.rotatingMassFactor(v.get("rotatingMassFactor").within(PhysicalRange.ROTATING_MASS_FACTOR));
         }
         if (v.has("maxSpeedKmh")) {
-            b.maxSpeed(Speed.ofKmh(v.get("maxSpeedKmh").positive()));
+            b.maxSpeed(Speed.ofKmh(v.get("maxSpeedKmh").within(PhysicalRange.SPEED_LIMIT_KMH)));
         }
         if (v.has("resistance")) {
             b.resistance(ResistanceJson.read(v.get("resistance"), massKg + loadKg));
@@ -101,13 +114,11 @@ public final class TrainJson {
         return v.build(b::build);
     }
 
-    private static TabulatedTractiveEffort tractiveEffort(Node t) {
-        t.allowOnly("speedsKmh", "forcesN");
-        EffortTable table = EffortTable.read(t, "speedsKmh", "forcesN", "km/h");
-        return t.build(() -> TabulatedTractiveEffort.ofKmhNewtons(table.speeds, table.forces));
-    }
-
-    private static BrakingModel braking(Node root) {
+    /**
+     * @param root the train object
+     * @param equivalentMassKg the train's m·ρ, kg, against which a braking force is checked
+     */
+    private static BrakingModel braking(Node root, double equivalentMassKg) {
         boolean byDeceleration = root.has("brakingDecelerationMps2");
         if (!byDeceleration && !root.has("brakingForceN")) {
             throw new DataFormatException(root.file(), "brakingDecelerationMps2",
@@ -117,9 +128,17 @@ public final class TrainJson {
             throw root.get("brakingForceN").error("give only one of brakingDecelerationMps2 and brakingForceN");
         }
         Node n = root.get(byDeceleration ? "brakingDecelerationMps2" : "brakingForceN");
-        double value = n.positive();
-        return n.build(() -> byDeceleration ? BrakingModel.constantDeceleration(value)
-                : BrakingModel.constantForce(value));
+        if (byDeceleration) {
+            double deceleration = n.within(PhysicalRange.BRAKING_DECELERATION_MPS2);
+            return n.build(() -> BrakingModel.constantDeceleration(deceleration));
+        }
+        double forceN = n.within(PhysicalRange.BRAKING_FORCE_N);
+        double deceleration = forceN / equivalentMassKg;
+        if (!PhysicalRange.BRAKING_DECELERATION_MPS2.contains(deceleration)) {
+            throw n.error("%s N gives this train (m·ρ = %.1f t) a deceleration of %.3g m/s^2; it must be %s", forceN,
+                    equivalentMassKg / 1000.0, deceleration, PhysicalRange.BRAKING_DECELERATION_MPS2.describe(1.0, "m/s^2"));
+        }
+        return n.build(() -> BrakingModel.constantForce(forceN));
     }
 
     /**

@@ -17,6 +17,8 @@ public final class PhysicalRange {
     public static final PhysicalRange VEHICLE_MASS_KG = new PhysicalRange("kg", 100.0, 1.0e8);
     /** Load carried by one vehicle, kg. */
     public static final PhysicalRange LOAD_KG = new PhysicalRange("kg", 0.0, 1.0e8);
+    /** A part of a mass (the driven or carrying mass of a traction unit, the mass a resistance applies to), kg. */
+    public static final PhysicalRange PART_MASS_KG = new PhysicalRange("kg", 0.0, 1.0e8);
     /** Total (loaded) mass of a train, kg: up to 100,000 t (the heaviest train ever run, 2001: 99,734 t). */
     public static final PhysicalRange TRAIN_MASS_KG = new PhysicalRange("kg", 100.0, 1.0e8);
     /** Rotating-mass factor ρ: 1 (no rotating masses) to 2 (real vehicles: 1.02 to about 1.3). */
@@ -84,6 +86,22 @@ public final class PhysicalRange {
         this.unit = unit;
         this.min = min;
         this.max = max;
+    }
+
+    /**
+     * A range of another quantity than the library's own (an application's settings), checked and
+     * described the same way.
+     *
+     * @param unit the unit of the bounds ("" for a pure number)
+     * @param min the smallest value allowed
+     * @param max the largest value allowed, not below min
+     * @return the range
+     */
+    public static PhysicalRange of(String unit, double min, double max) {
+        if (!(min <= max) || !Double.isFinite(min) || !Double.isFinite(max)) {
+            throw new IllegalArgumentException("a range needs finite bounds min <= max, was " + min + ", " + max);
+        }
+        return new PhysicalRange(unit == null ? "" : unit, min, max);
     }
 
     /** @return the smallest value allowed, in {@link #unit()} */

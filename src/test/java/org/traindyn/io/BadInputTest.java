@@ -117,26 +117,27 @@ class BadInputTest {
     @Test
     void zeroOrNegativeSpeedLimit() throws IOException {
         Path zero = write("z.yaml", PATH_HEAD + "      - [0, 100, 0]\n      - [1000, 0, 0]\n      - [2000, 100, 0]\n");
-        assertRefused(() -> DataFiles.readRoute(zero), zero, "paths[0].characteristic_sections[1][1]", "must be > 0, was 0.0");
+        assertRefused(() -> DataFiles.readRoute(zero), zero, "paths[0].characteristic_sections[1][1]",
+                "must be between 1 km/h and 600 km/h, was 0.0 km/h");
         Path negative = write("n.yaml", PATH_HEAD + "      - [0, -80, 0]\n      - [1000, 100, 0]\n");
-        assertRefused(() -> DataFiles.readRoute(negative), negative, "paths[0].characteristic_sections[0][1]", "must be > 0");
+        assertRefused(() -> DataFiles.readRoute(negative), negative, "paths[0].characteristic_sections[0][1]", "must be between");
         Path ours = write("r.json", Files.readString(Trains.example("route.json"))
                 .replace("\"speedLimitKmh\": 80", "\"speedLimitKmh\": 0"));
-        assertRefused(() -> DataFiles.readRoute(ours), ours, "sections[0].speedLimitKmh", "must be > 0");
+        assertRefused(() -> DataFiles.readRoute(ours), ours, "sections[0].speedLimitKmh", "must be between");
         Path vehicle = write("v.yaml", rtTrain("L", LOCO.replace("speed_limit: 120", "speed_limit: -1")));
-        assertRefused(() -> DataFiles.readTrain(vehicle), vehicle, "vehicles[0].speed_limit", "must be > 0");
+        assertRefused(() -> DataFiles.readTrain(vehicle), vehicle, "vehicles[0].speed_limit", "must be between");
     }
 
     @Test
     void negativeMass() throws IOException {
         Path rt = write("t.yaml", rtTrain("L, W", LOCO + WAGON.replace("mass: 20", "mass: -20")));
-        assertRefused(() -> DataFiles.readTrain(rt), rt, "vehicles[1].mass", "must be > 0, was -20.0");
+        assertRefused(() -> DataFiles.readTrain(rt), rt, "vehicles[1].mass", "must be between 0.1 t and 100000 t, was -20.0 t");
         Path ours = write("t.json", Files.readString(Trains.example("train.json"))
                 .replace("\"loadKg\": 55000", "\"loadKg\": -5"));
-        assertRefused(() -> DataFiles.readTrain(ours), ours, "vehicles[1].loadKg", "must be >= 0, was -5.0");
+        assertRefused(() -> DataFiles.readTrain(ours), ours, "vehicles[1].loadKg", "must be between 0 kg and 100000000 kg, was -5.0 kg");
         Path osrd = write("o.json", Files.readString(Reference.file("osrd/standard_train.json"))
                 .replace("\"mass\": 850000", "\"mass\": -850000"));
-        assertRefused(() -> DataFiles.readTrain(osrd), osrd, "mass", "must be > 0");
+        assertRefused(() -> DataFiles.readTrain(osrd), osrd, "mass", "must be between");
     }
 
     @Test

@@ -32,6 +32,10 @@ public final class CaseStudy {
      * @return 0 on success, 2 on bad input or usage
      */
     public static int run(String[] args, PrintStream out, PrintStream err) {
+        if (List.of(args).contains("--help") || List.of(args).contains("-h")) {
+            usage(out);
+            return 0;
+        }
         try {
             Options o = Options.parse(args);
             if (o.help) {
@@ -44,6 +48,10 @@ public final class CaseStudy {
             }
             if (o.durationS != null) {
                 sc = sc.withDuration(o.durationS);
+                String cycles = ScenarioJson.cycles(sc.durationS, sc.calculationPeriodS);
+                if (cycles != null) {
+                    throw new IllegalArgumentException("--duration " + o.durationS + ": " + cycles);
+                }
             }
             execute(sc, o.outDir, out, err);
             return 0;
@@ -94,7 +102,7 @@ public final class CaseStudy {
         out.println("  --scenario FILE  JSON scenario; its fields override the defaults (unknown fields refused)");
         out.println("  --out DIR        output directory (default: out, or the system property traindyn.out)");
         out.println("  --seed N         random seed, overrides the scenario's");
-        out.println("  --duration S     simulated time in s, overrides the scenario's");
+        out.println("  --duration S     simulated time in s (1 to 86400), overrides the scenario's");
         out.println("  --help           this text");
         out.println("scenario fields and defaults:");
         for (Map.Entry<String, String> e : ScenarioJson.defaults().entrySet()) {
@@ -142,6 +150,10 @@ public final class CaseStudy {
                         break;
                     default:
                         o.durationS = parse(a, v, Double::parseDouble);
+                        if (!ScenarioJson.DURATION_S.contains(o.durationS)) {
+                            throw new IllegalArgumentException("--duration "
+                                    + ScenarioJson.DURATION_S.refusal(o.durationS, 1.0, "s"));
+                        }
                         break;
                 }
             }

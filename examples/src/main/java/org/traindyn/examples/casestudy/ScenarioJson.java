@@ -1,19 +1,14 @@
 package org.traindyn.examples.casestudy;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.json.JsonMapper;
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.traindyn.io.DataFiles;
 import org.traindyn.io.DataFormatException;
+import org.traindyn.physics.PhysicalRange;
 
 /**
  * Reads a scenario file: a JSON object whose fields override {@link Scenario#DEFAULTS} (all are
@@ -22,9 +17,20 @@ import org.traindyn.io.DataFormatException;
  */
 public final class ScenarioJson {
 
-    // A key given twice would otherwise silently keep the last value.
-    private static final ObjectMapper JSON = JsonMapper.builder()
-            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION).build();
+    /** Simulated time, s: up to a day of traffic (a day at a 1 s period takes about 12 s and 0.5 GB). */
+    static final PhysicalRange DURATION_S = PhysicalRange.of("s", 1.0, 86_400.0);
+    /** Time between two trains, s: no line runs trains closer than about 90 s. */
+    static final PhysicalRange INTERARRIVAL_S = PhysicalRange.of("s", 60.0, 86_400.0);
+    /** Relative frequency of a train type. */
+    static final PhysicalRange WEIGHT = PhysicalRange.of("", 0.0, 1000.0);
+    /** Period of the calculation event, s (and of the trajectory samples). */
+    static final PhysicalRange PERIOD_S = PhysicalRange.of("s", 0.1, 60.0);
+    /** Acceleration or deceleration of the constant-rate run, m/s². */
+    static final PhysicalRange RATE_MPS2 = PhysicalRange.of("m/s^2", 0.01, 5.0);
+    /** Most calculation cycles of one run (durationS / calculationPeriodS): every cycle keeps a sample of every train. */
+    static final double MAX_CYCLES = 100_000.0;
+    /** Most snapshot times: each is a file written. */
+    static final int MAX_SNAPSHOTS = 100;
     static final List<String> FIELDS = List.of("description", "seed", "durationS", "arrivalsUntilS",
             "interarrivalMinS", "interarrivalMaxS", "weightRegional", "weightIntercity", "weightFreight",
             "entrySpeedKmh", "lineSpeedKmh", "dwellStationAS", "dwellRegionalS", "calculationPeriodS",
@@ -53,45 +59,53 @@ public final class ScenarioJson {
         }
         Fields f = new Fields(file, root);
         Scenario d = Scenario.DEFAULTS;
-        double duration = f.positive("durationS", d.durationS);
-        double until = f.notNegative("arrivalsUntilS", Math.min(d.arrivalsUntilS, duration));
-        double min = f.positive("interarrivalMinS", d.interarrivalMinS);
-        double max = f.positive("interarrivalMaxS", Math.max(d.interarrivalMaxS, min));
+        double duration = f.in("durationS", d.durationS, DURATION_S);
+        double until = f.in("arrivalsUntilS", Math.min(d.arrivalsUntilS, duration), PhysicalRange.of("s", 0.0, duration));
+        double min = f.in("interarrivalMinS", d.interarrivalMinS, INTERARRIVAL_S);
+        double max = f.in("interarrivalMaxS", Math.max(d.interarrivalMaxS, min), INTERARRIVAL_S);
         if (max < min) {
             throw new DataFormatException(file, "interarrivalMaxS", String.format(Locale.ROOT,
                     "%s s is less than interarrivalMinS (%s s)", max, min));
         }
-        double[] weights = {f.notNegative("weightRegional", d.weights[0]),
-            f.notNegative("weightIntercity", d.weights[1]), f.notNegative("weightFreight", d.weights[2])};
+        double[] weights = {f.in("weightRegional", d.weights[0], WEIGHT),
+            f.in("weightIntercity", d.weights[1], WEIGHT), f.in("weightFreight", d.weights[2], WEIGHT)};
         if (weights[0] + weights[1] + weights[2] <= 0.0) {
             throw new DataFormatException(file, "weightRegional", "the three weights add up to 0: no train could be made");
         }
+        double period = f.in("calculationPeriodS", d.calculationPeriodS, PERIOD_S);
+        String cycles = cycles(duration, period);
+        if (cycles != null) {
+            throw new DataFormatException(file, root.has("calculationPeriodS") ? "calculationPeriodS" : "durationS",
+                    cycles);
+        }
         return new Scenario(f.seed(d.seed), duration, until, min, max, weights,
-                f.positive("entrySpeedKmh", d.entrySpeedKmh), f.positive("lineSpeedKmh", d.lineSpeedKmh),
-                f.notNegative("dwellStationAS", d.dwellStationAS), f.notNegative("dwellRegionalS", d.dwellRegionalS),
-                f.positive("calculationPeriodS", d.calculationPeriodS), f.times("snapshotTimesS", d.snapshotTimesS, duration),
-                f.positive("constantAccelerationMps2", d.constantAccelerationMps2),
-                f.positive("constantDecelerationMps2", d.constantDecelerationMps2));
+                f.in("entrySpeedKmh", d.entrySpeedKmh, PhysicalRange.SPEED_LIMIT_KMH),
+                f.in("lineSpeedKmh", d.lineSpeedKmh, PhysicalRange.SPEED_LIMIT_KMH),
+                f.in("dwellStationAS", d.dwellStationAS, PhysicalRange.DWELL_S),
+                f.in("dwellRegionalS", d.dwellRegionalS, PhysicalRange.DWELL_S),
+                period, f.times("snapshotTimesS", d.snapshotTimesS, duration),
+                f.in("constantAccelerationMps2", d.constantAccelerationMps2, RATE_MPS2),
+                f.in("constantDecelerationMps2", d.constantDecelerationMps2, RATE_MPS2));
+    }
+
+    /**
+     * @param durationS simulated time, s
+     * @param periodS calculation period, s
+     * @return why the two make too many calculation cycles, or null when they do not
+     */
+    static String cycles(double durationS, double periodS) {
+        double n = durationS / periodS;
+        return n <= MAX_CYCLES ? null : String.format(Locale.ROOT, "durationS / calculationPeriodS = %s s / %s s makes"
+                + " %.0f calculation cycles, more than the %.0f allowed (each keeps a sample of every train)",
+                durationS, periodS, n, MAX_CYCLES);
     }
 
     private static JsonNode parse(Path file) {
-        String text;
-        try {
-            text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
-        } catch (IOException e) {
-            throw new DataFormatException(file, "", "cannot read the scenario file: "
-                    + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()), e);
+        JsonNode root = DataFiles.readJsonTree(file);
+        if (root.isNull()) {
+            throw new DataFormatException(file, "", "the file is empty");
         }
-        try {
-            JsonNode root = JSON.readTree(text);
-            if (root == null || root.isMissingNode()) {
-                throw new DataFormatException(file, "", "the file is empty");
-            }
-            return root;
-        } catch (JsonProcessingException e) {
-            throw new DataFormatException(file, "", "JSON syntax error at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage(), e);
-        }
+        return root;
     }
 
     /** Typed access to the fields of one file, each error naming file and field. */
@@ -110,7 +124,7 @@ public final class ScenarioJson {
                 return fallback;
             }
             if (!n.isIntegralNumber() || !n.canConvertToLong()) {
-                throw new DataFormatException(file, "seed", "expected a whole number, found " + n);
+                throw new DataFormatException(file, "seed", "expected a whole number, found " + abbreviated(n));
             }
             return n.asLong();
         }
@@ -121,23 +135,15 @@ public final class ScenarioJson {
                 return fallback;
             }
             if (!n.isNumber() || !Double.isFinite(n.asDouble())) {
-                throw new DataFormatException(file, field, "expected a number, found " + n);
+                throw new DataFormatException(file, field, "expected a number, found " + abbreviated(n));
             }
             return n.asDouble();
         }
 
-        double positive(String field, double fallback) {
+        double in(String field, double fallback, PhysicalRange range) {
             double v = number(field, fallback);
-            if (!(v > 0.0)) {
-                throw new DataFormatException(file, field, "must be > 0, was " + v);
-            }
-            return v;
-        }
-
-        double notNegative(String field, double fallback) {
-            double v = number(field, fallback);
-            if (v < 0.0) {
-                throw new DataFormatException(file, field, "must be >= 0, was " + v);
+            if (!range.contains(v)) {
+                throw new DataFormatException(file, field, range.refusal(v, 1.0, range.unit()));
             }
             return v;
         }
@@ -148,19 +154,29 @@ public final class ScenarioJson {
                 return java.util.Arrays.stream(fallback).filter(t -> t <= durationS).toArray();
             }
             if (!n.isArray()) {
-                throw new DataFormatException(file, field, "expected an array of times in s, found " + n);
+                throw new DataFormatException(file, field, "expected an array of times in s, found " + abbreviated(n));
+            }
+            if (n.size() > MAX_SNAPSHOTS) {
+                throw new DataFormatException(file, field, "expected at most " + MAX_SNAPSHOTS + " times, found "
+                        + n.size());
             }
             double[] t = new double[n.size()];
             for (int i = 0; i < t.length; i++) {
                 JsonNode e = n.get(i);
-                if (!e.isNumber() || e.asDouble() < 0.0 || e.asDouble() > durationS) {
+                if (!e.isNumber() || !(e.asDouble() >= 0.0) || e.asDouble() > durationS) {
                     throw new DataFormatException(file, field + "[" + i + "]",
-                            "expected a time in s between 0 and durationS (" + durationS + "), found " + e);
+                            "expected a time in s between 0 and durationS (" + durationS + "), found " + abbreviated(e));
                 }
                 t[i] = e.asDouble();
             }
             return t;
         }
+    }
+
+    /** A value for a message: at most 60 characters of it. */
+    private static String abbreviated(JsonNode n) {
+        String s = n.toString();
+        return s.length() > 60 ? s.substring(0, 60) + "..." : s;
     }
 
     /** @return the fields and their default values, for the help text */
