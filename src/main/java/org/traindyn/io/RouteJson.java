@@ -4,8 +4,10 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.RocklCurveResistance;
 import org.traindyn.physics.TunnelType;
@@ -88,12 +90,17 @@ public final class RouteJson {
             previousEnd = end;
         }
         if (root.has("stops")) {
+            Map<Double, String> stopAt = new HashMap<>();
             for (Node st : root.get("stops").elements(0, PhysicalRange.MAX_STOPS)) {
                 st.object().allowOnly("name", "positionM", "dwellS");
                 Node p = st.get("positionM");
                 double position = p.number();
                 if (!(position > first && position <= previousEnd)) {
                     throw p.error("must lie in the route (%s m, %s m], was %s m", first, previousEnd, position);
+                }
+                String other = stopAt.put(position, st.get("name").text());
+                if (other != null) {
+                    throw p.error("stop \"%s\" is already at %s m (give one stop with the whole dwell)", other, position);
                 }
                 b.stop(st.get("name").text(), position, st.has("dwellS") ? st.get("dwellS").within(PhysicalRange.DWELL_S)
                         : 0.0);

@@ -6,6 +6,7 @@ import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.StreamReadConstraints;
 import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.exc.StreamConstraintsException;
+import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -39,8 +40,8 @@ final class TreeFiles {
 
     /** The largest input file read, bytes (16 MiB: ten times a 100,000-section route). */
     static final long MAX_FILE_BYTES = 16L * 1024 * 1024;
-    /** The longest line of a YAML file, characters (realworld.yaml's longest is under 100). */
-    static final int MAX_YAML_LINE_CHARS = 65_536;
+    /** The longest line of a YAML file, characters (a 601-point tractive-effort table on one line has about 10,000). */
+    static final int MAX_YAML_LINE_CHARS = 16_384;
     /** Deepest nesting of objects and arrays (our formats need 6; OSRD files about 8). */
     static final int MAX_NESTING_DEPTH = 64;
     /** Most tokens (values, names, brackets) of one file: a 100,000-section route has about 1.5 million. */
@@ -56,13 +57,16 @@ final class TreeFiles {
             .maxNestingDepth(MAX_NESTING_DEPTH).maxTokenCount(MAX_TOKENS).maxNumberLength(MAX_NUMBER_CHARS)
             .maxNameLength(MAX_NAME_CHARS).maxStringLength(MAX_STRING_CHARS).maxDocumentLength(MAX_FILE_BYTES).build();
 
-    // A key given twice would otherwise silently keep the last value.
+    // A key given twice would otherwise silently keep the last value, and what follows the first value
+    // (a second object, a second YAML document) would be ignored.
     private static final ObjectMapper JSON = JsonMapper.builder(JsonFactory.builder().streamReadConstraints(LIMITS).build())
-            .enable(SerializationFeature.INDENT_OUTPUT).enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION).build();
+            .enable(SerializationFeature.INDENT_OUTPUT).enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
+            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS).build();
     // YAMLFactory's builder, unlike its constructor, leaves EMPTY_STRING_AS_NULL off: "key:" with no value is null.
     private static final ObjectMapper YAML = YAMLMapper.builder(YAMLFactory.builder().streamReadConstraints(LIMITS)
             .loaderOptions(yamlLimits()).enable(YAMLParser.Feature.EMPTY_STRING_AS_NULL).build())
-            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION).build();
+            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION).enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+            .build();
 
     private TreeFiles() {
     }

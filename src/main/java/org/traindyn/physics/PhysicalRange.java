@@ -75,8 +75,11 @@ public final class PhysicalRange {
     /** Most points of interest of a route. */
     public static final int MAX_POINTS_OF_INTEREST = 100_000;
 
-    /** Bounds are compared with this relative slack, so that a bound converted between units still passes. */
-    private static final double SLACK = 1e-12;
+    /**
+     * Bounds are compared with this relative slack, so that a bound converted between units, or a section length
+     * computed from two positions near 10,000 km (whose spacing is 2e-9 m), still passes.
+     */
+    private static final double SLACK = 1e-6;
 
     private final String unit;
     private final double min;

@@ -66,6 +66,11 @@ public final class Route {
                         "route '%s': stop '%s' at %s m lies outside the route (%s m, %s m]", name, s.name,
                         s.positionM, startM(), endM()));
             }
+            if (i > 0 && s.positionM == st.get(i - 1).positionM) {
+                throw new IllegalArgumentException(String.format(Locale.ROOT,
+                        "route '%s': stops '%s' and '%s' are both at %s m (give one stop with the whole dwell)", name,
+                        st.get(i - 1).name, s.name, s.positionM));
+            }
         }
         this.stops = Collections.unmodifiableList(st);
         List<PointOfInterest> pts = new ArrayList<>(b.points);
@@ -207,7 +212,7 @@ public final class Route {
                                  double curveRadiusM, TunnelType tunnel) {
             PhysicalRange.POSITION_M.check("section start (m)", startM);
             PhysicalRange.POSITION_M.check("section end (m)", endM);
-            if (!(endM - startM >= PhysicalRange.SECTION_LENGTH_M.min())) {
+            if (!PhysicalRange.SECTION_LENGTH_M.contains(endM - startM)) {
                 throw new IllegalArgumentException("section end " + endM + " m must be at least "
                         + PhysicalRange.SECTION_LENGTH_M.min() + " m after its start " + startM + " m");
             }
