@@ -51,7 +51,7 @@ final class TreeFiles {
     /** Longest field name, characters. */
     static final int MAX_NAME_CHARS = 1_000;
     /** Longest string value, characters. */
-    static final int MAX_STRING_CHARS = 1_000_000;
+    static final int MAX_STRING_CHARS = 100_000;
 
     private static final StreamReadConstraints LIMITS = StreamReadConstraints.builder()
             .maxNestingDepth(MAX_NESTING_DEPTH).maxTokenCount(MAX_TOKENS).maxNumberLength(MAX_NUMBER_CHARS)

@@ -1,0 +1,10 @@
+schema: https://railtoolkit.org/schema/running-path.json
+schema_version: "2022.05"
+paths:
+  - name: p
+    id: p
+    points_of_interest:
+      - [1000, signal, front]
+      - [6000, platform end, rear]
+    characteristic_sections:
+      - [0, 100, 0]

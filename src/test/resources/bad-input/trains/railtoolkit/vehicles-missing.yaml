@@ -1,0 +1,5 @@
+schema: https://railtoolkit.org/schema/rolling-stock.json
+schema_version: "2022.05"
+trains:
+  - name: t
+    formation: [L]
