@@ -58,6 +58,9 @@ public final class TrainCharacteristics implements TrainModel {
         double rotating = 0.0;
         double length = 0.0;
         double vmax = b.maxSpeed == null ? Double.POSITIVE_INFINITY : b.maxSpeed.toMps();
+        if (b.maxSpeed != null) {
+            PhysicalRange.SPEED_LIMIT_KMH.check("train '" + name + "': max speed (km/h)", b.maxSpeed.toKmh());
+        }
         for (Vehicle v : vehicles) {
             mass += v.totalMassKg();
             rotating += v.totalMassKg() * v.rotatingMassFactor();
