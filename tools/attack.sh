@@ -64,7 +64,7 @@ train train.json; route route.json
 
 # --- the runner ----------------------------------------------------------------------------------
 printf '%-44s %-8s %4s %7s %8s  %s\n' attack outcome exit time_s RSS_MB "stderr (first line, cut)"
-count=0; refused=0; ran=0; bad=0
+count=0; refused=0; ran=0; bad=0; maxsecs=0; maxkb=0
 run() {
   local name=$1; shift
   if [ -n "$filter" ] && [[ "$name" != *"$filter"* ]]; then return; fi
@@ -83,6 +83,8 @@ run() {
   count=$((count + 1))
   local msg; msg=$(head -n 1 "$W/stderr.txt" | sed "s#$W/##g" | cut -c 1-110)
   printf '%-44s %-8s %4s %7s %8s  %s\n' "$name" "$outcome" "$rc" "$secs" "$((kb / 1024))" "$msg"
+  if awk -v a="$secs" -v b="$maxsecs" 'BEGIN { exit !(a > b) }'; then maxsecs=$secs; fi
+  if [ "$kb" -gt "$maxkb" ]; then maxkb=$kb; fi
 }
 rt() { run "$1" runtime --train "$2" --path "$3" "${@:4}"; }
 
@@ -133,8 +135,13 @@ printf 'schema: !!java.net.URL ["http://localhost/"]\n' > "$W/tag.yaml"
 rt "YAML with a Java type tag" "$W/tag.yaml" "$R"
 { printf '{"format": "traindyn-route/1", "sections": ['; printf '{"startM": 0, "endM": 1, "speedLimitKmh": 100},%.0s' $(seq 1 300000); printf '{}]}'; } > "$W/many.json"
 rt "route of 300,000 sections (13 MB JSON)" "$T" "$W/many.json"
-rtpath rows900k.yaml 900000
-rt "railtoolkit path of 900,000 rows" "$T" "$W/rows900k.yaml"
+rtpath rows1M.yaml 1000000
+rt "railtoolkit path of 10^6 rows (17 MB)" "$T" "$W/rows1M.yaml"
+sections s.json 1000000 1 100 0; SECTIONS=@$W/s.json route r1M.json
+rt "route of 10^6 sections (our JSON, 84 MB)" "$T" "$W/r1M.json"
+rm -f "$W/rows1M.yaml" "$W/r1M.json"
+rtpath rows100k.yaml 100000
+rt "railtoolkit path of 100,000 rows (in range)" "$T" "$W/rows100k.yaml" --json
 ln -s /dev/zero "$W/link.json"
 rt "symbolic link to /dev/zero" "$W/link.json" "$R"
 rm -f "$W/comment200M.yaml" "$W/line16M.yaml" "$W/lines16M.yaml" "$W/scalars16M.yaml" "$W/tokens.json" "$W/string.json"
@@ -227,9 +234,12 @@ rt "--step 0.01 on 10,000 km, --out" "$W/t300.json" "$W/r.json" --step 0.01 --ou
 rt "--integrator dp on 10,000 km" "$W/t300.json" "$W/r.json" --integrator dp --json
 SECTIONS='[{"startM": 0, "endM": 20000, "speedLimitKmh": 100, "gradientPermille": 150}]' route r.json
 rt "--integrator dp, stall on 150 permille" "$W/heavy.json" "$W/r.json" --integrator dp
-BRAKING='"brakingForceN": 45000' train t.json
 SECTIONS='[{"startM": 0, "endM": 5000, "speedLimitKmh": 100, "gradientPermille": -40}]' route r.json
-rt "force brakes weaker than a -40 permille fall" "$W/t.json" "$W/r.json" --json
+sed 's/"brakingDecelerationMps2": 0.3/"brakingForceN": 1000/' $ex/train.json > "$W/weak1000.json"
+rt "issue's weak brakes: 1000 N on 244 t" "$W/weak1000.json" "$W/r.json" --json
+sed 's/"brakingDecelerationMps2": 0.3/"brakingForceN": 20000/' $ex/train.json > "$W/weak20k.json"
+rt "20 kN on 244 t, -40 permille (in range)" "$W/weak20k.json" "$W/r.json" --json
 STOPS='[{"name": "a", "positionM": 6000, "dwellS": 10}, {"name": "b", "positionM": 6000, "dwellS": 20}]' POIS='[]' SECTIONS='[{"startM": 0, "endM": 10000, "speedLimitKmh": 100}]' route r.json
 rt "two stops at the same position" "$T" "$W/r.json" --json
-echo "attacks: $count, refused: $refused, ran: $ran, timeout or bad: $bad"
+rt "reference: freight on realworld.yaml" $ref/railtoolkit/trains/freight.yaml $ref/railtoolkit/paths/realworld.yaml --json
+echo "attacks: $count, refused: $refused, ran: $ran, timeout or bad: $bad; longest $maxsecs s, largest RSS $((maxkb / 1024)) MB"
