@@ -17,19 +17,22 @@ public final class Arguments {
     private final Set<String> used = new HashSet<>();
 
     /**
-     * Reads the options (whether each is known is checked by {@link #rejectUnused}).
-     *
      * @param args the arguments after the sub-command
      * @param flagNames options that take no value
+     * @param valueNames options that take a value
+     * @throws UsageException for an unknown option, a value option without its value, an option given twice
+     *         or an argument that is no option
      */
-    public Arguments(String[] args, Set<String> flagNames) {
+    public Arguments(String[] args, Set<String> flagNames, Set<String> valueNames) {
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
             if (!a.startsWith("--")) {
-                throw new UsageException("unexpected argument '" + a + "'");
+                throw new UsageException("unexpected argument '" + abbreviated(a) + "'");
             }
             if (flagNames.contains(a)) {
                 flags.add(a);
+            } else if (!valueNames.contains(a)) {
+                throw new UsageException("unknown option " + abbreviated(a));
             } else if (i + 1 < args.length && !args[i + 1].startsWith("--")) {
                 if (values.put(a, args[++i]) != null) {
                     throw new UsageException(a + " is given twice");
@@ -40,19 +43,39 @@ public final class Arguments {
         }
     }
 
-    /** Whether the flag {@code name} (with its {@code --}) was given. */
+    /**
+     * An argument for a message: at most 60 characters of it.
+     *
+     * @param a the argument
+     * @return it, abbreviated
+     */
+    public static String abbreviated(String a) {
+        return a.length() > 60 ? a.substring(0, 60) + "..." : a;
+    }
+
+    /**
+     * @param name the flag, with its {@code --}
+     * @return whether it was given
+     */
     public boolean flag(String name) {
         used.add(name);
         return flags.contains(name);
     }
 
-    /** The value of the option {@code name}, or null if it was not given. */
+    /**
+     * @param name the option, with its {@code --}
+     * @return its value, or null if it was not given
+     */
     public String optional(String name) {
         used.add(name);
         return values.get(name);
     }
 
-    /** The value of the option {@code name}; a {@link UsageException} if it was not given. */
+    /**
+     * @param name the option, with its {@code --}
+     * @return its value
+     * @throws UsageException if it was not given
+     */
     public String required(String name) {
         String v = optional(name);
         if (v == null) {
@@ -61,7 +84,7 @@ public final class Arguments {
         return v;
     }
 
-    /** Refuses with a {@link UsageException} every option given but never read: call it after reading them all. */
+    /** Refuses an option that was understood but not asked for (a programming error if ever): call it after reading them all. */
     public void rejectUnused() {
         for (String k : values.keySet()) {
             if (!used.contains(k)) {

@@ -19,6 +19,10 @@ public final class Main {
     static final String NO_EXAMPLE = "the example topology is not part of this JAR, which holds the library only:"
             + " ./traindyn in the repository runs it (module examples); traindyn --help lists the commands here";
 
+    /** The commands, each with its own {@code --help}. */
+    private static final Set<String> COMMANDS = Set.of("runtime");
+    private static final Set<String> HELP = Set.of("--help", "-h", "help");
+
     private Main() {
     }
 
@@ -40,7 +44,11 @@ public final class Main {
      * @return the exit status: 0 on success, 2 on bad input or usage
      */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length > 0 && (args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help"))) {
+        if (args.length > 0 && HELP.contains(args[0])) {
+            if (args.length > 1 && COMMANDS.contains(args[1])) {
+                // traindyn help COMMAND: the command's own help
+                return run(new String[] {args[1], "--help"}, out, err);
+            }
             usage(out);
             return 0;
         }
@@ -49,15 +57,22 @@ public final class Main {
         try {
             switch (command) {
                 case "runtime":
-                    return RuntimeCommand.run(new Arguments(rest, Set.of("--json", "--help")), out, err);
+                    if (Arrays.asList(rest).contains("--help") || Arrays.asList(rest).contains("-h")) {
+                        RuntimeCommand.usage(out);
+                        return 0;
+                    }
+                    return RuntimeCommand.run(new Arguments(rest, RuntimeCommand.FLAGS, RuntimeCommand.OPTIONS), out, err);
                 case "example":
                     err.println("traindyn: " + NO_EXAMPLE);
                     return EXIT_BAD_INPUT;
                 default:
-                    throw new UsageException("unknown command '" + command + "'");
+                    throw new UsageException(command.startsWith("-") ? "unknown option " + Arguments.abbreviated(command)
+                            + " (options follow a command)" : "unknown command '" + Arguments.abbreviated(command) + "'");
             }
         } catch (UsageException e) {
-            err.println("traindyn: " + e.getMessage() + " (traindyn --help lists the options)");
+            String help = COMMANDS.contains(command) ? "traindyn " + command + " --help lists its options"
+                    : "traindyn --help lists the commands";
+            err.println("traindyn: " + oneLine(e.getMessage()) + " (" + help + ")");
             return EXIT_BAD_INPUT;
         } catch (DataFormatException | UncheckedIOException e) {
             err.println("traindyn: " + oneLine(e.getMessage()));
@@ -71,20 +86,22 @@ public final class Main {
 
     static void usage(PrintStream out) {
         out.println("usage: traindyn COMMAND [OPTIONS]");
+        out.println("commands:");
         printCommands(out);
         out.println("The example topology (traindyn alone, traindyn example) is run by ./traindyn in the repository;");
         out.println("it is not part of the library.");
     }
 
     /**
-     * Prints the library's commands as lines of a usage text, each indented to follow a first {@code usage:}
-     * line; the examples module's {@code --help} lists its own commands first, then these.
+     * Prints the library's commands as lines of the {@code commands:} list of a usage text, and what bad input
+     * does; the examples module's {@code --help} lists its own command first, then these.
      *
      * @param out where the lines go
      */
     public static void printCommands(PrintStream out) {
-        out.println("       traindyn runtime --train FILE --path FILE [--json] [--out DIR]");
-        out.println("                                     fastest running time of a train over a path");
-        out.println("       traindyn --help               this text");
+        out.println("  runtime    fastest running time of one train over a path (train and path files).");
+        out.println("             Options: traindyn runtime --help");
+        out.println("  help       this text (also --help or -h); traindyn help COMMAND shows a command's options");
+        out.println("Bad input or usage exits with status 2 and one line on stderr naming the file, field and reason.");
     }
 }

@@ -48,8 +48,8 @@ class LibraryCommandLineTest {
     void helpListsTheLibraryCommandsAndWhereTheExampleIs() {
         assertEquals(0, run("--help"));
         String text = out.toString(StandardCharsets.UTF_8);
-        assertTrue(text.contains("traindyn runtime --train FILE --path FILE"), text);
-        assertFalse(text.contains("traindyn example ["), text);
+        assertTrue(text.contains("runtime ") && text.contains("traindyn runtime --help"), text);
+        assertFalse(text.contains("traindyn example --help"), text);
         assertTrue(text.contains("./traindyn"), text);
     }
 }

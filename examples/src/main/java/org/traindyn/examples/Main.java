@@ -40,6 +40,12 @@ public final class Main {
             case "--help":
             case "-h":
             case "help":
+                if (args.length > 1 && args[1].equals("example")) {
+                    return CaseStudy.run(new String[] {"--help"}, out, err);
+                }
+                if (args.length > 1) {
+                    return org.traindyn.cli.Main.run(args, out, err);
+                }
                 usage(out);
                 return 0;
             default:
@@ -48,9 +54,11 @@ public final class Main {
     }
 
     private static void usage(PrintStream out) {
-        out.println("usage: traindyn                      run the example topology, outputs under out/");
-        out.println("       traindyn example [--scenario FILE] [--out DIR] [--seed N] [--duration S]");
-        out.println("                                     the same with options (traindyn example --help)");
+        out.println("usage: traindyn [COMMAND [OPTIONS]]");
+        out.println("commands:");
+        out.println("  example    the paper's case study (three stations, one direction) with the dynamics and at");
+        out.println("             constant rates; writes its outputs under out/. The command run when none is given.");
+        out.println("             Options: traindyn example --help");
         org.traindyn.cli.Main.printCommands(out);
     }
 }

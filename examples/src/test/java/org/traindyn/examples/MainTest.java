@@ -34,8 +34,8 @@ class MainTest {
         assertEquals(0, run("--help"));
         String text = out();
         assertTrue(text.startsWith("usage: traindyn "), text);
-        for (String c : new String[] {"traindyn example [--scenario FILE]", "traindyn runtime --train FILE --path FILE",
-            "traindyn --help"}) {
+        for (String c : new String[] {"example ", "traindyn example --help", "runtime ", "traindyn runtime --help",
+            "help "}) {
             assertTrue(text.contains(c), c + " missing from\n" + text);
         }
     }

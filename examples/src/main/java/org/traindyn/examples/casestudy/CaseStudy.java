@@ -35,6 +35,10 @@ public final class CaseStudy {
      * @return 0 on success, 2 on bad input or usage
      */
     public static int run(String[] args, PrintStream out, PrintStream err) {
+        if (List.of(args).contains("--help") || List.of(args).contains("-h")) {
+            usage(out);
+            return 0;
+        }
         try {
             Options o = Options.parse(args);
             if (o.help) {
@@ -47,6 +51,10 @@ public final class CaseStudy {
             }
             if (o.durationS != null) {
                 sc = sc.withDuration(o.durationS);
+                String cycles = ScenarioJson.cycles(sc.durationS, sc.calculationPeriodS);
+                if (cycles != null) {
+                    throw new IllegalArgumentException("--duration " + o.durationS + ": " + cycles);
+                }
             }
             execute(sc, o.outDir, out, err);
             return 0;
@@ -97,7 +105,7 @@ public final class CaseStudy {
         out.println("  --scenario FILE  JSON scenario; its fields override the defaults (unknown fields refused)");
         out.println("  --out DIR        output directory (default: out, or the system property traindyn.out)");
         out.println("  --seed N         random seed, overrides the scenario's");
-        out.println("  --duration S     simulated time in s, overrides the scenario's");
+        out.println("  --duration S     simulated time in s (1 to 86400), overrides the scenario's");
         out.println("  --help           this text");
         out.println("scenario fields and defaults:");
         for (Map.Entry<String, String> e : ScenarioJson.defaults().entrySet()) {
@@ -120,7 +128,7 @@ public final class CaseStudy {
 
         /** Reads the options with the library's parser, as {@code traindyn runtime} does. */
         static Options parse(String[] args) {
-            Arguments a = new Arguments(args, Set.of("--help"));
+            Arguments a = new Arguments(args, Set.of("--help", "-h"), Set.of("--scenario", "--out", "--seed", "--duration"));
             Options o = new Options();
             o.help = a.flag("--help");
             String scenario = a.optional("--scenario");
@@ -132,6 +140,9 @@ public final class CaseStudy {
             o.outDir = out == null ? o.outDir : Path.of(out);
             o.seed = seed == null ? null : parse("--seed", seed, Long::parseLong);
             o.durationS = duration == null ? null : parse("--duration", duration, Double::parseDouble);
+            if (o.durationS != null && !ScenarioJson.DURATION_S.contains(o.durationS)) {
+                throw new IllegalArgumentException("--duration " + ScenarioJson.DURATION_S.refusal(o.durationS, 1.0, "s"));
+            }
             return o;
         }
 
