@@ -191,7 +191,7 @@ class DynTrainTest {
 
     @ParameterizedTest
     @ValueSource(doubles = {0.1, 1.0, 2.0, 5.0})
-    void stopsAtItsTargetWithinHalfAMetreWithoutCreeping(double period) {
+    void stopsAtItsTargetWithinAMicrometreWithoutCreeping(double period) {
         Simulation sim = new Simulation(3);
         DynTrain t = onStraightTrack(sim, 20_000);
         double[] arrived = {Double.NaN, Double.NaN};
@@ -210,7 +210,7 @@ class DynTrainTest {
             });
             sim.runUntil(400.0);
         });
-        assertEquals(5400.0, t.getOffset(), 0.5, "stands at the target, period " + period);
+        assertEquals(5400.0, t.getOffset(), 1e-6, "stands at the target, period " + period);
         assertEquals(0.0, t.getSpeed());
         assertEquals(t.getOffset(), arrived[1], 1e-9, "arrival reported where it stands");
         assertEquals(DrivingMode.STOPPED, sim.callAsCurrent(t::getMode));
@@ -224,7 +224,7 @@ class DynTrainTest {
             if (braking) {
                 assertTrue(dv <= 1e-9, "speed rose again at t=" + trace.get(i)[0]);
             }
-            assertTrue(trace.get(i)[1] <= 5400.0 + 0.5, "passed the target at t=" + trace.get(i)[0]);
+            assertTrue(trace.get(i)[1] <= 5400.0 + 1e-6, "passed the target at t=" + trace.get(i)[0]);
         }
     }
 

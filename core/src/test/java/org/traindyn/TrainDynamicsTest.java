@@ -112,7 +112,8 @@ class TrainDynamicsTest {
             sim.runUntil(400.0);
         });
         double[] last = trace.get(trace.size() - 1);
-        assertEquals(5000.0, last[1], 0.5, "stands at the target, period " + period);
+        System.out.printf("host of one acceleration per period, period %s s: stop error %.3e m%n", period, last[1] - 5000.0);
+        assertEquals(5000.0, last[1], 1e-6, "stands at the target, period " + period);
         assertEquals(0.0, last[2]);
         // No creep: once the speed starts to fall for the stop it never rises again.
         boolean braking = false;
@@ -124,7 +125,7 @@ class TrainDynamicsTest {
             if (braking) {
                 assertTrue(dv <= 1e-9, "speed rose again at t=" + trace.get(i)[0]);
             }
-            assertTrue(trace.get(i)[1] <= 5000.0 + 0.5, "passed the target at t=" + trace.get(i)[0]);
+            assertTrue(trace.get(i)[1] <= 5000.0 + 1e-6, "passed the target at t=" + trace.get(i)[0]);
         }
     }
 

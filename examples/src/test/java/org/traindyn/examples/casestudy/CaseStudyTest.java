@@ -39,7 +39,7 @@ class CaseStudyTest {
         for (TrainRecord t : dyn.trains()) {
             if (Double.isFinite(t.arrivalS(0))) {
                 stopped++;
-                assertTrue(Math.abs(t.stopErrorAM()) <= 0.5, t.name() + " stands " + t.stopErrorAM() + " m off");
+                assertTrue(Math.abs(t.stopErrorAM()) <= 1e-6, t.name() + " stands " + t.stopErrorAM() + " m off");
                 assertEquals(0.0, t.arrivalSpeedAMps(), t.name() + " arrived at A moving");
                 assertTrue(t.platform().startsWith("A"), t.name() + " stopped on " + t.platform());
             }
