@@ -114,6 +114,74 @@ public final class RailwayNetwork {
         return addSwitch(new RailwaySwitch(id, endpoints));
     }
 
+    /**
+     * Creates and adds a joint of two track ends.
+     *
+     * @param id a new switch id
+     * @param a one end
+     * @param b the other
+     * @return the switch
+     */
+    public RailwaySwitch addJoint(String id, TrackEndpoint a, TrackEndpoint b) {
+        return addSwitch(RailwaySwitch.joint(id, a, b));
+    }
+
+    /**
+     * Creates and adds a turnout (see {@link RailwaySwitch#turnout}).
+     *
+     * @param id a new switch id
+     * @param toe the end on the switch's own side
+     * @param branches the ends on its other side, two or more
+     * @return the switch
+     */
+    public RailwaySwitch addTurnout(String id, TrackEndpoint toe, TrackEndpoint... branches) {
+        return addSwitch(RailwaySwitch.turnout(id, toe, branches));
+    }
+
+    /**
+     * Creates and adds a crossing (see {@link RailwaySwitch#crossing}).
+     *
+     * @param id a new switch id
+     * @param a1 first line, one side
+     * @param b1 first line, other side
+     * @param a2 second line, one side
+     * @param b2 second line, other side
+     * @return the switch
+     */
+    public RailwaySwitch addCrossing(String id, TrackEndpoint a1, TrackEndpoint b1, TrackEndpoint a2, TrackEndpoint b2) {
+        return addSwitch(RailwaySwitch.crossing(id, a1, b1, a2, b2));
+    }
+
+    /**
+     * Creates and adds a single slip (see {@link RailwaySwitch#singleSlip}).
+     *
+     * @param id a new switch id
+     * @param a1 first line, one side
+     * @param b1 first line, other side
+     * @param a2 second line, one side
+     * @param b2 second line, other side
+     * @return the switch
+     */
+    public RailwaySwitch addSingleSlip(String id, TrackEndpoint a1, TrackEndpoint b1, TrackEndpoint a2,
+                                       TrackEndpoint b2) {
+        return addSwitch(RailwaySwitch.singleSlip(id, a1, b1, a2, b2));
+    }
+
+    /**
+     * Creates and adds a double slip (see {@link RailwaySwitch#doubleSlip}).
+     *
+     * @param id a new switch id
+     * @param a1 first line, one side
+     * @param b1 first line, other side
+     * @param a2 second line, one side
+     * @param b2 second line, other side
+     * @return the switch
+     */
+    public RailwaySwitch addDoubleSlip(String id, TrackEndpoint a1, TrackEndpoint b1, TrackEndpoint a2,
+                                       TrackEndpoint b2) {
+        return addSwitch(RailwaySwitch.doubleSlip(id, a1, b1, a2, b2));
+    }
+
     /** @return the tracks in the order added, unmodifiable */
     public List<RailwayTrack> tracks() {
         return Collections.unmodifiableList(tracks);
@@ -188,9 +256,9 @@ public final class RailwayNetwork {
 
     /**
      * The shortest route from a position to an offset on a track. Trains do not reverse: the route
-     * leaves {@code from} in its direction of travel, but since switches connect all-to-all, a route
-     * may turn back through two tracks meeting at one switch. Ties between equally short routes
-     * are broken by a fixed order (distance, then track order), so the result is reproducible.
+     * leaves {@code from} in its direction of travel and passes each switch along one of its legs.
+     * Ties between equally short routes are broken by a fixed order (distance, then track order),
+     * so the result is reproducible.
      *
      * @param from where the journey starts, with its direction of travel
      * @param to the target track
@@ -242,11 +310,9 @@ public final class RailwayNetwork {
             if (sw == null) {
                 continue;
             }
-            for (TrackEndpoint e : sw.endpoints()) {
+            // Only along the switch's legs: a train never turns back through a switch.
+            for (TrackEndpoint e : sw.connectedTo(endpointOf(k))) {
                 int entered = node(e);
-                if (entered == k) {
-                    continue;
-                }
                 RailwayTrack u = e.track();
                 if (u == to) {
                     double total = d + (hasOffset ? (e.end() == TrackEnd.START ? offsetM : u.length() - offsetM) : u.length());
@@ -401,18 +467,22 @@ public final class RailwayNetwork {
         return new TrackRoute(t, d, first.startDistanceM(), shift + second.endDistanceM());
     }
 
-    /** The end of {@code track} that the switch at {@code exit} leads into, or null. */
+    /** The end of {@code track} that the switch at {@code exit} leads into along one of its legs, or null. */
     private TrackEndpoint entryInto(TrackEndpoint exit, RailwayTrack track) {
         RailwaySwitch sw = switchByNode.get(node(exit));
         if (sw == null) {
             return null;
         }
-        for (TrackEndpoint e : sw.endpoints()) {
-            if (e.track() == track && !e.equals(exit)) {
+        for (TrackEndpoint e : sw.connectedTo(exit)) {
+            if (e.track() == track) {
                 return e;
             }
         }
         return null;
+    }
+
+    private TrackEndpoint endpointOf(int node) {
+        return tracks.get(node >> 1).endpoint(TrackEnd.values()[node & 1]);
     }
 
     private static double sumLength(List<RailwayTrack> route) {

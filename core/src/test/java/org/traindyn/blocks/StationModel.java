@@ -69,13 +69,13 @@ final class StationModel {
             platform.add(p);
             entryEnds.add(p.start());
         }
-        net.addSwitch("station in", entryEnds.toArray(new org.traindyn.network.TrackEndpoint[0]));
+        joinFan(net, "station in", entryEnds);
         RailwayTrack out = net.addTrack("out", ShapePolyLine.of(x + 1000, 0, x + 2500, 0));
         List<org.traindyn.network.TrackEndpoint> exitEnds = new ArrayList<>(List.of(out.start()));
         for (RailwayTrack p : platform) {
             exitEnds.add(p.end());
         }
-        net.addSwitch("station out", exitEnds.toArray(new org.traindyn.network.TrackEndpoint[0]));
+        joinFan(net, "station out", exitEnds);
         model = RailModel.create(sim, net);
         sim.runAsCurrent(() -> {
             TrainDynamics td = TrainDynamics.getInstance();
@@ -106,6 +106,15 @@ final class StationModel {
                 }));
         sim.scheduleCyclic(0, periodS, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
         sim.scheduleCyclic(0, periodS, this::check);
+    }
+
+    /** One end to the others: a turnout for two or more, a joint for one. */
+    private static void joinFan(RailwayNetwork net, String id, List<org.traindyn.network.TrackEndpoint> ends) {
+        if (ends.size() == 2) {
+            net.addJoint(id, ends.get(0), ends.get(1));
+        } else {
+            net.addTurnout(id, ends.get(0), ends.subList(1, ends.size()).toArray(new org.traindyn.network.TrackEndpoint[0]));
+        }
     }
 
     private DynTrain newTrain(Random r) {

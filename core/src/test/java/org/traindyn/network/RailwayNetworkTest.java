@@ -63,16 +63,11 @@ class RailwayNetworkTest {
     }
 
     @Test
-    void allToAllSwitchesAllowATurnBackThroughTwoPlatforms() {
-        // S2 joins P1's END to P2's END, so L1 forward → P1 → P2 backward → L1 backward is a route.
-        TrackRoute r = st.network.findRoute(TrackPosition.of(st.l1, 500, Direction.FORWARD), st.l1, 100);
-        // P1 then P2, or P2 then P1: the same length up to rounding
-        assertEquals(4, r.legCount());
-        assertSame(st.l1, r.leg(0).track());
-        assertSame(st.l1, r.leg(3).track());
-        assertEquals(java.util.Set.of(st.p1, st.p2), java.util.Set.of(r.leg(1).track(), r.leg(2).track()));
-        assertEquals(Direction.BACKWARD, r.leg(3).direction());
-        assertEquals(500 + 400 + st.p2.length() + 900, r.endDistanceM() - r.startDistanceM(), 1e-9);
+    void noRouteTurnsBackThroughTwoPlatforms() {
+        // With all-to-all switches L1 → P1 → P2 backward → L1 backward was a route; a turnout has no such leg.
+        NoRouteException e = assertThrows(NoRouteException.class,
+                () -> st.network.findRoute(TrackPosition.of(st.l1, 500, Direction.FORWARD), st.l1, 100));
+        assertTrue(e.getMessage().contains("'L1'"), e.getMessage());
     }
 
     @Test
@@ -137,16 +132,56 @@ class RailwayNetworkTest {
     }
 
     @Test
-    void switchesConnectAllToAll() {
-        // P1's END and P2's END meet at S2: a train may run P1 forward, then P2 backward.
-        TrackRoute r = st.network.route(st.l1, st.p1, st.p2);
-        assertEquals(Direction.BACKWARD, r.leg(2).direction());
-        assertTrue(st.s1.connects(st.p1.start(), st.p3.end()));
+    void aTurnoutJoinsItsToeToEachBranchAndNeverTwoBranches() {
+        // P1's END and P2's END are both branches of S2: no train runs P1 forward, then P2 backward.
+        assertThrows(NoRouteException.class, () -> st.network.route(st.l1, st.p1, st.p2));
+        assertTrue(st.s1.connects(st.l1.end(), st.p3.end()));
+        assertTrue(st.s1.connects(st.p3.end(), st.l1.end()));
+        assertFalse(st.s1.connects(st.p1.start(), st.p3.end()), "branch to branch");
         assertFalse(st.s1.connects(st.p1.start(), st.p1.start()));
         assertFalse(st.s1.connects(st.p1.start(), st.l2.start()));
+        assertEquals(List.of(st.p1.start(), st.p2.start(), st.p3.end()), st.s1.connectedTo(st.l1.end()));
+        assertEquals(List.of(st.l1.end()), st.s1.connectedTo(st.p2.start()));
+        assertEquals(RailwaySwitch.Kind.TURNOUT, st.s1.kind());
         assertTrue(st.s2.joins(st.l2));
         assertSame(st.s1, st.network.switchAt(st.p3.end()).orElseThrow());
         assertTrue(st.network.switchAt(st.l1.start()).isEmpty());
+        // From a platform the way on leads through the far turnout to L2, never into another platform.
+        assertEquals(List.of(st.p1, st.l2), st.network.findRoute(TrackPosition.of(st.p1, 100, Direction.FORWARD),
+                st.l2).tracks());
+        assertThrows(NoRouteException.class, () -> st.network.findRoute(TrackPosition.of(st.p1, 100, Direction.FORWARD),
+                st.p2));
+        assertThrows(NoRouteException.class, () -> st.network.findRoute(TrackPosition.of(st.p1, 100, Direction.BACKWARD),
+                st.p2));
+    }
+
+    @Test
+    void crossingsAndSlipsHaveTheLegsOfTheirKind() {
+        RailwayNetwork net = new RailwayNetwork();
+        RailwayTrack a1 = net.addTrack("a1", ShapePolyLine.of(-100, 0, 0, 0));
+        RailwayTrack b1 = net.addTrack("b1", ShapePolyLine.of(0, 0, 100, 0));
+        RailwayTrack a2 = net.addTrack("a2", ShapePolyLine.of(-100, -10, 0, 0));
+        RailwayTrack b2 = net.addTrack("b2", ShapePolyLine.of(0, 0, 100, 10));
+        RailwaySwitch x = RailwaySwitch.crossing("x", a1.end(), b1.start(), a2.end(), b2.start());
+        RailwaySwitch single = RailwaySwitch.singleSlip("s", a1.end(), b1.start(), a2.end(), b2.start());
+        RailwaySwitch dbl = RailwaySwitch.doubleSlip("d", a1.end(), b1.start(), a2.end(), b2.start());
+        for (RailwaySwitch sw : List.of(x, single, dbl)) {
+            assertTrue(sw.connects(a1.end(), b1.start()), sw + ": a1-b1");
+            assertTrue(sw.connects(a2.end(), b2.start()), sw + ": a2-b2");
+            assertFalse(sw.connects(a1.end(), a2.end()), sw + ": never back to the same side");
+            assertFalse(sw.connects(b1.start(), b2.start()), sw + ": never back to the same side");
+        }
+        assertFalse(x.connects(a1.end(), b2.start()));
+        assertTrue(single.connects(a1.end(), b2.start()));
+        assertFalse(single.connects(a2.end(), b1.start()));
+        assertTrue(dbl.connects(a1.end(), b2.start()));
+        assertTrue(dbl.connects(a2.end(), b1.start()));
+        net.addSwitch(single);
+        assertEquals(List.of(a1, b2), net.findRoute(TrackPosition.of(a1, 50, Direction.FORWARD), b2).tracks());
+        assertThrows(NoRouteException.class, () -> net.findRoute(TrackPosition.of(a2, 50, Direction.FORWARD), b1));
+        IllegalArgumentException many = assertThrows(IllegalArgumentException.class,
+                () -> new RailwaySwitch("m", a1.start(), b1.end(), a2.start()));
+        assertTrue(many.getMessage().contains("turnout"), many.getMessage());
     }
 
     @Test

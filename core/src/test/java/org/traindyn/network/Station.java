@@ -1,8 +1,8 @@
 package org.traindyn.network;
 
 /**
- * The small station of the tests: line track L1 → switch S1 → three parallel platform tracks →
- * switch S2 → line track L2. P1 is straight (400 m), P2 bows out (longer), P3 is drawn from east to
+ * The small station of the tests: line track L1 → turnout S1 → three parallel platform tracks →
+ * turnout S2 → line track L2. P1 is straight (400 m), P2 bows out (longer), P3 is drawn from east to
  * west, so trains run it BACKWARD.
  */
 final class Station {
@@ -13,6 +13,6 @@ final class Station {
     final RailwayTrack p2 = network.addTrack("P2", ShapePolyLine.of(1000, 0, 1050, 30, 1350, 30, 1400, 0));
     final RailwayTrack p3 = network.addTrack("P3", ShapePolyLine.of(1400, 0, 1350, -30, 1050, -30, 1000, 0));
     final RailwayTrack l2 = network.addTrack("L2", ShapePolyLine.of(1400, 0, 2400, 0));
-    final RailwaySwitch s1 = network.addSwitch("S1", l1.end(), p1.start(), p2.start(), p3.end());
-    final RailwaySwitch s2 = network.addSwitch("S2", p1.end(), p2.end(), p3.start(), l2.start());
+    final RailwaySwitch s1 = network.addTurnout("S1", l1.end(), p1.start(), p2.start(), p3.end());
+    final RailwaySwitch s2 = network.addTurnout("S2", l2.start(), p1.end(), p2.end(), p3.start());
 }

@@ -75,10 +75,10 @@ public final class Topology {
         platformC = straight(c, "C", PLATFORM_M);
         stopPositionsM[2] = c.s - STOP_BEFORE_END_M;
         exit = straight(c, "exit", 1500.0);
-        network.addSwitch("A west", entry.end(), platformsA.get(0).start(), platformsA.get(1).start(),
+        network.addTurnout("A west", entry.end(), platformsA.get(0).start(), platformsA.get(1).start(),
                 platformsA.get(2).start());
-        network.addSwitch("A east", platformsA.get(0).end(), platformsA.get(1).end(), platformsA.get(2).end(),
-                ab1.start());
+        network.addTurnout("A east", ab1.start(), platformsA.get(0).end(), platformsA.get(1).end(),
+                platformsA.get(2).end());
         List<RailwayTrack> chain = List.of(ab1, curve1, climb, tunnel, curve2, ab3, platformB, fall, bc2, platformC, exit);
         for (int i = 0; i + 1 < chain.size(); i++) {
             network.addSwitch("joint " + (i + 1), chain.get(i).end(), chain.get(i + 1).start());
