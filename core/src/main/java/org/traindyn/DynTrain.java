@@ -161,6 +161,24 @@ public class DynTrain extends Train implements DynamicTrain {
     }
 
     @Override
+    void authorityGrew() {
+        if (isDrivenByDynamics()) {
+            requestRecalculation(0.0);
+        }
+    }
+
+    @Override
+    double maxSpeedMps() {
+        return characteristics.maxSpeedMps();
+    }
+
+    @Override
+    double nominalDecelerationMps2() {
+        double other = -characteristics.vehicleResistance().forceN(0.0);
+        return Math.max(0.05, -characteristics.braking().brakingAcceleration(other, characteristics.equivalentMassKg()));
+    }
+
+    @Override
     void left() {
         cancelRecalculation();
     }

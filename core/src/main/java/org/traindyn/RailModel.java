@@ -2,11 +2,16 @@ package org.traindyn;
 
 import java.util.ArrayList;
 import java.util.Collections;
+import java.util.IdentityHashMap;
+import java.util.Map;
+import java.util.Set;
+import java.util.function.Consumer;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import org.traindyn.kernel.CyclicEvent;
 import org.traindyn.kernel.Simulation;
+import org.traindyn.network.Interlocking;
 import org.traindyn.network.NetworkOccupancy;
 import org.traindyn.network.RailwayNetwork;
 
@@ -25,6 +30,12 @@ public final class RailModel {
     private final Simulation simulation;
     private final RailwayNetwork network;
     private final NetworkOccupancy occupancy;
+    private final Interlocking interlocking;
+    private Consumer<Deadlock> deadlockHandler = d -> {
+        throw new DeadlockException(d);
+    };
+    private boolean retrying;
+    private boolean retryAgain;
     private final List<Train> trains = new ArrayList<>();
     private final List<Runnable> supervisionHooks = new ArrayList<>();
     private final CyclicEvent supervision;
@@ -34,6 +45,7 @@ public final class RailModel {
         this.simulation = simulation;
         this.network = network;
         this.occupancy = new NetworkOccupancy(network);
+        this.interlocking = new Interlocking(network);
         this.supervision = simulation.scheduleCyclic(0.0, supervisionPeriodS, this::supervise);
     }
 
@@ -101,6 +113,40 @@ public final class RailModel {
         return occupancy;
     }
 
+    /** @return the route reservations: which track is set for which train */
+    public Interlocking interlocking() {
+        return interlocking;
+    }
+
+    /**
+     * Sets what happens when trains wait for each other in a cycle: by default a
+     * {@link DeadlockException} naming the trains and the track each waits for stops the run.
+     *
+     * @param handler receives each deadlock once it has formed (all its trains standing)
+     */
+    public void onDeadlock(Consumer<Deadlock> handler) {
+        this.deadlockHandler = Objects.requireNonNull(handler, "handler");
+    }
+
+    /** Lets every train waiting for a route ask again: some were released just now. */
+    void routesReleased() {
+        if (retrying) {
+            retryAgain = true;
+            return;
+        }
+        retrying = true;
+        try {
+            do {
+                retryAgain = false;
+                for (int i = 0; i < trains.size(); i++) {
+                    trains.get(i).retryRoute();
+                }
+            } while (retryAgain);
+        } finally {
+            retrying = false;
+        }
+    }
+
     /** @return the trains on the network, in the order they entered */
     public List<Train> trains() {
         return Collections.unmodifiableList(trains);
@@ -152,6 +198,75 @@ public final class RailModel {
         for (int i = 0; i < supervisionHooks.size(); i++) {
             supervisionHooks.get(i).run();
         }
+        findDeadlock();
+    }
+
+    /**
+     * Looks for trains standing still that wait for routes held by one another in a cycle: none of
+     * them can ever move again by itself.
+     */
+    private void findDeadlock() {
+        Map<Train, Set<Object>> waitsFor = new IdentityHashMap<>();
+        for (Train t : trains) {
+            if (t.isWaitingForRoute() && t.getSpeed() == 0.0) {
+                Set<Object> blockers = Collections.newSetFromMap(new IdentityHashMap<>());
+                interlocking.blockersOf(t, blockers);
+                waitsFor.put(t, blockers);
+            }
+        }
+        if (waitsFor.isEmpty()) {
+            return;
+        }
+        // Depth-first search for a cycle among waiting trains only: a blocker that is moving will release.
+        Map<Train, Integer> state = new IdentityHashMap<>();
+        for (Train start : trains) {
+            List<Train> cycle = cycleFrom(start, waitsFor, state, new ArrayList<>());
+            if (cycle != null) {
+                List<String> waits = new ArrayList<>();
+                for (Train t : cycle) {
+                    waits.add(t + " waits for " + interlocking.refusalOf(t));
+                }
+                deadlockHandler.accept(new Deadlock(simulation.time(), cycle, waits));
+                return;
+            }
+        }
+    }
+
+    private static List<Train> cycleFrom(Train t, Map<Train, Set<Object>> waitsFor, Map<Train, Integer> state,
+                                         List<Train> path) {
+        Set<Object> next = waitsFor.get(t);
+        if (next == null) {
+            return null;
+        }
+        Integer st = state.get(t);
+        if (st != null) {
+            if (st == 1) {
+                return new ArrayList<>(path.subList(indexOfIdentity(path, t), path.size()));
+            }
+            return null;
+        }
+        state.put(t, 1);
+        path.add(t);
+        for (Object o : next) {
+            if (o instanceof Train) {
+                List<Train> c = cycleFrom((Train) o, waitsFor, state, path);
+                if (c != null) {
+                    return c;
+                }
+            }
+        }
+        path.remove(path.size() - 1);
+        state.put(t, 2);
+        return null;
+    }
+
+    private static int indexOfIdentity(List<Train> list, Train t) {
+        for (int i = 0; i < list.size(); i++) {
+            if (list.get(i) == t) {
+                return i;
+            }
+        }
+        return -1;
     }
 
     @Override

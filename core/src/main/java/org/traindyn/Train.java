@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import org.traindyn.kernel.TimeoutEvent;
+import org.traindyn.network.Interlocking;
 import org.traindyn.network.Direction;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
@@ -46,6 +47,19 @@ public class Train {
     private Runnable onArrival;
     private final ConstantRateDriver driver = new ConstantRateDriver();
     private final TimeoutEvent milestone;
+    /** When the rear passes the next place where a reservation behind it can be released. */
+    private final TimeoutEvent release;
+
+    /** Route distance up to which the track is reserved for this train: its movement authority, m. */
+    private double authorityM;
+    /** True if the authority ends at a signal or the route's end (a place that stays where it is). */
+    private boolean authorityFixed = true;
+    /** The route distances of the signals on the route, for its direction; empty on moving block. */
+    private double[] signalsM = new double[0];
+    /** True while the authority falls short of what the train needs because track ahead is taken. */
+    private boolean waitingForRoute;
+    /** Since when the train has stood waiting for a route, s (NaN while it is not). */
+    private double waitingSinceS = Double.NaN;
 
     /**
      * Creates a train that is not yet on the network.
@@ -59,6 +73,7 @@ public class Train {
         this.name = Objects.requireNonNull(name, "name");
         this.lengthM = positive("length (m)", lengthM);
         this.milestone = new TimeoutEvent(model.simulation(), this::milestoneReached);
+        this.release = new TimeoutEvent(model.simulation(), this::rearPassedReleasePoint);
     }
 
     // ---------------------------------------------------------------- settings
@@ -229,8 +244,18 @@ public class Train {
                     "%s (length %s m) does not fit on %s behind its head at %s m: only %s m of track behind it",
                     this, lengthM, track, head.offsetM(), s));
         }
+        if (model.interlocking().reserveAsFarAsFree(this, r, s - lengthM, s) < s - EPS_M) {
+            String why = model.interlocking().refusalOf(this);
+            model.interlocking().releaseAll(this);
+            throw new IllegalStateException(String.format(Locale.ROOT,
+                    "%s cannot enter %s at %s m: the track under it is reserved for another train: %s", this, track,
+                    head.offsetM(), why));
+        }
         model.occupancy().occupy(this, r, s, lengthM);
         route = r;
+        signalsM = model.network().signalDistancesAlong(r);
+        authorityM = s;
+        authorityFixed = true;
         motion = new Motion(model.time(), s, speedMps, 0.0, speedMps);
         stopTargetM = r.length();
         targetM = Double.NaN;
@@ -251,7 +276,10 @@ public class Train {
         }
         motion = Motion.standing(model.time(), headAt(model.time()));
         model.occupancy().release(this);
+        model.interlocking().releaseAll(this);
         milestone.cancel();
+        release.cancel();
+        waitingForRoute = false;
         onNetwork = false;
         onArrival = null;
         model.removed(this);
@@ -353,9 +381,35 @@ public class Train {
         stopTargetM = stopAtTarget ? targetM : Double.POSITIVE_INFINITY;
         onArrival = arrival;
         driver.brakingForStop = false;
+        signalsM = model.network().signalDistancesAlong(newRoute);
+        // What is reserved ahead on the new route stays the train's; whatever lies off it is released.
+        double rear = Math.max(0.0, newHead - lengthM);
+        model.interlocking().retainAhead(this, newRoute, rear);
+        authorityM = Math.max(newHead, model.interlocking().reservedUpTo(this, newRoute, rear));
+        authorityFixed = true;
         updateOccupancy();
+        updateAuthority();
         moveStarted();
         checkArrival();
+    }
+
+    /**
+     * Refuses a stop at the end of a route that leaves the train's rear off the target's track
+     * (a train too long for a platform or a loop would foul the track before it).
+     *
+     * @param r a route made by {@link #routeTo} or {@link #routeAlong}
+     * @throws IllegalArgumentException naming the train, the track and both lengths
+     */
+    public void checkFitsOnTargetTrack(TrackRoute r) {
+        double target = r.endDistanceM();
+        TrackRoute.Leg leg = r.leg(r.legIndexAt(target));
+        double behind = target - leg.startM();
+        if (behind < lengthM - EPS_M) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "%s (%.1f m long) does not fit on %s (%.1f m) behind its target at %.1f m on it: only %.1f m"
+                            + " of the track lie behind the target, so its rear would foul the track before",
+                    this, lengthM, leg.track(), leg.length(), leg.offsetAt(target), behind));
+        }
     }
 
     /** Called once a move has started; a plain train plans its motion. */
@@ -384,6 +438,7 @@ public class Train {
         motion = new Motion(now, headAt(now), motion.speedAt(now), accelerationMps2, speedMps);
         updateOccupancy();
         scheduleMilestone(Double.POSITIVE_INFINITY);
+        scheduleRelease();
     }
 
     /**
@@ -399,7 +454,138 @@ public class Train {
         updateOccupancy();
         double s = headAt(model.time());
         double free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
-        return Math.min(stopTargetM - s, free - model.safetyMarginM());
+        return Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - model.safetyMarginM());
+    }
+
+    // ---------------------------------------------------------------- route reservation
+
+    /**
+     * Extends the movement authority as far ahead as the train needs, block by block where its
+     * route has signals (each block from one signal to the next, all or nothing, for this train
+     * alone) and as far as is free on moving block, after releasing what lies behind its rear.
+     *
+     * @return true if the authority grew
+     */
+    boolean updateAuthority() {
+        if (!onNetwork) {
+            return false;
+        }
+        Interlocking il = model.interlocking();
+        double s = headAt(model.time());
+        il.retainAhead(this, route, Math.max(0.0, s - lengthM));
+        double before = authorityM;
+        // A train needs its route up to where its (last) move stops it, or to the route's end.
+        double needed = stopsAtTarget && !Double.isNaN(targetM) ? targetM : route.length();
+        double horizon = Math.min(needed, s + approachDistanceM());
+        boolean blocked = false;
+        for (int guard = 0; authorityM < horizon - EPS_M && guard < 100_000; guard++) {
+            if (signalsM.length == 0) {
+                double reach = il.reserveAsFarAsFree(this, route, authorityM, horizon);
+                blocked = reach < horizon - EPS_M;
+                // Cut short by another train's reservation, the end is that train's and may move.
+                authorityFixed = !blocked;
+                authorityM = Math.max(authorityM, reach);
+                break;
+            }
+            double next = nextSignalAfter(authorityM);
+            if (!il.reserveBlock(this, route, authorityM, next)) {
+                blocked = true;
+                break;
+            }
+            authorityM = next;
+            authorityFixed = true;
+        }
+        waitingForRoute = blocked;
+        if (!blocked || motion.speedAt(model.time()) > 0.0) {
+            waitingSinceS = Double.NaN;
+        } else if (Double.isNaN(waitingSinceS)) {
+            waitingSinceS = model.time();
+        }
+        scheduleRelease();
+        return authorityM > before + EPS_M;
+    }
+
+    /** The next signal beyond a route distance, or the route's end: where the block from there ends. */
+    private double nextSignalAfter(double d) {
+        for (double x : signalsM) {
+            if (x > d + EPS_M) {
+                return Math.min(x, route.length());
+            }
+        }
+        return route.length();
+    }
+
+    /**
+     * How far ahead the train asks for its route: more than its braking distance from the speed it
+     * may reach, so that a route that can be set is set before the train would have to brake for it.
+     *
+     * @return metres ahead of the head
+     */
+    double approachDistanceM() {
+        double v = Math.max(motion.speedAt(model.time()), Math.min(moveCruiseMps, maxSpeedMps()));
+        return 1.5 * v * v / (2.0 * nominalDecelerationMps2()) + 10.0 * v + 100.0;
+    }
+
+    /** @return the train's own maximum speed, m/s (a plain train: its cruise speed) */
+    double maxSpeedMps() {
+        return Math.max(getCruiseSpeedMps(), moveCruiseMps);
+    }
+
+    /** @return the deceleration its brakes give at rest on level track, m/s² (a plain train: its constant rate) */
+    double nominalDecelerationMps2() {
+        return decelerationMps2;
+    }
+
+    /**
+     * Schedules the moment the rear passes the next signal or switch behind the head, where
+     * the block or the switch behind it can be released for the next train.
+     */
+    private void scheduleRelease() {
+        release.cancel();
+        double rear = headAt(model.time()) - lengthM;
+        double point = Double.POSITIVE_INFINITY;
+        for (double x : signalsM) {
+            if (x > rear + EPS_M) {
+                point = x;
+                break;
+            }
+        }
+        int leg = route.legIndexAt(Math.max(0.0, Math.min(rear, route.length())));
+        if (leg + 1 < route.legCount()) {
+            point = Math.min(point, route.leg(leg).endM());
+        }
+        if (Double.isFinite(point)) {
+            double t = motion.timeAtPosition(point + lengthM + EPS_M);
+            if (Double.isFinite(t)) {
+                release.scheduleAt(Math.max(t, model.time()));
+            }
+        }
+    }
+
+    private void rearPassedReleasePoint() {
+        if (!onNetwork) {
+            return;
+        }
+        updateOccupancy();
+        if (model.interlocking().retainAhead(this, route, Math.max(0.0, headAt(model.time()) - lengthM))) {
+            model.routesReleased();
+        }
+        scheduleRelease();
+    }
+
+    /** @return true while the train's authority falls short of what it needs because track ahead is taken */
+    public boolean isWaitingForRoute() {
+        return onNetwork && waitingForRoute;
+    }
+
+    /** @return since when the train has stood still waiting for a route, s (NaN if it is not) */
+    public double waitingSinceS() {
+        return waitingSinceS;
+    }
+
+    /** @return its movement authority: how far along its route the track is reserved for it, m */
+    public double getAuthorityDistanceM() {
+        return onNetwork ? authorityM : Double.NaN;
     }
 
     /**
@@ -409,7 +595,23 @@ public class Train {
      * @return metres ahead of the head (negative after an overrun), +∞ if nowhere
      */
     double distanceToStopTargetM() {
-        return onNetwork ? stopTargetM - headAt(model.time()) : 0.0;
+        if (!onNetwork) {
+            return 0.0;
+        }
+        double s = headAt(model.time());
+        return Math.min(stopTargetM - s, authorityFixed ? toAuthority(s) : Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * Metres from the head to the end of the movement authority (less the safety margin where that
+     * end is another train's), or +∞ where a move that runs on reaches the end of its route with it:
+     * there the next block takes the train over.
+     */
+    private double toAuthority(double s) {
+        if (onArrival != null && !stopsAtTarget && authorityM >= route.length() - EPS_M) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return authorityM - s - (authorityFixed ? 0.0 : model.safetyMarginM());
     }
 
     void updateOccupancy() {
@@ -420,11 +622,30 @@ public class Train {
 
     /** The cyclic supervision: re-plan a plain train, look for the arrival of a dynamic one. */
     void supervise() {
+        boolean grew = updateAuthority();
         if (isDrivenByDynamics()) {
+            if (grew) {
+                authorityGrew();
+            }
             checkArrival();
         } else {
             replan();
         }
+    }
+
+    /** Asks the train's route ahead again once other trains have released some (it was waiting). */
+    void retryRoute() {
+        if (onNetwork && waitingForRoute && updateAuthority()) {
+            if (isDrivenByDynamics()) {
+                authorityGrew();
+            } else {
+                replan();
+            }
+        }
+    }
+
+    /** Called when the movement authority has grown; a train moved by the dynamics is planned again. */
+    void authorityGrew() {
     }
 
     private void milestoneReached() {
@@ -453,6 +674,7 @@ public class Train {
         driver.plan(now, headAt(now), v, distanceToStopM(), cruise, accelerationMps2, decelerationMps2);
         motion = driver.motion;
         scheduleMilestone(driver.replanAtS);
+        scheduleRelease();
         checkArrival();
     }
 

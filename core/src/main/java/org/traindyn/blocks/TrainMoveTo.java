@@ -196,7 +196,14 @@ public final class TrainMoveTo<T extends Train> extends TrainBlock<T> {
             throw new IllegalStateException(this + " has no target: call target(...) or route(...)");
         }
         RailwayTrack to = Objects.requireNonNull(target.apply(train), "target track chosen by " + this);
-        routeFor(train, to); // refuses an impossible move before the train is taken in
+        TrackRoute planned = routeFor(train, to); // refuses an impossible move before the train is taken in
+        if (finish == Finish.STOP_AT_TARGET) {
+            try {
+                train.checkFitsOnTargetTrack(planned);
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException(this + ": " + e.getMessage(), e);
+            }
+        }
         double before = requiredSpeed(train);
         onEnter.accept(train);
         double after = requiredSpeed(train);

@@ -3,6 +3,7 @@ package org.traindyn.blocks;
 import java.util.ArrayDeque;
 import java.util.Arrays;
 import java.util.Deque;
+import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
@@ -11,6 +12,7 @@ import java.util.function.Supplier;
 import org.traindyn.RailModel;
 import org.traindyn.Train;
 import org.traindyn.network.Direction;
+import org.traindyn.network.TrackRoute;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.TrackPosition;
 
@@ -192,11 +194,17 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         }
     }
 
+    /** No train on the place, and none of it reserved for another train (or for one coming the other way). */
     private boolean placeIsFree(T train) {
         int sign = entry.direction().sign();
         double head = entry.offsetM() + sign * model().safetyMarginM();
         double tail = entry.offsetM() - sign * train.getLengthM();
-        return model().occupancy().isFree(entry.track(), tail, head, null);
+        if (!model().occupancy().isFree(entry.track(), tail, head, null)) {
+            return false;
+        }
+        TrackRoute r = model().network().route(entry.direction(), List.of(entry.track()));
+        double s = entry.direction() == Direction.FORWARD ? entry.offsetM() : entry.track().length() - entry.offsetM();
+        return model().interlocking().isFree(train, r, s - train.getLengthM(), s, false);
     }
 
     /** @return trains made so far */

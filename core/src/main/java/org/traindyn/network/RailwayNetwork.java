@@ -25,6 +25,9 @@ public final class RailwayNetwork {
     private final Map<RailwayTrack, Integer> trackIndex = new IdentityHashMap<>();
     private final Map<String, RailwayTrack> tracksById = new HashMap<>();
     private final Map<String, RailwaySwitch> switchesById = new HashMap<>();
+    private final Map<String, Signal> signalsById = new HashMap<>();
+    private final Map<RailwayTrack, List<Signal>> signalsByTrack = new IdentityHashMap<>();
+    private final List<Signal> signals = new ArrayList<>();
     // switchByNode[2 * trackIndex + end.ordinal()]: the switch joining that track end, or null
     private final List<RailwaySwitch> switchByNode = new ArrayList<>();
 
@@ -180,6 +183,97 @@ public final class RailwayNetwork {
     public RailwaySwitch addDoubleSlip(String id, TrackEndpoint a1, TrackEndpoint b1, TrackEndpoint a2,
                                        TrackEndpoint b2) {
         return addSwitch(RailwaySwitch.doubleSlip(id, a1, b1, a2, b2));
+    }
+
+    /**
+     * Adds a signal for trains running one way along a track.
+     *
+     * @param id a new signal id
+     * @param track a track of this network
+     * @param offsetM where it stands, m from the track's START (0 … length)
+     * @param direction the direction of travel it is for
+     * @return the signal
+     */
+    public Signal addSignal(String id, RailwayTrack track, double offsetM, Direction direction) {
+        if (id == null || id.isBlank()) {
+            throw new IllegalArgumentException("a signal needs a non-blank id, got " + (id == null ? "null" : "'" + id + "'"));
+        }
+        if (signalsById.containsKey(id)) {
+            throw new IllegalArgumentException("the network already has a signal with id '" + id + "'");
+        }
+        checkInNetwork(Objects.requireNonNull(track, "signal '" + id + "': track"));
+        if (!(offsetM >= 0.0 && offsetM <= track.length())) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "signal '%s' at %s m is off %s (0 … %s m)", id, offsetM, track, track.length()));
+        }
+        Signal sg = new Signal(id, track, offsetM, Objects.requireNonNull(direction, "signal '" + id + "': direction"));
+        signalsById.put(id, sg);
+        signals.add(sg);
+        List<Signal> on = signalsByTrack.computeIfAbsent(track, t -> new ArrayList<>());
+        on.add(sg);
+        on.sort((a, b) -> Double.compare(a.offsetM(), b.offsetM()));
+        return sg;
+    }
+
+    /** @return the signals in the order added, unmodifiable */
+    public List<Signal> signals() {
+        return Collections.unmodifiableList(signals);
+    }
+
+    /**
+     * The signal with an id.
+     *
+     * @param id the id
+     * @return the signal
+     * @throws IllegalArgumentException if there is none
+     */
+    public Signal signal(String id) {
+        Signal sg = signalsById.get(id);
+        if (sg == null) {
+            throw new IllegalArgumentException("the network has no signal with id '" + id + "'");
+        }
+        return sg;
+    }
+
+    /**
+     * The signals a train meets along a route, for its direction of travel on each track.
+     *
+     * @param route the route
+     * @return their route distances, m, increasing (a signal counted once)
+     */
+    public double[] signalDistancesAlong(TrackRoute route) {
+        List<Double> out = new ArrayList<>();
+        for (TrackRoute.Leg leg : route.legs()) {
+            List<Signal> on = signalsByTrack.get(leg.track());
+            if (on == null) {
+                continue;
+            }
+            for (Signal sg : on) {
+                if (sg.direction() == leg.direction()) {
+                    double d = leg.distanceAt(sg.offsetM());
+                    if (out.isEmpty() || d > out.get(out.size() - 1) + 1e-9) {
+                        out.add(d);
+                    }
+                }
+            }
+        }
+        double[] a = new double[out.size()];
+        for (int i = 0; i < a.length; i++) {
+            a[i] = out.get(i);
+        }
+        Arrays.sort(a);
+        return a;
+    }
+
+    /**
+     * The signals on a track, for drawing or reports.
+     *
+     * @param track a track
+     * @return its signals by offset, unmodifiable (empty if none)
+     */
+    public List<Signal> signalsOn(RailwayTrack track) {
+        List<Signal> on = signalsByTrack.get(track);
+        return on == null ? List.of() : Collections.unmodifiableList(on);
     }
 
     /** @return the tracks in the order added, unmodifiable */

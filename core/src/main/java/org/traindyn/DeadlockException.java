@@ -1,0 +1,22 @@
+package org.traindyn;
+
+/** Thrown when trains wait for each other in a cycle (the default of {@link RailModel#onDeadlock}). */
+public final class DeadlockException extends IllegalStateException {
+
+    private static final long serialVersionUID = 1L;
+
+    private final transient Deadlock deadlock;
+
+    /**
+     * @param deadlock what was found
+     */
+    public DeadlockException(Deadlock deadlock) {
+        super(deadlock.toString());
+        this.deadlock = deadlock;
+    }
+
+    /** @return the trains and what each waits for */
+    public Deadlock deadlock() {
+        return deadlock;
+    }
+}

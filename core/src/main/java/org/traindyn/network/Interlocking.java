@@ -1,0 +1,454 @@
+package org.traindyn.network;
+
+import java.util.ArrayList;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Set;
+
+/**
+ * Route reservation: which stretches of track and which switches are set for which train. A train
+ * (any owner object) may run only on track reserved for it. A request is either for a block (from a
+ * signal to the next: all of it or nothing, and exclusive: no other reservation may overlap it) or,
+ * on a line without signals (moving block), for as much of a stretch as is free, shared with trains
+ * running the same way (they keep apart by braking curves on each other's rear) and closed to every
+ * train running the other way. Reservations are released behind the train's rear as it runs on.
+ * One per simulation; not thread-safe.
+ */
+public final class Interlocking {
+
+    /** Overlaps up to this length, in metres, are rounding. */
+    private static final double TOLERANCE_M = 1e-6;
+
+    private final RailwayNetwork network;
+    private final Map<Object, Holder> holders = new IdentityHashMap<>();
+    private final Map<RailwayTrack, List<Piece>> byTrack = new IdentityHashMap<>();
+    private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
+
+    /**
+     * @param network the network whose tracks are reserved
+     */
+    public Interlocking(RailwayNetwork network) {
+        this.network = Objects.requireNonNull(network, "network");
+    }
+
+    /** What one owner holds, and what its last refused request was refused for. */
+    private static final class Holder {
+        final Object owner;
+        final List<Piece> pieces = new ArrayList<>();
+        final List<Lock> locks = new ArrayList<>();
+        final List<Object> blockers = new ArrayList<>();
+        String refusal = "";
+
+        Holder(Object owner) {
+            this.owner = owner;
+        }
+    }
+
+    /** A reserved interval of track offsets, for one direction of travel. */
+    private static final class Piece {
+        final Holder holder;
+        final RailwayTrack track;
+        double lo;
+        double hi;
+        final Direction direction;
+        final boolean exclusive;
+
+        Piece(Holder holder, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive) {
+            this.holder = holder;
+            this.track = track;
+            this.lo = lo;
+            this.hi = hi;
+            this.direction = direction;
+            this.exclusive = exclusive;
+        }
+    }
+
+    /** A switch set for a passage from one of its ends to another. */
+    private static final class Lock {
+        final Holder holder;
+        final RailwaySwitch sw;
+        final TrackEndpoint from;
+        final TrackEndpoint to;
+        final boolean exclusive;
+
+        Lock(Holder holder, RailwaySwitch sw, TrackEndpoint from, TrackEndpoint to, boolean exclusive) {
+            this.holder = holder;
+            this.sw = sw;
+            this.from = from;
+            this.to = to;
+            this.exclusive = exclusive;
+        }
+
+        boolean sharableWith(boolean otherExclusive, TrackEndpoint otherFrom, TrackEndpoint otherTo) {
+            return !exclusive && !otherExclusive && from.equals(otherFrom) && to.equals(otherTo);
+        }
+    }
+
+    private Holder holder(Object owner) {
+        return holders.computeIfAbsent(Objects.requireNonNull(owner, "owner"), Holder::new);
+    }
+
+    // ---------------------------------------------------------------- requests
+
+    /**
+     * Reserves a whole block for an owner, exclusively: every stretch of track and every switch on
+     * it must be reserved by nobody else. All or nothing.
+     *
+     * @param owner the train
+     * @param route its route
+     * @param fromM where the block begins, metres along the route
+     * @param toM where it ends
+     * @return true if it is now reserved for the owner
+     */
+    public boolean reserveBlock(Object owner, TrackRoute route, double fromM, double toM) {
+        Holder h = holder(owner);
+        h.blockers.clear();
+        h.refusal = "";
+        double reach = firstConflict(h, route, fromM, toM, true);
+        if (reach < toM - TOLERANCE_M) {
+            return false;
+        }
+        add(h, route, fromM, toM, true);
+        return true;
+    }
+
+    /**
+     * Reserves as much of a stretch as is free for a train running on moving block: shared with
+     * trains running the same way, refused where any other reservation runs the other way or is a block.
+     *
+     * @param owner the train
+     * @param route its route
+     * @param fromM where the stretch begins, metres along the route
+     * @param toM where it should end
+     * @return how far it is now reserved, metres along the route (at least {@code fromM})
+     */
+    public double reserveAsFarAsFree(Object owner, TrackRoute route, double fromM, double toM) {
+        Holder h = holder(owner);
+        h.blockers.clear();
+        h.refusal = "";
+        double reach = Math.max(fromM, Math.min(toM, firstConflict(h, route, fromM, toM, false)));
+        if (reach > fromM + TOLERANCE_M) {
+            add(h, route, fromM, reach, false);
+        }
+        return reach;
+    }
+
+    /**
+     * Whether a stretch could be reserved now (nothing is reserved by asking).
+     *
+     * @param owner the train that would reserve it
+     * @param route the route
+     * @param fromM start, metres along the route
+     * @param toM end
+     * @param exclusive a block (true) or a moving-block stretch (false)
+     * @return true if free for it
+     */
+    public boolean isFree(Object owner, TrackRoute route, double fromM, double toM, boolean exclusive) {
+        Holder h = holders.get(owner);
+        Holder probe = h != null ? h : new Holder(owner);
+        List<Object> saved = new ArrayList<>(probe.blockers);
+        String savedRefusal = probe.refusal;
+        boolean free = firstConflict(probe, route, fromM, toM, exclusive) >= toM - TOLERANCE_M;
+        probe.blockers.clear();
+        probe.blockers.addAll(saved);
+        probe.refusal = savedRefusal;
+        return free;
+    }
+
+    /**
+     * The first place of a stretch that conflicts with another owner's reservation, noting the
+     * owners in the way; +∞ if none.
+     */
+    private double firstConflict(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
+        double first = Double.POSITIVE_INFINITY;
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
+        for (int i = firstLeg; i < route.legCount(); i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            if (leg.startM() >= toM - TOLERANCE_M) {
+                break;
+            }
+            double a = Math.max(fromM, leg.startM());
+            double b = Math.min(toM, leg.endM());
+            if (b - a > TOLERANCE_M) {
+                double lo = Math.min(leg.offsetAt(a), leg.offsetAt(b));
+                double hi = Math.max(leg.offsetAt(a), leg.offsetAt(b));
+                List<Piece> on = byTrack.get(leg.track());
+                for (int k = 0; on != null && k < on.size(); k++) {
+                    Piece p = on.get(k);
+                    if (p.holder == h || Math.min(hi, p.hi) - Math.max(lo, p.lo) <= TOLERANCE_M) {
+                        continue;
+                    }
+                    if (exclusive || p.exclusive || p.direction != leg.direction()) {
+                        double at = leg.distanceAt(leg.direction() == Direction.FORWARD ? Math.max(lo, p.lo)
+                                : Math.min(hi, p.hi));
+                        first = Math.min(first, Math.max(at, fromM));
+                        note(h, p.holder.owner, String.format(Locale.ROOT, "%s %.1f-%.1f m", leg.track().id(),
+                                Math.max(lo, p.lo), Math.min(hi, p.hi)));
+                    }
+                }
+            }
+            // The switch at this leg's far end, if the stretch runs on through it.
+            if (i + 1 < route.legCount() && leg.endM() >= fromM - TOLERANCE_M && leg.endM() < toM - TOLERANCE_M) {
+                TrackEndpoint out = leg.track().endpoint(leg.direction().exitEnd());
+                RailwaySwitch sw = network.switchAt(out).orElse(null);
+                TrackRoute.Leg next = route.leg(i + 1);
+                TrackEndpoint in = next.track().endpoint(next.direction().entryEnd());
+                List<Lock> held = sw == null ? null : locks.get(sw);
+                for (int k = 0; held != null && k < held.size(); k++) {
+                    Lock l = held.get(k);
+                    if (l.holder != h && !l.sharableWith(exclusive, out, in)) {
+                        first = Math.min(first, Math.max(leg.endM(), fromM));
+                        note(h, l.holder.owner, "switch " + sw.id());
+                    }
+                }
+            }
+        }
+        return first;
+    }
+
+    private static void note(Holder h, Object blocker, String what) {
+        if (!containsIdentity(h.blockers, blocker)) {
+            h.blockers.add(blocker);
+        }
+        if (h.refusal.isEmpty()) {
+            h.refusal = what + " (" + blocker + ")";
+        }
+    }
+
+    private void add(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
+        for (int i = firstLeg; i < route.legCount(); i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            if (leg.startM() >= toM - TOLERANCE_M) {
+                break;
+            }
+            double a = Math.max(fromM, leg.startM());
+            double b = Math.min(toM, leg.endM());
+            if (b - a > TOLERANCE_M) {
+                double lo = Math.max(0.0, Math.min(leg.offsetAt(a), leg.offsetAt(b)));
+                double hi = Math.min(leg.length(), Math.max(leg.offsetAt(a), leg.offsetAt(b)));
+                Piece p = new Piece(h, leg.track(), lo, hi, leg.direction(), exclusive);
+                h.pieces.add(p);
+                byTrack.computeIfAbsent(leg.track(), t -> new ArrayList<>()).add(p);
+            }
+            if (i + 1 < route.legCount() && leg.endM() >= fromM - TOLERANCE_M && leg.endM() < toM - TOLERANCE_M) {
+                TrackEndpoint out = leg.track().endpoint(leg.direction().exitEnd());
+                RailwaySwitch sw = network.switchAt(out).orElse(null);
+                if (sw != null && sw.kind() != RailwaySwitch.Kind.JOINT) {
+                    TrackRoute.Leg next = route.leg(i + 1);
+                    Lock l = new Lock(h, sw, out, next.track().endpoint(next.direction().entryEnd()), exclusive);
+                    h.locks.add(l);
+                    locks.computeIfAbsent(sw, x -> new ArrayList<>()).add(l);
+                }
+            }
+        }
+    }
+
+    private static double clampToRoute(TrackRoute route, double d) {
+        return Math.min(Math.max(d, 0.0), route.length());
+    }
+
+    // ---------------------------------------------------------------- releases
+
+    /**
+     * Keeps of an owner's reservations only what lies ahead of a point of its route (its rear) and
+     * releases the rest: the track behind it and the switches it has passed.
+     *
+     * @param owner the train
+     * @param route its route (it includes the tracks under the train)
+     * @param rearM its rear, metres along the route
+     * @return true if anything was released
+     */
+    public boolean retainAhead(Object owner, TrackRoute route, double rearM) {
+        Holder h = holders.get(owner);
+        if (h == null) {
+            return false;
+        }
+        boolean released = false;
+        for (int k = h.pieces.size() - 1; k >= 0; k--) {
+            Piece p = h.pieces.get(k);
+            double keepLo = Double.POSITIVE_INFINITY;
+            double keepHi = Double.NEGATIVE_INFINITY;
+            for (int i = route.legIndexAt(clampToRoute(route, rearM)); i < route.legCount(); i++) {
+                TrackRoute.Leg leg = route.leg(i);
+                if (leg.track() != p.track) {
+                    continue;
+                }
+                double a = Math.max(rearM, leg.startM());
+                double lo = Math.min(leg.offsetAt(a), leg.offsetAt(leg.endM()));
+                double hi = Math.max(leg.offsetAt(a), leg.offsetAt(leg.endM()));
+                keepLo = Math.min(keepLo, Math.max(lo, p.lo));
+                keepHi = Math.max(keepHi, Math.min(hi, p.hi));
+            }
+            if (!(keepHi - keepLo > TOLERANCE_M)) {
+                remove(h, k);
+                released = true;
+            } else if (keepLo > p.lo + TOLERANCE_M || keepHi < p.hi - TOLERANCE_M) {
+                p.lo = keepLo;
+                p.hi = keepHi;
+                released = true;
+            }
+        }
+        for (int k = h.locks.size() - 1; k >= 0; k--) {
+            Lock l = h.locks.get(k);
+            if (!stillAhead(l, route, rearM)) {
+                h.locks.remove(k);
+                locks.get(l.sw).remove(l);
+                released = true;
+            }
+        }
+        return released;
+    }
+
+    /** Whether a locked passage through a switch lies ahead of the rear on the route. */
+    private static boolean stillAhead(Lock l, TrackRoute route, double rearM) {
+        for (int i = route.legIndexAt(clampToRoute(route, rearM)); i + 1 < route.legCount(); i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            if (leg.track().endpoint(leg.direction().exitEnd()).equals(l.from) && leg.endM() > rearM) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private void remove(Holder h, int k) {
+        Piece p = h.pieces.remove(k);
+        List<Piece> on = byTrack.get(p.track);
+        for (int i = 0; i < on.size(); i++) {
+            if (on.get(i) == p) {
+                on.remove(i);
+                break;
+            }
+        }
+    }
+
+    /**
+     * Releases everything an owner holds (it has left the network).
+     *
+     * @param owner the train
+     */
+    public void releaseAll(Object owner) {
+        Holder h = holders.remove(owner);
+        if (h == null) {
+            return;
+        }
+        for (int k = h.pieces.size() - 1; k >= 0; k--) {
+            remove(h, k);
+        }
+        for (Lock l : h.locks) {
+            locks.get(l.sw).remove(l);
+        }
+        h.locks.clear();
+    }
+
+    // ---------------------------------------------------------------- queries
+
+    /**
+     * How far an owner holds the route from a point on, without a gap.
+     *
+     * @param owner the train
+     * @param route its route
+     * @param fromM where to start, metres along the route
+     * @return the end of the reserved stretch, metres along the route ({@code fromM} if nothing is)
+     */
+    public double reservedUpTo(Object owner, TrackRoute route, double fromM) {
+        Holder h = holders.get(owner);
+        if (h == null) {
+            return fromM;
+        }
+        double reach = fromM;
+        for (int i = route.legIndexAt(clampToRoute(route, fromM)); i < route.legCount(); i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            if (leg.endM() <= reach + TOLERANCE_M) {
+                continue;
+            }
+            double best = reach;
+            boolean grew = true;
+            while (grew) {
+                grew = false;
+                for (Piece p : h.pieces) {
+                    if (p.track != leg.track() || p.direction != leg.direction()) {
+                        continue;
+                    }
+                    double a = leg.distanceAt(leg.direction() == Direction.FORWARD ? p.lo : p.hi);
+                    double b = leg.distanceAt(leg.direction() == Direction.FORWARD ? p.hi : p.lo);
+                    if (a <= best + TOLERANCE_M && b > best + TOLERANCE_M) {
+                        best = b;
+                        grew = true;
+                    }
+                }
+            }
+            if (best < leg.endM() - TOLERANCE_M) {
+                return best;
+            }
+            reach = leg.endM();
+        }
+        return reach;
+    }
+
+    /**
+     * The owners in the way of the last request an owner made that was refused (or cut short).
+     *
+     * @param owner the train
+     * @param out receives them, each once
+     */
+    public void blockersOf(Object owner, Set<Object> out) {
+        Holder h = holders.get(owner);
+        if (h != null) {
+            for (Object b : h.blockers) {
+                out.add(b);
+            }
+        }
+    }
+
+    /**
+     * What was in the way of an owner's last refused request, for messages.
+     *
+     * @param owner the train
+     * @return e.g. {@code "L1 200.0-500.0 m (train 'b')"}, or empty
+     */
+    public String refusalOf(Object owner) {
+        Holder h = holders.get(owner);
+        return h == null ? "" : h.refusal;
+    }
+
+    /**
+     * Whether an owner holds anything.
+     *
+     * @param owner the train
+     * @return true if it holds a reservation
+     */
+    public boolean holdsAny(Object owner) {
+        Holder h = holders.get(owner);
+        return h != null && !h.pieces.isEmpty();
+    }
+
+    /**
+     * The reserved stretches of a track, for pictures and reports.
+     *
+     * @param track the track
+     * @return {lo, hi} offset pairs, m, with their owners in {@code owners}
+     * @param owners receives the owner of each stretch, in the same order
+     */
+    public List<double[]> reservationsOn(RailwayTrack track, List<Object> owners) {
+        List<double[]> out = new ArrayList<>();
+        List<Piece> on = byTrack.get(track);
+        for (int i = 0; on != null && i < on.size(); i++) {
+            out.add(new double[] {on.get(i).lo, on.get(i).hi});
+            owners.add(on.get(i).holder.owner);
+        }
+        return out;
+    }
+
+    private static boolean containsIdentity(List<Object> list, Object o) {
+        for (Object x : list) {
+            if (x == o) {
+                return true;
+            }
+        }
+        return false;
+    }
+}
