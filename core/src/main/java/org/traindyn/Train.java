@@ -380,7 +380,6 @@ public class Train {
         stopsAtTarget = stopAtTarget;
         stopTargetM = stopAtTarget ? targetM : Double.POSITIVE_INFINITY;
         onArrival = arrival;
-        driver.brakingForStop = false;
         signalsM = model.network().signalDistancesAlong(newRoute);
         // What is reserved ahead on the new route stays the train's; whatever lies off it is released.
         double rear = Math.max(0.0, newHead - lengthM);
@@ -671,7 +670,12 @@ public class Train {
         // Without a move under way a train never speeds up: it stands, or rolls on to where it must stop.
         double v = motion.speedAt(now);
         double cruise = onArrival == null ? Math.min(moveCruiseMps, v) : moveCruiseMps;
-        driver.plan(now, headAt(now), v, distanceToStopM(), cruise, accelerationMps2, decelerationMps2);
+        double s = headAt(now);
+        double stop = distanceToStopM();
+        boolean moves = stop < distanceToStopTargetM() - 1e-6;
+        TrainDynamics td = model.simulation().findAttachment(TrainDynamics.class).orElse(null);
+        driver.plan(now, route, s, v, stop, moves, cruise, accelerationMps2, decelerationMps2, lengthM,
+                td == null ? null : td.lineLimits(route, Double.MAX_VALUE, lengthM), td == null ? 0 : td.featuresVersion());
         motion = driver.motion;
         scheduleMilestone(driver.replanAtS);
         scheduleRelease();

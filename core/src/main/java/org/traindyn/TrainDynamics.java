@@ -648,6 +648,40 @@ public final class TrainDynamics {
         return c;
     }
 
+    /** @return a number that changes whenever a track feature is registered or a setting changes */
+    long featuresVersion() {
+        return featuresVersion;
+    }
+
+    /**
+     * The line limits along a route: each track's own and the ones registered here.
+     *
+     * @param route the route
+     * @param maxSpeedMps the train's own maximum, m/s
+     * @param lengthM the train's length, m
+     * @return the limits with the rear-clearing rule
+     */
+    SpeedLimitProfile lineLimits(TrackRoute route, double maxSpeedMps, double lengthM) {
+        int n = route.legCount();
+        double[] starts = new double[n];
+        double[] ends = new double[n];
+        double[] limits = new double[n];
+        for (int i = 0; i < n; i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            starts[i] = leg.startM();
+            ends[i] = leg.endM();
+            limits[i] = leg.track().speedLimitMps();
+            TrackFeatures f = features.get(leg.track().shape());
+            if (f == null) {
+                f = features.get(leg.track());
+            }
+            if (f != null) {
+                limits[i] = Math.min(limits[i], f.speedLimitMps());
+            }
+        }
+        return SpeedLimitProfile.of(starts, ends, limits, maxSpeedMps, lengthM);
+    }
+
     /** The course of a host without a route: the track under its head, the same everywhere. */
     private Course trackCourse(TrainState st, DynamicTrain train, TrainCharacteristics tc) {
         Object key = train.getTrackKey();

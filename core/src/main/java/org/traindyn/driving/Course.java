@@ -376,10 +376,14 @@ public final class Course {
         limitEnvelope.advanceTo(positionM + EPS_M);
     }
 
-    /** The lowest braking curve ahead (lower limits and the stop) at a position, m/s. */
+    /**
+     * The lowest braking curve ahead (lower limits and the stop) at a position, m/s. Beyond its
+     * target a curve keeps its target speed (0 beyond the stop), so that the braking point's
+     * switching function stays continuous and monotonic over a whole step and no crossing is missed.
+     */
     double envelopeAt(double positionM) {
         double limit = limitEnvelope.speedAt(positionM);
-        return stopCurve == null || positionM >= stopM ? limit : Math.min(limit, stopCurve.speedAt(positionM));
+        return stopCurve == null ? limit : Math.min(limit, stopCurve.speedAt(positionM));
     }
 
     /** The curve that governs {@link #envelopeAt} there: the stop's or a lower limit's. */

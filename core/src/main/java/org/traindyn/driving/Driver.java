@@ -87,7 +87,8 @@ public final class Driver {
      * @param y state {s (m), v (m/s), W (J)} on the course, advanced in place
      * @param speedCapMps the speed the driver is told not to exceed, m/s (+∞ for the fastest run;
      *                    0 to brake to a halt now)
-     * @param maxDurationS the longest the piece may last, s, &gt; 0 (+∞: until an event)
+     * @param maxDurationS the longest the piece may last, s, &gt; 0 (+∞: until an event; a cruise that
+     *                     nothing ends then lasts for ever, its end position +∞)
      * @param stepS the longest integration step, s, &gt; 0
      * @return the piece (the driver's own object, overwritten by the next drive)
      */
@@ -246,9 +247,11 @@ public final class Driver {
                 ending = Piece.Ending.BRAKING_POINT;
             }
         }
-        if (Double.isInfinite(to)) {
-            throw new IllegalStateException("a cruise at " + v + " m/s from " + s + " m has no end: the course "
-                    + "needs a stop point or a time limit");
+        if (Double.isInfinite(to) && Double.isInfinite(maxDurationS)) {
+            // Nothing ahead ends the cruise and no time limit was given: it goes on for ever.
+            y[MotionIntegrator.POSITION] = Double.POSITIVE_INFINITY;
+            piece.constantAcceleration = true;
+            return finish(y, DrivingMode.CRUISING, Double.POSITIVE_INFINITY, Piece.Ending.TIME);
         }
         double dt = Math.min((to - s) / v, maxDurationS);
         y[MotionIntegrator.POSITION] = ending == Piece.Ending.TIME ? s + v * dt : to;
