@@ -7,7 +7,7 @@ public interface ActionTrain {
     /**
      * Acts on one train.
      *
-     * @param train a train registered with {@link TrainDynamics#addTrain(DynamicTrain)}
+     * @param train a train registered with {@link TrainDynamics#addTrain(TrainHost)}
      */
-    void action(DynamicTrain train);
+    void action(TrainHost train);
 }

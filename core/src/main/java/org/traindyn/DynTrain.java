@@ -11,7 +11,7 @@ import org.traindyn.units.Speed;
 
 /**
  * A train moved by its dynamics (the paper's DynTrain): once registered with
- * {@link TrainDynamics#addTrain(DynamicTrain)}, each calculation sets it a constant acceleration
+ * {@link TrainDynamics#addTrain(TrainHost)}, each calculation sets it a constant acceleration
  * and the speed to reach with it, which it then holds. It stands where
  * {@link #getDistanceToStop()} says: its stop target or a safety margin behind the train ahead.
  * While not registered it moves as a plain {@link Train}.
@@ -99,6 +99,17 @@ public class DynTrain extends Train implements DynamicTrain {
     }
 
     // ---------------------------------------------------------------- host side of DynamicTrain
+
+    /**
+     * A train of our kernel: 0 m/s at any time, re-planned within a period (it schedules the
+     * re-plans the dynamics asks for), offsets in metres, no stop of its own.
+     *
+     * @return {@link HostCapabilities#kernelTrain()}
+     */
+    @Override
+    public HostCapabilities hostCapabilities() {
+        return HostCapabilities.kernelTrain();
+    }
 
     /** {@inheritDoc} */
     @Override

@@ -4,10 +4,13 @@ import org.traindyn.network.ShapePolyLine;
 import org.traindyn.network.TrackRoute;
 
 /**
- * What {@link TrainDynamics} needs of a train to move it by the dynamics: its characteristics, its
- * speed, where its head is, and a way to tell it the speed to run at. Our {@link DynTrain}
- * implements it; so can a train class of another tool (an AnyLogic {@code Train} subclass) that
- * does not extend ours.
+ * The first host interface, kept so that hosts written against it still compile and run: it is a
+ * {@link TrainHost} whose methods are given here in terms of the older names. New hosts implement
+ * {@link TrainHost}: the older names ({@code getSpeed}, {@code setSpeed}, {@code getOffset}) are ones
+ * every AnyLogic agent already has, so an AnyLogic train type must not implement this interface.
+ * Whether such a host can be planned again within a period is learnt from the answers of
+ * {@link #requestRecalculation(double)}, as before; a host that knows may declare it by overriding
+ * {@link #hostCapabilities()}.
  *
  * <p>At every calculation {@link TrainDynamics#calculateSpeeds(double)} reads the speed and the
  * head's location, computes the motion until the next calculation, and calls
@@ -17,7 +20,7 @@ import org.traindyn.network.TrackRoute;
  *
  * <p>Units: metres, seconds, m/s, m/s².
  */
-public interface DynamicTrain {
+public interface DynamicTrain extends TrainHost {
 
     /** @return the train's characteristics (masses, traction, resistance, braking) */
     TrainCharacteristics getTrainCharacteristics();
@@ -103,7 +106,7 @@ public interface DynamicTrain {
     }
 
     /**
-     * Asks the host to call {@link TrainDynamics#recalculate(DynamicTrain, double)} for this train
+     * Asks the host to call {@link TrainDynamics#recalculate(TrainHost, double)} for this train
      * after a delay, so that a change of driving mode inside a calculation period (a braking point,
      * reaching the required speed, the start of a curve) happens at its exact time.
      *
@@ -112,5 +115,83 @@ public interface DynamicTrain {
      */
     default boolean requestRecalculation(double delayS) {
         return false;
+    }
+
+    // ---------------------------------------------------------------- TrainHost in terms of the older names
+
+    /** {@inheritDoc} Here: {@link #getTrainCharacteristics()}. */
+    @Override
+    default TrainCharacteristics trainCharacteristics() {
+        return getTrainCharacteristics();
+    }
+
+    /**
+     * {@inheritDoc} Here: 0 m/s at any time, offsets in metres, no stop of its own, and re-planning
+     * learnt from the answers of {@link #requestRecalculation(double)}.
+     */
+    @Override
+    default HostCapabilities hostCapabilities() {
+        return HostCapabilities.LEARNT_FROM_REQUESTS;
+    }
+
+    /** {@inheritDoc} Here: {@link #getSpeed()}. */
+    @Override
+    default double speedMps() {
+        return getSpeed();
+    }
+
+    /** {@inheritDoc} Here: {@link #setAcceleration(double)}, then {@link #setSpeed(double)}. */
+    @Override
+    default void driveMps(double accelerationMps2, double speedMps) {
+        setAcceleration(accelerationMps2);
+        setSpeed(speedMps);
+    }
+
+    /** {@inheritDoc} Here: {@link #getTrackKey()}. */
+    @Override
+    default Object trackKey() {
+        return getTrackKey();
+    }
+
+    /** {@inheritDoc} Here: {@link #getOffset()}. */
+    @Override
+    default double headOffsetM() {
+        return getOffset();
+    }
+
+    /** {@inheritDoc} Here: {@link #isMovingForward()}. */
+    @Override
+    default boolean headsTowardsTrackEnd() {
+        return isMovingForward();
+    }
+
+    /** {@inheritDoc} Here: {@link #getRoute()}. */
+    @Override
+    default TrackRoute wayRoute() {
+        return getRoute();
+    }
+
+    /** {@inheritDoc} Here: {@link #getRouteDistance()}. */
+    @Override
+    default double wayDistanceM() {
+        return getRouteDistance();
+    }
+
+    /** {@inheritDoc} Here: {@link #getDistanceToStop()}. */
+    @Override
+    default double stopDistanceM() {
+        return getDistanceToStop();
+    }
+
+    /** {@inheritDoc} Here: {@link #getDistanceToStopTarget()}. */
+    @Override
+    default double stopTargetDistanceM() {
+        return getDistanceToStopTarget();
+    }
+
+    /** {@inheritDoc} Here: {@link #requestRecalculation(double)}. */
+    @Override
+    default boolean requestReplanS(double delayS) {
+        return requestRecalculation(delayS);
     }
 }

@@ -47,8 +47,8 @@ public final class TrainDynamics {
 
     /** Registered curves, gradients and tunnels by track: our polylines, or a host tool's track objects. */
     private final Map<Object, TrackFeatures> features = new IdentityHashMap<>();
-    private final Map<DynamicTrain, TrainState> states = new IdentityHashMap<>();
-    private final List<DynamicTrain> order = new ArrayList<>();
+    private final Map<TrainHost, TrainState> states = new IdentityHashMap<>();
+    private final List<TrainHost> order = new ArrayList<>();
     /** The states in the order of {@link #order}, so that a calculation does not look trains up. */
     private final List<TrainState> stateList = new ArrayList<>();
     private CurveResistanceFormula curveFormula = RocklCurveResistance.standardGauge();
@@ -66,13 +66,18 @@ public final class TrainDynamics {
     /** Changes whenever a curve, gradient or tunnel is registered, so cached windows are refilled. */
     private long featuresVersion;
 
-    /** A new, empty instance; most models use {@link #getInstance()} instead. */
+    /**
+     * A new, empty instance. An AnyLogic model holds one in a variable of its top-level agent
+     * ({@code TrainDynamics td = new TrainDynamics();}) and uses that one everywhere.
+     */
     public TrainDynamics() {
     }
 
     /**
      * The instance of the simulation running on the calling thread (one per {@link Simulation});
      * outside any simulation of ours (e.g. inside AnyLogic) one per thread, see {@link #reset()}.
+     * Which thread AnyLogic runs startup code, blocks and events on is undocumented, so an AnyLogic
+     * model is safer with its own instance in a variable of the top-level agent ({@link #TrainDynamics()}).
      *
      * @return the instance
      */
@@ -105,7 +110,7 @@ public final class TrainDynamics {
 
     /**
      * Registers a curve on a track of a host tool (e.g. an AnyLogic railway track), matched with
-     * {@link DynamicTrain#getTrackKey()}.
+     * {@link TrainHost#trackKey()}.
      *
      * @param track the track object, compared by identity
      * @param radius curve radius, m
@@ -154,7 +159,7 @@ public final class TrainDynamics {
     }
 
     /**
-     * Registers a gradient on a track of a host tool, matched with {@link DynamicTrain#getTrackKey()}.
+     * Registers a gradient on a track of a host tool, matched with {@link TrainHost#trackKey()}.
      *
      * @param track the track object, compared by identity
      * @param permille gradient, ‰, positive uphill in the track's own direction
@@ -175,7 +180,7 @@ public final class TrainDynamics {
     }
 
     /**
-     * Registers a tunnel on a track of a host tool, matched with {@link DynamicTrain#getTrackKey()}.
+     * Registers a tunnel on a track of a host tool, matched with {@link TrainHost#trackKey()}.
      *
      * @param track the track object, compared by identity
      * @param singleTrack true for a single-track tunnel
@@ -198,7 +203,7 @@ public final class TrainDynamics {
 
     /**
      * Registers a line speed limit on a track of a host tool, matched with
-     * {@link DynamicTrain#getTrackKey()} (for hosts without a route, the limit applies while the
+     * {@link TrainHost#trackKey()} (for hosts without a route, the limit applies while the
      * head is on the track).
      *
      * @param track the track object, compared by identity
@@ -252,7 +257,7 @@ public final class TrainDynamics {
 
     /**
      * @param seconds the longest integration step inside one calculation period, s (1 by default);
-     *                a host that can be planned again ({@link DynamicTrain#requestRecalculation}, as
+     *                a host that can be planned again ({@link HostCapabilities#replanningWithinPeriod()}, as
      *                our DynTrain) gets a new constant acceleration at least this often, so that it
      *                follows the traction curve whatever the calculation period
      */
@@ -277,12 +282,13 @@ public final class TrainDynamics {
      * @param train the train
      * @throws IllegalArgumentException if it is already registered or has no characteristics
      */
-    public void addTrain(DynamicTrain train) {
+    public void addTrain(TrainHost train) {
         Checks.notNull("train", train);
         if (states.containsKey(train)) {
             throw new IllegalArgumentException("addTrain: " + train + " is already moved by this TrainDynamics");
         }
-        Checks.notNull("addTrain: " + train + " train characteristics", train.getTrainCharacteristics());
+        Checks.notNull("addTrain: " + train + " train characteristics", train.trainCharacteristics());
+        Checks.notNull("addTrain: " + train + " host capabilities", train.hostCapabilities());
         if (train instanceof DynTrain && ((DynTrain) train).dynamics() != this) {
             throw new IllegalStateException("addTrain: " + train + " belongs to another simulation, whose"
                     + " TrainDynamics moves it; call addTrain inside that simulation (Simulation.runAsCurrent), or"
@@ -300,7 +306,7 @@ public final class TrainDynamics {
      * @param train the train
      * @throws IllegalArgumentException if it is not registered (e.g. removed twice)
      */
-    public void removeTrain(DynamicTrain train) {
+    public void removeTrain(TrainHost train) {
         TrainState st = states.remove(train);
         if (st == null) {
             throw new IllegalArgumentException("removeTrain: " + train + " is not moved by this TrainDynamics"
@@ -315,12 +321,12 @@ public final class TrainDynamics {
      * @param train a train
      * @return true if it is moved by this instance
      */
-    public boolean contains(DynamicTrain train) {
+    public boolean contains(TrainHost train) {
         return states.containsKey(train);
     }
 
     /** @return the registered trains, in the order they were added */
-    public List<DynamicTrain> trains() {
+    public List<TrainHost> trains() {
         return Collections.unmodifiableList(order);
     }
 
@@ -330,13 +336,14 @@ public final class TrainDynamics {
      * @param train a registered train
      * @param speedMps required speed, m/s, not negative
      */
-    public void accelerate(DynamicTrain train, double speedMps) {
+    public void accelerate(TrainHost train, double speedMps) {
         if (!(speedMps >= 0.0) || Double.isInfinite(speedMps)) {
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "accelerate: required speed must be finite and >= 0 m/s, was %s", speedMps));
         }
         TrainState st = state(train, "accelerate");
         st.requiredMps = speedMps;
+        st.handedOver = false;
         // A host that can be planned again starts at once rather than at the next calculation.
         replan(st, 0.0);
     }
@@ -346,9 +353,10 @@ public final class TrainDynamics {
      *
      * @param train a registered train
      */
-    public void stop(DynamicTrain train) {
+    public void stop(TrainHost train) {
         TrainState st = state(train, "stop");
         st.requiredMps = 0.0;
+        st.handedOver = false;
         replan(st, 0.0);
     }
 
@@ -356,7 +364,7 @@ public final class TrainDynamics {
      * @param train a registered train
      * @return what the driver did at the last calculation
      */
-    public DrivingMode mode(DynamicTrain train) {
+    public DrivingMode mode(TrainHost train) {
         return state(train, "mode").mode;
     }
 
@@ -364,7 +372,7 @@ public final class TrainDynamics {
      * @param train a registered train
      * @return the forces at the last calculation, or null before the first
      */
-    public ForceBreakdown lastForces(DynamicTrain train) {
+    public ForceBreakdown lastForces(TrainHost train) {
         TrainState st = state(train, "lastForces");
         // Computed on request from the state of the last calculation: the step itself allocates nothing.
         return Double.isNaN(st.lastTimeS) ? null
@@ -375,11 +383,11 @@ public final class TrainDynamics {
      * @param train a registered train
      * @return the required speed, m/s
      */
-    public double requiredSpeed(DynamicTrain train) {
+    public double requiredSpeed(TrainHost train) {
         return state(train, "requiredSpeed").requiredMps;
     }
 
-    private TrainState state(DynamicTrain train, String operation) {
+    private TrainState state(TrainHost train, String operation) {
         TrainState st = states.get(train);
         if (st == null) {
             throw new IllegalArgumentException(operation + ": " + train + " is not moved by this TrainDynamics;"
@@ -395,7 +403,7 @@ public final class TrainDynamics {
      */
     public void processTrains(ActionTrain action) {
         Checks.notNull("action", action);
-        for (DynamicTrain t : new ArrayList<>(order)) {
+        for (TrainHost t : new ArrayList<>(order)) {
             action.action(t);
         }
     }
@@ -444,12 +452,12 @@ public final class TrainDynamics {
 
     /**
      * Plans one train again from now until the next regular calculation, for a host that asked for
-     * it with {@link DynamicTrain#requestRecalculation(double)}.
+     * it with {@link TrainHost#requestReplanS(double)}.
      *
      * @param train a registered train (ignored if removed meanwhile)
      * @param time model time now, s
      */
-    public void recalculate(DynamicTrain train, double time) {
+    public void recalculate(TrainHost train, double time) {
         TrainState st = states.get(train);
         if (st == null) {
             return;
@@ -469,16 +477,24 @@ public final class TrainDynamics {
      *                    is then a guess, and a host that can be planned again is asked to be
      */
     private void calculate(TrainState st, double time, double horizonS, boolean periodKnown) {
-        DynamicTrain train = st.train;
-        TrainCharacteristics tc = train.getTrainCharacteristics();
-        TrackRoute route = train.getRoute();
-        double d0 = train.getRouteDistance();
+        TrainHost train = st.train;
+        double v0 = Math.max(0.0, train.speedMps());
+        if (st.handedOver && v0 > 0.0) {
+            // The host brakes to its target by itself: no command until it stands.
+            st.mode = DrivingMode.BRAKING;
+            st.lastTimeS = time;
+            st.speedAtCalculation = v0;
+            return;
+        }
+        st.handedOver = false;
+        TrainCharacteristics tc = train.trainCharacteristics();
+        TrackRoute route = train.wayRoute();
+        double d0 = train.wayDistanceM();
         boolean onRoute = route != null && !Double.isNaN(d0);
         Course c = onRoute ? routeCourse(st, route, tc) : trackCourse(st, train, tc);
         double s0 = onRoute ? d0 : 0.0;
-        double v0 = Math.max(0.0, train.getSpeed());
-        double toStop = train.getDistanceToStop();
-        double toTarget = train.getDistanceToStopTarget();
+        double toStop = train.stopDistanceM();
+        double toTarget = train.stopTargetDistanceM();
         boolean coarse = st.replannable != Boolean.TRUE;
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
@@ -533,26 +549,60 @@ public final class TrainDynamics {
         st.speedAtCalculation = v0;
         boolean partial = !Double.isNaN(firstS) && (firstS < horizonS - 1e-9 || !periodKnown) && firstS > 1e-6;
         // While the period is a guess the host holding its speed after the plan would wait too long.
+        if (coarse && v0 > 0.0 && stopM > s0 && st.capabilities.stopAtTargetByDeceleration()
+                && toStop >= toTarget - 1e-6 && (brakingForStopAtStart || c.isBrakingForStop() || haltedAtStop)) {
+            // The braking point falls in this period and the host can stop at its target by itself:
+            // it keeps the period's first piece until its own braking point, then brakes on the same
+            // curve the plan brakes on (the deceleration the brakes guarantee), so the halt is as
+            // exact as the host, whatever the period.
+            c.commitToStop();
+            st.mode = DrivingMode.BRAKING;
+            double needed = v0 * v0 / (2.0 * (stopM - s0));
+            double decel = Math.max(c.stopDecelerationMps2(), needed);
+            if (firstMode == DrivingMode.BRAKING || needed >= decel) {
+                train.driveMps(0.0, v0);
+            } else {
+                command(st, v0, firstEndSpeed, firstS, firstEndM - s0);
+            }
+            train.brakeToStopTargetMps2(decel);
+            st.handedOver = true;
+            return;
+        }
         if (coarse && !brakingForStopAtStart && v0 > 0.0 && stopM > s0 && (c.isBrakingForStop() || haltedAtStop)) {
             // A host that keeps one acceleration for the period cannot begin braking within it: it
             // begins now, at the deceleration that stands it exactly at the stop point (less than
-            // the brakes guarantee, since the braking point still lies ahead).
+            // the brakes guarantee, since the braking point still lies ahead); a host that cannot be
+            // told 0 m/s while moving reaches the stop point at its crawl speed instead.
             c.commitToStop();
             st.mode = DrivingMode.BRAKING;
-            train.setAcceleration(-v0 * v0 / (2.0 * (stopM - s0)));
-            train.setSpeed(0.0);
+            double arrival = st.capabilities.zeroSpeedWhileMoving() ? 0.0
+                    : Math.min(v0, st.capabilities.crawlSpeedMps());
+            train.driveMps(-(v0 * v0 - arrival * arrival) / (2.0 * (stopM - s0)), arrival);
             return;
         }
         if (partial && ((holds && periodKnown)
                 || (firstEndSpeed > 0.0 && replan(st, firstS)))) {
             // Exact: the host runs the first piece, then holds its speed or is planned again.
             c.restoreCommitment(commitmentAfterFirst);
-            instruct(train, v0, firstEndSpeed, firstS, firstEndM - s0);
+            command(st, v0, firstEndSpeed, firstS, firstEndM - s0);
         } else if (!Double.isNaN(haltS)) {
-            instruct(train, v0, 0.0, haltS, haltM - s0);
+            command(st, v0, 0.0, haltS, haltM - s0);
         } else {
-            instruct(train, v0, y[MotionIntegrator.SPEED], horizonS, y[MotionIntegrator.POSITION] - s0);
+            command(st, v0, y[MotionIntegrator.SPEED], horizonS, y[MotionIntegrator.POSITION] - s0);
         }
+    }
+
+    /**
+     * Tells the host to run a piece of the plan, or, for a host that cannot be told 0 m/s while it
+     * moves, a piece that ends at its crawl speed instead of at a halt.
+     */
+    private static void command(TrainState st, double v0, double v1, double durationS, double distanceM) {
+        if (v1 == 0.0 && v0 > 0.0 && !st.capabilities.zeroSpeedWhileMoving()) {
+            double crawl = Math.min(v0, st.capabilities.crawlSpeedMps());
+            st.train.driveMps(durationS > 0.0 ? (crawl - v0) / durationS : 0.0, crawl);
+            return;
+        }
+        instruct(st.train, v0, v1, durationS, distanceM);
     }
 
     /**
@@ -563,7 +613,7 @@ public final class TrainDynamics {
      * (a speed curve that flattens out, as under traction or braking against growing resistance).
      * Otherwise the change takes the whole piece.
      */
-    private static void instruct(DynamicTrain train, double v0, double v1, double durationS, double distanceM) {
+    private static void instruct(TrainHost train, double v0, double v1, double durationS, double distanceM) {
         double a = 0.0;
         if (v1 != v0 && durationS > 0.0) {
             double straight = 0.5 * (v0 + v1) * durationS;
@@ -572,18 +622,23 @@ public final class TrainDynamics {
             a = Math.abs(distanceM - straight) > 1e-9 && reach > 1e-12 && reach < durationS
                     ? (v1 - v0) / reach : (v1 - v0) / durationS;
         }
-        train.setAcceleration(a);
-        train.setSpeed(v1);
+        train.driveMps(a, v1);
     }
 
-    /** Asks the host for a re-plan, and learns from the answer whether it can be. */
+    /**
+     * Asks a host that declares re-planning for a re-plan (one that refuses is driven coarsely from
+     * then on); an older host is asked every time, and what it answers is learnt.
+     */
     private static boolean replan(TrainState st, double delayS) {
-        boolean will = st.train.requestRecalculation(delayS);
+        if (st.replannable == Boolean.FALSE && !st.capabilities.learnsReplanning()) {
+            return false;
+        }
+        boolean will = st.train.requestReplanS(delayS);
         st.replannable = will;
         return will;
     }
 
-    private static IllegalStateException cannotObey(DynamicTrain train, Piece p, double timeS, boolean onRoute) {
+    private static IllegalStateException cannotObey(TrainHost train, Piece p, double timeS, boolean onRoute) {
         String where = String.format(Locale.ROOT, "%.1f m %s at %.3f s", p.startPositionM(),
                 onRoute ? "along its route" : "ahead of where it was at the calculation", timeS);
         if (p.ending() == Piece.Ending.STALL) {
@@ -649,9 +704,9 @@ public final class TrainDynamics {
     }
 
     /** The course of a host without a route: the track under its head, the same everywhere. */
-    private Course trackCourse(TrainState st, DynamicTrain train, TrainCharacteristics tc) {
-        Object key = train.getTrackKey();
-        boolean forward = train.isMovingForward();
+    private Course trackCourse(TrainState st, TrainHost train, TrainCharacteristics tc) {
+        Object key = train.trackKey();
+        boolean forward = train.headsTowardsTrackEnd();
         if (st.course != null && st.courseKey == key && key != null && st.courseForward == forward
                 && st.courseVersion == featuresVersion && st.courseCharacteristics == tc) {
             return st.course;
@@ -669,23 +724,29 @@ public final class TrainDynamics {
 
     /** Per-train state: the driver's command, the train's course and what the last calculation found. */
     private static final class TrainState {
-        final DynamicTrain train;
+        final TrainHost train;
         double requiredMps;
         DrivingMode mode = DrivingMode.STOPPED;
         double positionAtCalculation;
         double speedAtCalculation;
         double lastTimeS = Double.NaN;
-        /** Whether the host can be planned again within a period: unknown (null) until it has been asked. */
+        /** What the host declared when it was added. */
+        final HostCapabilities capabilities;
+        /** Whether the host can be planned again within a period: declared, or (older hosts) unknown (null) until asked. */
         Boolean replannable;
+        /** True while the host brakes to its stop target by itself ({@link TrainHost#brakeToStopTargetMps2}). */
+        boolean handedOver;
         Course course;
         Object courseKey;
         boolean courseForward;
         long courseVersion = -1;
         TrainCharacteristics courseCharacteristics;
 
-        TrainState(DynamicTrain train) {
+        TrainState(TrainHost train) {
             this.train = train;
-            this.requiredMps = Math.max(0.0, train.getSpeed());
+            this.capabilities = train.hostCapabilities();
+            this.replannable = capabilities.learnsReplanning() ? null : capabilities.replanningWithinPeriod();
+            this.requiredMps = Math.max(0.0, train.speedMps());
         }
     }
 }

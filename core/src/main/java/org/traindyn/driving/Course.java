@@ -399,8 +399,14 @@ public final class Course {
         return stopKind;
     }
 
-    /** The deceleration of the stop's curve when it is one of constant deceleration, m/s² (NaN otherwise). */
-    double stopDecelerationMps2() {
+    /**
+     * The deceleration of the stop's curve when it is one of constant deceleration (a
+     * {@link StopKind#MOVING} or {@link StopKind#COARSE} stop, or any stop under constant-deceleration
+     * braking): what a host that brakes to its target by itself is given.
+     *
+     * @return deceleration, m/s² (NaN for a curve of the braking model's own shape)
+     */
+    public double stopDecelerationMps2() {
         return stopCurve == movingStop ? movingStop.decelerationMps2() : Double.NaN;
     }
 

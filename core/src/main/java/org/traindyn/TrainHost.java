@@ -1,0 +1,137 @@
+package org.traindyn;
+
+import org.traindyn.network.TrackRoute;
+
+/**
+ * The host interface: what {@link TrainDynamics} needs of whatever moves a train — our
+ * {@link DynTrain}, or a small adapter object beside each train of another tool (an AnyLogic train,
+ * by composition: see {@code examples/anylogic/TrainDynAdapter.java}). Every name carries its unit
+ * or is one no AnyLogic agent has, so that an adapter never overrides or collides with the agent's
+ * own {@code getSpeed}/{@code setSpeed} overloads.
+ *
+ * <p>At each calculation {@link TrainDynamics#calculateSpeeds(double)} reads the speed and where
+ * the head is, plans the motion until the next calculation and calls {@link #driveMps(double, double)}
+ * once. What else it does depends on the host's {@link #hostCapabilities()}: it asks a host that can be
+ * planned again within a period for exact re-plans ({@link #requestReplanS}); it never tells a host
+ * that cannot be set 0 m/s while moving to reach 0 m/s while it moves, and hands the stop at its
+ * target to a host that can brake there by itself ({@link #brakeToStopTargetMps2}).
+ *
+ * <p>Units: metres, seconds, m/s, m/s²; offsets in metres or in pixels as the capabilities say.
+ */
+public interface TrainHost {
+
+    /** @return the train's characteristics (masses, traction, resistance, braking, length) */
+    TrainCharacteristics trainCharacteristics();
+
+    /** @return what this host can do; read once, when the train is added to the dynamics */
+    HostCapabilities hostCapabilities();
+
+    /** @return the present speed, m/s, not negative */
+    double speedMps();
+
+    /**
+     * Changes the speed from the present one towards {@code speedMps} at the constant acceleration
+     * given, then holds it until the next command. A host that changes its speed at once (the
+     * paper's constant speed between calculations) may ignore the acceleration.
+     *
+     * @param accelerationMps2 signed acceleration, m/s² (negative to slow down; 0 with a speed equal to
+     *                         the present one to hold it)
+     * @param speedMps the speed to reach and hold, m/s, not negative; never 0 while the train moves if
+     *                 {@link HostCapabilities#zeroSpeedWhileMoving()} is false
+     */
+    void driveMps(double accelerationMps2, double speedMps);
+
+    /**
+     * The object curves, gradients, tunnels and limits were registered on for the track under the
+     * head: our {@link org.traindyn.network.ShapePolyLine}, or any object of the host tool (in
+     * AnyLogic, the railway track itself).
+     *
+     * @return the registration key of the present track, or null if the train is on no known track
+     */
+    Object trackKey();
+
+    /**
+     * @return the head's distance from the start of its track, m (hosts that declare offsets in metres)
+     * @throws UnsupportedOperationException if the host reports pixels
+     */
+    default double headOffsetM() {
+        throw new UnsupportedOperationException(this + " reports offsets in pixels: read headOffsetPx()");
+    }
+
+    /**
+     * @return the head's distance from the start of its track, pixels (hosts that declare offsets in pixels)
+     * @throws UnsupportedOperationException if the host reports metres
+     */
+    default double headOffsetPx() {
+        throw new UnsupportedOperationException(this + " reports offsets in metres: read headOffsetM()");
+    }
+
+    /** @return true if the head moves towards the end of its track (a registered gradient then counts as given) */
+    default boolean headsTowardsTrackEnd() {
+        return true;
+    }
+
+    /**
+     * The way ahead as a route of our network, so that the dynamics sees curves, gradients, tunnels
+     * and limits before the head reaches them. Hosts without one feel only the track under the head.
+     *
+     * @return the train's route, or null
+     */
+    default TrackRoute wayRoute() {
+        return null;
+    }
+
+    /** @return the head's distance along {@link #wayRoute()}, m (NaN without a route) */
+    default double wayDistanceM() {
+        return Double.NaN;
+    }
+
+    /**
+     * How far ahead the train must be standing still: its stop target or the end of the free track
+     * ahead (the rear of the train in front, less a margin).
+     *
+     * @return distance from the head, m; +∞ if the train need not stop
+     */
+    default double stopDistanceM() {
+        return Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * How far ahead the train's stop target is: a place that stays where it is (the move's target,
+     * the end of its movement authority), as opposed to one that may move (the rear of the train
+     * ahead).
+     *
+     * @return distance from the head, m; at least {@link #stopDistanceM()}; +∞ if none
+     */
+    default double stopTargetDistanceM() {
+        return stopDistanceM();
+    }
+
+    /**
+     * Asks the host to call {@link TrainDynamics#recalculate(TrainHost, double)} for this train after a
+     * delay (a braking point, the required speed reached, a change of gradient inside the period).
+     * Called only if {@link HostCapabilities#replanningWithinPeriod()} is true.
+     *
+     * @param delayS delay, s, not negative (0: at once, after the event that asked)
+     * @return true if the host will do so
+     */
+    default boolean requestReplanS(double delayS) {
+        return false;
+    }
+
+    /**
+     * Hands the stop at the target to the host: from now on it keeps the last command until its
+     * braking point, where braking at {@code decelerationMps2} from its speed then stands it exactly at
+     * its stop target ({@link #stopTargetDistanceM()} ahead), and brakes there at that constant
+     * deceleration (AnyLogic: TrainMoveTo's "decelerate and stop"). The dynamics gives the train no
+     * further command until it stands still. Called only if
+     * {@link HostCapabilities#stopAtTargetByDeceleration()} is true.
+     *
+     * @param decelerationMps2 the deceleration to brake with, m/s², &gt; 0: one the brakes guarantee all
+     *                         the way to the target (or, if the braking point has passed, the one that
+     *                         stands the train there from now on)
+     */
+    default void brakeToStopTargetMps2(double decelerationMps2) {
+        throw new UnsupportedOperationException(this + " declares no stop of its own at the target");
+    }
+}
