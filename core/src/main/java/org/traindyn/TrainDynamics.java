@@ -426,7 +426,7 @@ public final class TrainDynamics {
                     lastCalculationS));
         }
         Simulation sim = Simulation.currentIfAny().orElse(null);
-        if (sim != null && sim.attachment(TrainDynamics.class, () -> null) == this
+        if (sim != null && sim.findAttachment(TrainDynamics.class).orElse(null) == this
                 && Math.abs(sim.time() - time) > 1e-9 * Math.max(1.0, Math.abs(time))) {
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "calculateSpeeds(%s): the simulation's clock says %s s; pass time()", time, sim.time()));

@@ -87,7 +87,16 @@ public final class Topology {
 
     /** Registers the curves, gradients and tunnel with the dynamics of the current simulation (startup code). */
     public void registerTrackFeatures() {
-        TrainDynamics td = TrainDynamics.getInstance();
+        registerTrackFeatures(TrainDynamics.getInstance());
+    }
+
+    /**
+     * Registers the curves, gradients and tunnel with a given dynamics, e.g. one held in a model
+     * variable as an AnyLogic model holds it.
+     *
+     * @param td the dynamics
+     */
+    public void registerTrackFeatures(TrainDynamics td) {
         td.addArc(curve1.shape(), CURVE1_RADIUS_M);
         td.addArc(curve2.shape(), CURVE2_RADIUS_M);
         td.addGradient(climb.shape(), CLIMB_PERMILLE);
