@@ -332,6 +332,8 @@ public final class TrainDynamics {
 
     /**
      * Sets a new required speed: the dynamics accelerates or brakes the train to it and holds it.
+     * A host braking to its stop target by itself ({@link TrainHost#brakeToStopTargetMps2}) goes on
+     * braking: the new speed applies once it stands.
      *
      * @param train a registered train
      * @param speedMps required speed, m/s, not negative
@@ -343,7 +345,6 @@ public final class TrainDynamics {
         }
         TrainState st = state(train, "accelerate");
         st.requiredMps = speedMps;
-        st.handedOver = false;
         // A host that can be planned again starts at once rather than at the next calculation.
         replan(st, 0.0);
     }
@@ -356,7 +357,6 @@ public final class TrainDynamics {
     public void stop(TrainHost train) {
         TrainState st = state(train, "stop");
         st.requiredMps = 0.0;
-        st.handedOver = false;
         replan(st, 0.0);
     }
 
