@@ -140,8 +140,9 @@ public final class CaseStudyModel {
             t = new Train(model, p.name(), tc.lengthM());
             t.setAccelerationMps2(scenario.constantAccelerationMps2);
             t.setDecelerationMps2(scenario.constantDecelerationMps2);
+            // The same top speed as the dynamic train of its type; the line limits apply to both.
+            t.setCruiseSpeedMps(tc.maxSpeedMps());
         }
-        t.setCruiseSpeedMps(Math.min(tc.maxSpeedMps(), scenario.lineSpeedKmh / 3.6));
         planned.put(t, p);
         records.put(t, new TrainRecord(p.name(), p.type()));
         return t;
@@ -191,7 +192,10 @@ public final class CaseStudyModel {
      * @return what happened
      */
     public CaseStudyResult run(DoubleConsumer progress) {
-        sim.runAsCurrent(topology::registerTrackFeatures);
+        sim.runAsCurrent(() -> {
+            topology.registerTrackFeatures();
+            topology.registerLineLimits(scenario.lineSpeedKmh);
+        });
         double period = scenario.calculationPeriodS;
         sim.scheduleCyclic(0.0, period, () -> {
             if (kinematics == Kinematics.DYNAMICS) {

@@ -62,6 +62,8 @@ public final class Outputs {
         SvgPlot p = new SvgPlot("Speed-distance, " + type.label() + " trains, " + r.kinematics().label(),
                 "position along the line (km)", "speed (km/h)");
         String[] shades = {type.color(), "#2ca02c", "#ff7f0e", "#9467bd", "#17becf", "#7f7f7f", "#bcbd22", "#e377c2"};
+        double[][] limits = r.topology().limitStepsKmh(r.scenario().lineSpeedKmh);
+        p.steps("line limit (A: A1, A3)", "#000000", km(limits[0]), limits[1]);
         int i = 0;
         for (TrainRecord t : r.trains()) {
             if (t.type() == type && t.samples() > 0) {
@@ -76,6 +78,8 @@ public final class Outputs {
         SvgPlot p = new SvgPlot("Dynamics (dark) against constant 0.5 m/s\u00b2 rates (light), first train of each type",
                 "position along the line (km)", "speed (km/h)");
         String[] light = {"#ff9896", "#aec7e8", "#c49c94"};
+        double[][] limits = dyn.topology().limitStepsKmh(dyn.scenario().lineSpeedKmh);
+        p.steps("line limit (A: A1, A3)", "#000000", km(limits[0]), limits[1]);
         for (TrainType type : TrainType.values()) {
             TrainRecord d = firstComplete(dyn, type);
             if (d == null) {

@@ -105,6 +105,83 @@ public final class Topology {
         td.addGradient(fall.shape(), FALL_PERMILLE);
     }
 
+    /**
+     * The line limits, km/h, of each track: the line speed everywhere but in the station throats
+     * and the curves. Platforms A1 and A3 are reached over the diverging legs of A's turnouts
+     * (40 km/h), A2 over the straight ones (60 km/h), B and C are passed at 80 km/h; a curve
+     * allows V = √(R·(h + h_f)/11.8) km/h with 100 mm of cant h and 80 mm of cant deficiency h_f
+     * (the usual rule for conventional lines, e.g. EN 13803), rounded down to 10 km/h: 130 km/h for
+     * 1200 m, 100 km/h for 700 m.
+     *
+     * @param lineSpeedKmh the line speed, km/h
+     * @return each track with its limit, in line order
+     */
+    public Map<RailwayTrack, Double> lineLimitsKmh(double lineSpeedKmh) {
+        Map<RailwayTrack, Double> m = new java.util.LinkedHashMap<>();
+        m.put(entry, lineSpeedKmh);
+        m.put(platformsA.get(0), Math.min(lineSpeedKmh, 40.0));
+        m.put(platformsA.get(1), Math.min(lineSpeedKmh, 60.0));
+        m.put(platformsA.get(2), Math.min(lineSpeedKmh, 40.0));
+        for (RailwayTrack t : lineTracks) {
+            if (!m.containsKey(t)) {
+                m.put(t, lineSpeedKmh);
+            }
+        }
+        m.put(curve1, Math.min(lineSpeedKmh, curveLimitKmh(CURVE1_RADIUS_M)));
+        m.put(curve2, Math.min(lineSpeedKmh, curveLimitKmh(CURVE2_RADIUS_M)));
+        m.put(platformB, Math.min(lineSpeedKmh, 80.0));
+        m.put(platformC, Math.min(lineSpeedKmh, 80.0));
+        return m;
+    }
+
+    /** √(R·(100 + 80)/11.8) km/h, rounded down to 10 km/h. */
+    static double curveLimitKmh(double radiusM) {
+        return Math.floor(Math.sqrt(radiusM * (100.0 + 80.0) / 11.8) / 10.0) * 10.0;
+    }
+
+    /**
+     * Registers the line limits of {@link #lineLimitsKmh} with the dynamics of the current simulation;
+     * trains at constant rates obey them too.
+     *
+     * @param lineSpeedKmh the line speed, km/h
+     */
+    public void registerLineLimits(double lineSpeedKmh) {
+        TrainDynamics td = TrainDynamics.getInstance();
+        for (Map.Entry<RailwayTrack, Double> e : lineLimitsKmh(lineSpeedKmh).entrySet()) {
+            td.addSpeedLimit(e.getKey().shape(), e.getValue());
+        }
+    }
+
+    /**
+     * The limits along the line coordinate, for charts: the lowest of A's platforms at A.
+     *
+     * @param lineSpeedKmh the line speed, km/h
+     * @return {breakpoints (m), limits (km/h)}, one more breakpoint than limits
+     */
+    public double[][] limitStepsKmh(double lineSpeedKmh) {
+        Map<RailwayTrack, Double> m = lineLimitsKmh(lineSpeedKmh);
+        List<double[]> spans = new ArrayList<>();
+        for (Map.Entry<RailwayTrack, Double> e : m.entrySet()) {
+            double[] c = chainage.get(e.getKey());
+            spans.add(new double[] {c[0], c[0] + c[1], e.getValue()});
+        }
+        spans.sort((a, b) -> a[0] != b[0] ? Double.compare(a[0], b[0]) : Double.compare(a[2], b[2]));
+        List<double[]> kept = new ArrayList<>();
+        for (double[] sp : spans) {
+            if (kept.isEmpty() || sp[0] >= kept.get(kept.size() - 1)[1] - 1e-9) {
+                kept.add(sp);
+            }
+        }
+        double[] x = new double[kept.size() + 1];
+        double[] y = new double[kept.size()];
+        for (int i = 0; i < kept.size(); i++) {
+            x[i] = kept.get(i)[0];
+            y[i] = kept.get(i)[2];
+        }
+        x[kept.size()] = kept.get(kept.size() - 1)[1];
+        return new double[][] {x, y};
+    }
+
     private RailwayTrack straight(Cursor c, String id, double length) {
         double x1 = c.x + length * Math.cos(c.heading);
         double y1 = c.y + length * Math.sin(c.heading);
