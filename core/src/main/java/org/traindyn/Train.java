@@ -453,6 +453,12 @@ public class Train {
         updateOccupancy();
         double s = headAt(model.time());
         double free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+        Object ahead = model.occupancy().lastOccupantAhead();
+        if (ahead instanceof Train && ahead != this && ((Train) ahead).isOnNetwork()) {
+            // Its recorded place may be up to a supervision old: where it is now lets this train follow closer.
+            ((Train) ahead).updateOccupancy();
+            free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+        }
         return Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - model.safetyMarginM());
     }
 

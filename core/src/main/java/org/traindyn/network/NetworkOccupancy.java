@@ -23,6 +23,7 @@ public final class NetworkOccupancy {
     private final RailwayNetwork network;
     private final Map<Object, Occupant> byOwner = new IdentityHashMap<>();
     private final Map<RailwayTrack, Slots> byTrack = new IdentityHashMap<>();
+    private Object lastAhead;
     private Consumer<Collision> collisionHandler = c -> {
         throw new CollisionException(c);
     };
@@ -192,6 +193,7 @@ public final class NetworkOccupancy {
         }
         double limit = Math.min(route.length(), head + maxLookaheadM);
         double best = Double.POSITIVE_INFINITY;
+        lastAhead = null;
         for (int i = route.legIndexAt(head); i < route.legCount() && best == Double.POSITIVE_INFINITY; i++) {
             TrackRoute.Leg l = route.leg(i);
             if (l.startM() > limit) {
@@ -210,12 +212,23 @@ public final class NetworkOccupancy {
                 double b = l.distanceAt(p.hi);
                 double lo = Math.min(a, b);
                 double hi = Math.max(a, b);
-                if (hi > head && lo <= limit) {
-                    best = Math.min(best, Math.max(lo, head) - head);
+                if (hi > head && lo <= limit && Math.max(lo, head) - head < best) {
+                    best = Math.max(lo, head) - head;
+                    lastAhead = p.occupant.owner;
                 }
             }
         }
         return best;
+    }
+
+    /**
+     * The occupant that the last {@link #freeDistanceAhead} call found nearest ahead, so that its
+     * caller can bring that occupant's position up to date and ask again.
+     *
+     * @return the occupant, or null if none was found
+     */
+    public Object lastOccupantAhead() {
+        return lastAhead;
     }
 
     /**
