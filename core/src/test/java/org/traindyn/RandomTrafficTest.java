@@ -199,6 +199,21 @@ class RandomTrafficTest {
         }
     }
 
+    /**
+     * Seeds the longer run found failing, kept as regressions. 4426: two westbound trains leaving a
+     * loop by its two tracks, on moving block; one had reserved up to the loop's far switch and its
+     * next stretch began at the switch, whose lock was then never checked: it ran into the other.
+     */
+    @Test
+    void seedsThatOnceFailedPass() {
+        for (long seed : new long[] {4426}) {
+            Outcome o = run(seed);
+            if (o.deadlock == null) {
+                assertEquals(o.trains, o.left, "seed " + seed);
+            }
+        }
+    }
+
     @Test
     void randomTrafficNeverOverlapsReportsEveryDeadlockAndLetsEveryOtherTrainLeave() {
         int runs = Integer.getInteger("traindyn.randomTraffic", 200);

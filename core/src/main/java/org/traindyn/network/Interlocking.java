@@ -164,7 +164,8 @@ public final class Interlocking {
      */
     private double firstConflict(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
         double first = Double.POSITIVE_INFINITY;
-        int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
+        // From the leg before a stretch that begins at a switch: that switch belongs to the stretch.
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM - TOLERANCE_M));
         for (int i = firstLeg; i < route.legCount(); i++) {
             TrackRoute.Leg leg = route.leg(i);
             if (leg.startM() >= toM - TOLERANCE_M) {
@@ -219,7 +220,7 @@ public final class Interlocking {
     }
 
     private void add(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
-        int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM - TOLERANCE_M));
         for (int i = firstLeg; i < route.legCount(); i++) {
             TrackRoute.Leg leg = route.leg(i);
             if (leg.startM() >= toM - TOLERANCE_M) {
