@@ -45,7 +45,7 @@ public final class RailModel {
         this.simulation = simulation;
         this.network = network;
         this.occupancy = new NetworkOccupancy(network);
-        this.interlocking = new Interlocking(network);
+        this.interlocking = new Interlocking(network, occupancy);
         this.supervision = simulation.scheduleCyclic(0.0, supervisionPeriodS, this::supervise);
     }
 

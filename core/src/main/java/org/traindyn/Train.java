@@ -455,9 +455,13 @@ public class Train {
         double free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
         Object ahead = model.occupancy().lastOccupantAhead();
         if (ahead instanceof Train && ahead != this && ((Train) ahead).isOnNetwork()) {
-            // Its recorded place may be up to a supervision old: where it is now lets this train follow closer.
+            // Its recorded place may be up to a supervision old: where it is now lets this train
+            // follow closer, and on moving block reserve up to its rear as it is now.
             ((Train) ahead).updateOccupancy();
             free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+            if (!authorityFixed && signalsM.length == 0) {
+                updateAuthority();
+            }
         }
         return Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - model.safetyMarginM());
     }

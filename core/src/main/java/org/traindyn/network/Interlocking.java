@@ -23,15 +23,19 @@ public final class Interlocking {
     private static final double TOLERANCE_M = 1e-6;
 
     private final RailwayNetwork network;
+    private final NetworkOccupancy occupancy;
     private final Map<Object, Holder> holders = new IdentityHashMap<>();
     private final Map<RailwayTrack, List<Piece>> byTrack = new IdentityHashMap<>();
     private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
 
     /**
      * @param network the network whose tracks are reserved
+     * @param occupancy where the trains are: on moving block a train reserves no further than the
+     *                  rear of the train ahead of it, so that it never holds a switch beyond that train
      */
-    public Interlocking(RailwayNetwork network) {
+    public Interlocking(RailwayNetwork network, NetworkOccupancy occupancy) {
         this.network = Objects.requireNonNull(network, "network");
+        this.occupancy = Objects.requireNonNull(occupancy, "occupancy");
     }
 
     /** What one owner holds, and what its last refused request was refused for. */
@@ -164,6 +168,18 @@ public final class Interlocking {
      */
     private double firstConflict(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
         double first = Double.POSITIVE_INFINITY;
+        if (!exclusive && toM > fromM) {
+            // Following on moving block: up to the rear of the train ahead, never beyond it.
+            double from = clampToRoute(route, fromM);
+            double free = occupancy.freeDistanceAhead(route, from, Math.max(0.0, toM - from), h.owner);
+            if (free < Double.POSITIVE_INFINITY) {
+                first = from + free;
+                Object ahead = occupancy.lastOccupantAhead();
+                TrackPosition at = route.positionAt(clampToRoute(route, first));
+                note(h, ahead, String.format(Locale.ROOT, "%s %.1f m, where the train ahead stands", at.track().id(),
+                        at.offsetM()));
+            }
+        }
         // From the leg before a stretch that begins at a switch: that switch belongs to the stretch.
         int firstLeg = route.legIndexAt(clampToRoute(route, fromM - TOLERANCE_M));
         for (int i = firstLeg; i < route.legCount(); i++) {
