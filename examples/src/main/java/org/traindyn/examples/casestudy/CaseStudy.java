@@ -98,8 +98,13 @@ public final class CaseStudy {
         return new CaseStudyResult[] {dyn, constant};
     }
 
-    static void usage(PrintStream out) {
-        out.println("usage: traindyn example [--scenario FILE] [--out DIR] [--seed N] [--duration S]");
+    /**
+     * Prints the case study's options and scenario fields.
+     *
+     * @param out where to
+     */
+    public static void usage(PrintStream out) {
+        out.println("usage: traindyn example [case-study] [--scenario FILE] [--out DIR] [--seed N] [--duration S]");
         out.println("  runs the case study (three stations, one direction) with the dynamics and at constant");
         out.println("  rates; prints the summary and comparison tables, writes snapshots, charts and CSV.");
         out.println("  --scenario FILE  JSON scenario; its fields override the defaults (unknown fields refused)");
