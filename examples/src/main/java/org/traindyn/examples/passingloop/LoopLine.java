@@ -14,6 +14,10 @@ import org.traindyn.units.Speed;
  * station East (two tracks), joined by four turnouts, with ten signals, five for each direction of travel.
  * Every polyline runs west to east, so a point's x is its place along the line (the line coordinate, m).
  *
+ * <p>Signal ids: WD and ED, the starting signals of West track 1 and East track 2; LE and LW, the loop's home
+ * signals for eastbound and westbound trains; ME, SE, MW, SW, the exit signals of the main track and the siding
+ * for each direction; EH and WH, the home signals of East and West.
+ *
  * <p>Eastbound trains run on the straight tracks (West 1, loop main, East 1), westbound trains on the
  * diverging ones (East 2, loop siding, West 2): each direction has its own loop track, given as its route.
  */
@@ -72,17 +76,17 @@ public final class LoopLine {
         Direction east = Direction.FORWARD;
         Direction west = Direction.BACKWARD;
         // Eastbound: West's starting signal, the loop's home signal, the two exit signals of the loop, East's home signal.
-        network.addSignal("W1", west1, west1.length() - SIGNAL_INSET_M, east);
+        network.addSignal("WD", west1, west1.length() - SIGNAL_INSET_M, east);
         network.addSignal("LE", lineWest, lineWest.length() - SIGNAL_INSET_M, east);
         network.addSignal("ME", main, main.length() - LOOP_EXIT_SIGNAL_INSET_M, east);
         network.addSignal("SE", siding, siding.length() - LOOP_EXIT_SIGNAL_INSET_M, east);
-        network.addSignal("EE", lineEast, lineEast.length() - SIGNAL_INSET_M, east);
+        network.addSignal("EH", lineEast, lineEast.length() - SIGNAL_INSET_M, east);
         // Westbound, the same from the other end.
-        network.addSignal("E2", east2, SIGNAL_INSET_M, west);
+        network.addSignal("ED", east2, SIGNAL_INSET_M, west);
         network.addSignal("LW", lineEast, SIGNAL_INSET_M, west);
         network.addSignal("MW", main, LOOP_EXIT_SIGNAL_INSET_M, west);
         network.addSignal("SW", siding, LOOP_EXIT_SIGNAL_INSET_M, west);
-        network.addSignal("WW", lineWest, SIGNAL_INSET_M, west);
+        network.addSignal("WH", lineWest, SIGNAL_INSET_M, west);
     }
 
     /** @return the network */

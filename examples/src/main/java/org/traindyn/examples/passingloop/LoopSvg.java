@@ -187,7 +187,7 @@ public final class LoopSvg {
             b.append(String.format(Locale.ROOT, "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"%s\""
                     + " stroke-width=\"7\"/><text x=\"%.0f\" y=\"%.0f\">%s</text>\n", x, y, x + 28, y, it[0], x + 34, y + 4,
                     it[1]));
-            x += 235;
+            x += 262;
         }
         b.append(String.format(Locale.ROOT, "<circle cx=\"%.0f\" cy=\"%.0f\" r=\"5.5\" fill=\"%s\" stroke=\"#222\"/>"
                 + "<circle cx=\"%.0f\" cy=\"%.0f\" r=\"5.5\" fill=\"%s\" stroke=\"#222\"/><text x=\"%.0f\" y=\"%.0f\">signal:"

@@ -91,7 +91,7 @@ class LoopOutputsTest {
             for (Element e : elements(d, "g", "signal")) {
                 assertEquals(null, aspect.put(e.getAttribute("data-signal"), e.getAttribute("data-aspect")), "once each");
             }
-            assertEquals(new TreeSet<>(List.of("W1", "LE", "ME", "SE", "EE", "E2", "LW", "MW", "SW", "WW")),
+            assertEquals(new TreeSet<>(List.of("WD", "LE", "ME", "SE", "EH", "ED", "LW", "MW", "SW", "WH")),
                     new TreeSet<>(aspect.keySet()));
             assertTrue(aspect.containsValue("red") && aspect.containsValue("green"), aspect.toString());
             String waiterSignal = c.signal();

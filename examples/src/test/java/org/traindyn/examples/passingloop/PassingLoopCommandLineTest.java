@@ -73,7 +73,7 @@ class PassingLoopCommandLineTest {
      */
     @Test
     void aDeadlockStopsTheRunWithOneLineNamingTheTrains(@TempDir Path dir) {
-        assertEquals(1, run("example", "passing-loop", "--out", dir.toString(), "--trains", "5", "--headway", "600"));
+        assertEquals(1, run("example", "passing-loop", "--out", dir.toString(), "--headway", "600"));
         String e = err();
         assertEquals(1, e.lines().count(), e);
         assertTrue(e.startsWith("traindyn example passing-loop: deadlock at "), e);
