@@ -33,6 +33,8 @@ public final class Driver {
     private static final double COMMITMENT_BAND_M = 0.01;
     /** A host that keeps one acceleration per period stops braking for a stop once it needs less than this share. */
     private static final double RELEASE_FRACTION = 0.5;
+    /** A train begins braking for a stop point that moves once its braking point is this close, s. */
+    private static final double MOVING_LEAD_S = 0.1;
     /** The last piece to a stop begins when the brakes need this long to halt the train, s. */
     private static final double LANDING_S = 1.0;
     /** The last piece to a stop may ask this much more of the brakes than full braking at its start, relative. */
@@ -120,8 +122,8 @@ public final class Driver {
             }
             c.release();
         }
-        if (v > 0.0 && v >= c.envelopeAt(s) - EPS_SPEED) {
-            if (c.stopGoverns(s)) {
+        if (v > 0.0 && (v >= c.envelopeAt(s) - EPS_SPEED || nearMovingBrakingPoint(s, v))) {
+            if (c.stopGoverns(s) || nearMovingBrakingPoint(s, v)) {
                 c.commitToStop();
                 return brakeForStop(y, maxDurationS, h);
             }
@@ -142,6 +144,19 @@ public final class Driver {
             return hold(y, limit, maxDurationS, h);
         }
         return accelerate(y, limit, h);
+    }
+
+    /**
+     * Whether the braking point for a stop point that moves (the rear of the train ahead) lies less
+     * than {@link #MOVING_LEAD_S} ahead. A follower at its braking distance behind a leader at the
+     * same speed meets that point again at every plan, a hair further on: it begins braking now
+     * (more gently than its brakes guarantee, since it is still below the curve) instead of
+     * planning ever shorter cruises.
+     */
+    private boolean nearMovingBrakingPoint(double s, double v) {
+        BrakingCurve curve = course.stopCurve();
+        return curve != null && course.stopKind() != Course.StopKind.EXACT && v > 0.0
+                && s + v * MOVING_LEAD_S < course.stopM() && v >= curve.speedAt(s + v * MOVING_LEAD_S) - EPS_SPEED;
     }
 
     /**

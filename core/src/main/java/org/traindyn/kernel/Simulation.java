@@ -37,7 +37,7 @@ public final class Simulation {
      */
     public Simulation(long seed) {
         this.seed = seed;
-        this.random = new Random(seed);
+        this.random = new Random(mixed(seed));
     }
 
     /**
@@ -145,6 +145,18 @@ public final class Simulation {
     }
 
     /**
+     * The seed scrambled (SplitMix64's finaliser, Steele, Lea and Flood 2014) before it seeds
+     * java.util.Random, whose first draws from neighbouring seeds are nearly equal (seeds 1 to 5
+     * give 0.7309, 0.7311, 0.7311, 0.7306, 0.7305): replications seeded 1, 2, 3, … must differ at once.
+     */
+    static long mixed(long seed) {
+        long z = seed + 0x9E3779B97F4A7C15L;
+        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
+        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
+        return z ^ (z >>> 31);
+    }
+
+    /**
      * The seed given at construction.
      *
      * @return the seed
@@ -156,7 +168,7 @@ public final class Simulation {
     /**
      * The random source of this simulation; draw all model randomness from it for reproducible runs.
      *
-     * @return the random source seeded with {@link #seed()}
+     * @return the random source seeded with {@link #seed()} (scrambled, so that neighbouring seeds differ from the first draw)
      */
     public Random random() {
         return random;

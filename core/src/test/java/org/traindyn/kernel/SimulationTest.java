@@ -342,4 +342,22 @@ class SimulationTest {
         Integer n = a.attachment(Integer.class, () -> a.attachment(Long.class, () -> 7L).intValue());
         assertEquals(7, n);
     }
+
+    @Test
+    void neighbouringSeedsDifferFromTheFirstDraw() {
+        // java.util.Random seeded 1 to 5 draws 0.7309, 0.7311, 0.7311, 0.7306, 0.7305 first: the
+        // simulation scrambles its seed, so replications seeded 1, 2, 3, … start apart.
+        double[] first = new double[5];
+        for (int s = 1; s <= 5; s++) {
+            first[s - 1] = new Simulation(s).random().nextDouble();
+        }
+        for (int i = 0; i < first.length; i++) {
+            for (int j = i + 1; j < first.length; j++) {
+                org.junit.jupiter.api.Assertions.assertTrue(Math.abs(first[i] - first[j]) > 0.01,
+                        java.util.Arrays.toString(first));
+            }
+        }
+        org.junit.jupiter.api.Assertions.assertEquals(new Simulation(3).random().nextDouble(),
+                new Simulation(3).random().nextDouble(), "the same seed, the same draws");
+    }
 }

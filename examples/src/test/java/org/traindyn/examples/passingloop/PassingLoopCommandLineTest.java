@@ -73,7 +73,8 @@ class PassingLoopCommandLineTest {
      */
     @Test
     void aDeadlockStopsTheRunWithOneLineNamingTheTrains(@TempDir Path dir) {
-        assertEquals(1, run("example", "passing-loop", "--out", dir.toString(), "--headway", "600"));
+        // Two trains each way between the stations at once with one loop: they lock each other in a cycle.
+        assertEquals(1, run("example", "passing-loop", "--out", dir.toString(), "--headway", "480"));
         String e = err();
         assertEquals(1, e.lines().count(), e);
         assertTrue(e.startsWith("traindyn example passing-loop: deadlock at "), e);
