@@ -209,7 +209,8 @@ public final class RailModel {
         Map<Train, Set<Object>> waitsFor = new IdentityHashMap<>();
         for (Train t : trains) {
             if (t.isWaitingForRoute() && t.getSpeed() == 0.0) {
-                Set<Object> blockers = Collections.newSetFromMap(new IdentityHashMap<>());
+                // Insertion order (the order the interlocking met them), so that the cycle found is the same every run.
+                Set<Object> blockers = new java.util.LinkedHashSet<>();
                 interlocking.blockersOf(t, blockers);
                 waitsFor.put(t, blockers);
             }

@@ -203,14 +203,17 @@ class RandomTrafficTest {
      * Seeds the longer run found failing, kept as regressions. 4426: two westbound trains leaving a
      * loop by its two tracks, on moving block; one had reserved up to the loop's far switch and its
      * next stretch began at the switch, whose lock was then never checked: it ran into the other.
+     * 4841: a deadlock of two trains reported with a different train first in two runs (the waits
+     * were looked through in identity-hash order).
      */
     @Test
     void seedsThatOnceFailedPass() {
-        for (long seed : new long[] {4426}) {
+        for (long seed : new long[] {4426, 4841}) {
             Outcome o = run(seed);
             if (o.deadlock == null) {
                 assertEquals(o.trains, o.left, "seed " + seed);
             }
+            assertEquals(o.fingerprint(), run(seed).fingerprint(), "seed " + seed + " runs the same twice");
         }
     }
 
