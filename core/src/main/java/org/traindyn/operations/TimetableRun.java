@@ -420,6 +420,7 @@ final class TimetableRun {
                     ev.actualS = at;
                     ev.journeyM = standingJ;
                     ev.speedMps = 0.0;
+                    next = Math.max(next, departureEvent + 1);
                     departureEvent = -1;
                 }
             }

@@ -1,0 +1,73 @@
+package org.traindyn.operations;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/** One replication of a timetable: its seed, what each train did, a deadlock if one stopped it. Immutable. */
+public final class Replication {
+
+    private final long seed;
+    private final List<TrainLog> trains;
+    private final String deadlock;
+    private final double endS;
+    private final double runTimeS;
+
+    Replication(long seed, List<TrainLog> trains, String deadlock, double endS, double runTimeS) {
+        this.seed = seed;
+        this.trains = Collections.unmodifiableList(new ArrayList<>(trains));
+        this.deadlock = deadlock;
+        this.endS = endS;
+        this.runTimeS = runTimeS;
+    }
+
+    /** @return the seed of its perturbations and simulation */
+    public long seed() {
+        return seed;
+    }
+
+    /** @return each train's log, in timetable order */
+    public List<TrainLog> trains() {
+        return trains;
+    }
+
+    /** @return the deadlock that stopped it (trains and tracks named), or null */
+    public String deadlock() {
+        return deadlock;
+    }
+
+    /** @return the model time it ended at, s */
+    public double endS() {
+        return endS;
+    }
+
+    /** @return the wall-clock time it took, s (not part of any output that must repeat) */
+    public double runTimeS() {
+        return runTimeS;
+    }
+
+    /** @return every event of every train, in timetable order */
+    public List<TimetableEvent> events() {
+        List<TimetableEvent> out = new ArrayList<>();
+        for (TrainLog t : trains) {
+            out.addAll(t.events());
+        }
+        return out;
+    }
+
+    /**
+     * The log of one train.
+     *
+     * @param trainId its id
+     * @return the log
+     * @throws IllegalArgumentException if there is no such train
+     */
+    public TrainLog train(String trainId) {
+        for (TrainLog t : trains) {
+            if (t.train().id().equals(trainId)) {
+                return t;
+            }
+        }
+        throw new IllegalArgumentException("no train '" + trainId + "' in this replication");
+    }
+}

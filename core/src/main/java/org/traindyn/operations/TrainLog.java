@@ -1,0 +1,79 @@
+package org.traindyn.operations;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/**
+ * What one train did in one replication: its events with plan and actual, and its trajectory samples
+ * (time, distance run since the entry, place on the line, track, offset, speed, acceleration, driving mode).
+ * Immutable.
+ */
+public final class TrainLog {
+
+    private final TimetableTrain train;
+    private final double entryDelayS;
+    private final List<TimetableEvent> events;
+    private final double[][] samples;
+    private final List<String> sampleTracks;
+    private final List<String> sampleModes;
+
+    TrainLog(TimetableTrain train, double entryDelayS, List<TimetableEvent> events, double[][] samples,
+             List<String> sampleTracks, List<String> sampleModes) {
+        this.train = train;
+        this.entryDelayS = entryDelayS;
+        this.events = Collections.unmodifiableList(new ArrayList<>(events));
+        this.samples = samples;
+        this.sampleTracks = Collections.unmodifiableList(new ArrayList<>(sampleTracks));
+        this.sampleModes = Collections.unmodifiableList(new ArrayList<>(sampleModes));
+    }
+
+    /** @return the timetable's train */
+    public TimetableTrain train() {
+        return train;
+    }
+
+    /** @return the entry delay drawn or given for it, s */
+    public double entryDelayS() {
+        return entryDelayS;
+    }
+
+    /** @return its events in running order (actual NaN where it never got) */
+    public List<TimetableEvent> events() {
+        return events;
+    }
+
+    /** @return whether it left the network */
+    public boolean finished() {
+        return !Double.isNaN(events.get(events.size() - 1).actualS());
+    }
+
+    /** @return the number of trajectory samples */
+    public int sampleCount() {
+        return samples.length;
+    }
+
+    /**
+     * @param i a sample index
+     * @return {time s, journey m, chainage m, offset on its track m, speed m/s, acceleration m/s²}
+     */
+    public double[] sample(int i) {
+        return samples[i].clone();
+    }
+
+    /**
+     * @param i a sample index
+     * @return the id of the track under the head then
+     */
+    public String sampleTrack(int i) {
+        return sampleTracks.get(i);
+    }
+
+    /**
+     * @param i a sample index
+     * @return the driving mode then
+     */
+    public String sampleMode(int i) {
+        return sampleModes.get(i);
+    }
+}
