@@ -20,7 +20,7 @@ public final class Main {
             + " ./traindyn in the repository runs it (module examples); traindyn --help lists the commands here";
 
     /** The commands, each with its own {@code --help}. */
-    private static final Set<String> COMMANDS = Set.of("runtime");
+    private static final Set<String> COMMANDS = Set.of("runtime", "simulate");
     private static final Set<String> HELP = Set.of("--help", "-h", "help");
 
     private Main() {
@@ -62,6 +62,13 @@ public final class Main {
                         return 0;
                     }
                     return RuntimeCommand.run(new Arguments(rest, RuntimeCommand.FLAGS, RuntimeCommand.OPTIONS), out, err);
+                case "simulate":
+                    if (Arrays.asList(rest).contains("--help") || Arrays.asList(rest).contains("-h")) {
+                        SimulateCommand.usage(out);
+                        return 0;
+                    }
+                    return SimulateCommand.run(new Arguments(rest, SimulateCommand.FLAGS, SimulateCommand.OPTIONS), out,
+                            err);
                 case "example":
                     err.println("traindyn: " + NO_EXAMPLE);
                     return EXIT_BAD_INPUT;
@@ -101,6 +108,8 @@ public final class Main {
     public static void printCommands(PrintStream out) {
         out.println("  runtime    fastest running time of one train over a path (train and path files).");
         out.println("             Options: traindyn runtime --help");
+        out.println("  simulate   a timetable on a network (network and timetable files), with replications and");
+        out.println("             punctuality statistics. Options: traindyn simulate --help");
         out.println("  help       this text (also --help or -h); traindyn help COMMAND shows a command's options");
         out.println("Bad input or usage exits with status 2 and one line on stderr naming the file, field and reason.");
     }

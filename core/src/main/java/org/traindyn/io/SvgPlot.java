@@ -41,7 +41,7 @@ public final class SvgPlot {
     /**
      * Adds a series drawn as a polyline through its points.
      *
-     * @param name legend text
+     * @param name legend text (empty: no legend entry)
      * @param color SVG colour, e.g. {@code "#1f77b4"}
      * @param x abscissae
      * @param y ordinates, as many as abscissae
@@ -121,6 +121,10 @@ public final class SvgPlot {
         int legendY = TOP + 16;
         for (Series s : series) {
             b.append(path(s, f));
+            // A series without a name has no legend entry: many trains drawn alike share one.
+            if (s.name.isEmpty()) {
+                continue;
+            }
             b.append(String.format(Locale.ROOT, "<line x1=\"%d\" y1=\"%d\" x2=\"%d\" y2=\"%d\" stroke=\"%s\""
                     + " stroke-width=\"2\"/><text x=\"%d\" y=\"%d\">%s</text>\n", WIDTH - RIGHT - 200, legendY - 4,
                     WIDTH - RIGHT - 176, legendY - 4, s.color, WIDTH - RIGHT - 170, legendY, esc(s.name)));

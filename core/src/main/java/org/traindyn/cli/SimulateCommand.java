@@ -1,0 +1,180 @@
+package org.traindyn.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import java.util.function.IntConsumer;
+import org.traindyn.io.AtomicFiles;
+import org.traindyn.io.DataFormatException;
+import org.traindyn.io.NetworkJson;
+import org.traindyn.io.OperationsOutput;
+import org.traindyn.io.TimetableJson;
+import org.traindyn.operations.Infrastructure;
+import org.traindyn.operations.Punctuality;
+import org.traindyn.operations.Replication;
+import org.traindyn.operations.Timetable;
+import org.traindyn.operations.TimetableSimulation;
+
+/** {@code traindyn simulate}: a timetable run on a network, once or in replications, with punctuality statistics. */
+final class SimulateCommand {
+
+    /** The options that take no value. */
+    static final Set<String> FLAGS = Set.of("--help");
+    /** The options that take a value. */
+    static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--replications", "--seed", "--out", "--threads");
+    /** The most replications of one command: 10,000 days of the case study take hours already. */
+    static final int MAX_REPLICATIONS = 10_000;
+    /** The most threads. */
+    static final int MAX_THREADS = 256;
+    /** A progress line is printed only for runs longer than this, s. */
+    private static final double PROGRESS_AFTER_S = 2.0;
+
+    private SimulateCommand() {
+    }
+
+    static void usage(PrintStream out) {
+        out.println("usage: traindyn simulate --network FILE --timetable FILE [--replications N] [--seed S] [--out DIR]");
+        out.println("                         [--threads T]");
+        out.println("  --network FILE     network: TrainDyn network JSON (\"format\": \"traindyn-network/1\")");
+        out.println("  --timetable FILE   timetable: TrainDyn timetable JSON (\"format\": \"traindyn-timetable/1\"); its");
+        out.println("                     train files are read relative to it (each file at most 16 MiB)");
+        out.println("  --replications N   runs with seeds S, S+1, ..., S+N-1, 1 - " + MAX_REPLICATIONS + " (default 1)");
+        out.println("  --seed S           seed of the first run (default: the timetable's seed, else 1)");
+        out.println("  --out DIR          write events.csv, trajectories.csv (first run), punctuality-stations.csv,");
+        out.println("                     punctuality-trains.csv, propagation.csv, replications.csv, time-distance.svg");
+        out.println("                     and delay-distribution.svg: all of them or none");
+        out.println("  --threads T        parallel runs, 1 - " + MAX_THREADS + " (default: the number of processors)");
+        out.println("  --help             this text");
+        out.println("Prints punctuality per station and per train and the delays passed on between trains. A run ended");
+        out.println("by a deadlock is reported and exits with status 1; bad input or usage exits with status 2.");
+    }
+
+    /** Runs the command; returns the exit status. */
+    static int run(Arguments args, PrintStream out, PrintStream err) {
+        if (args.flag("--help")) {
+            usage(out);
+            return 0;
+        }
+        Path networkFile = path(args.required("--network"), "--network");
+        Path timetableFile = path(args.required("--timetable"), "--timetable");
+        int replications = (int) integer(args, "--replications", 1, MAX_REPLICATIONS, 1);
+        String seedText = args.optional("--seed");
+        Long seedOption = null;
+        if (seedText != null) {
+            try {
+                seedOption = Long.parseLong(seedText.trim());
+            } catch (NumberFormatException e) {
+                throw new UsageException("--seed must be a whole number, was '" + Arguments.abbreviated(seedText) + "'");
+            }
+        }
+        int threads = (int) integer(args, "--threads", 1, MAX_THREADS, Runtime.getRuntime().availableProcessors());
+        String outDir = args.optional("--out");
+        if (outDir != null) {
+            Path dir = path(outDir, "--out");
+            if (Files.exists(dir) && !Files.isDirectory(dir)) {
+                throw new UsageException("--out " + outDir + " is not a directory");
+            }
+        }
+        args.rejectUnused();
+
+        Infrastructure infra = NetworkJson.read(networkFile);
+        Timetable timetable = TimetableJson.read(timetableFile, infra);
+        TimetableSimulation simulation;
+        try {
+            simulation = TimetableSimulation.of(timetable);
+        } catch (IllegalStateException | IllegalArgumentException e) {
+            throw new DataFormatException(timetableFile, "trains", e.getMessage(), e);
+        }
+        long seed = seedOption != null ? seedOption : timetable.seed();
+        long t0 = System.nanoTime();
+        List<Replication> runs;
+        try {
+            runs = simulation.replicate(seed, replications, threads, true, progress(err, replications, t0));
+        } catch (IllegalStateException | IllegalArgumentException e) {
+            throw new DataFormatException(timetableFile, "", "a run could not go on: " + e.getMessage(), e);
+        }
+        double wallS = (System.nanoTime() - t0) / 1e9;
+        Punctuality stats = Punctuality.of(timetable, runs);
+        if (outDir != null) {
+            Path dir = Paths.get(outDir);
+            new AtomicFiles()
+                    .add(dir.resolve("events.csv"), OperationsOutput.eventsCsv(runs))
+                    .add(dir.resolve("trajectories.csv"), OperationsOutput.trajectoriesCsv(runs.get(0)))
+                    .add(dir.resolve("punctuality-stations.csv"), OperationsOutput.punctualityCsv(stats.byStation(), "station"))
+                    .add(dir.resolve("punctuality-trains.csv"), OperationsOutput.punctualityCsv(stats.byTrain(), "train"))
+                    .add(dir.resolve("propagation.csv"), OperationsOutput.propagationCsv(stats))
+                    .add(dir.resolve("replications.csv"), OperationsOutput.replicationsCsv(runs))
+                    .add(dir.resolve("time-distance.svg"), OperationsOutput.timeDistanceSvg(timetable, runs.get(0)))
+                    .add(dir.resolve("delay-distribution.svg"), OperationsOutput.delayDistributionSvg(stats))
+                    .commit();
+        }
+        out.print(OperationsOutput.summary(timetable, runs, stats));
+        double each = 0.0;
+        for (Replication r : runs) {
+            each += r.runTimeS();
+        }
+        out.printf(Locale.ROOT, "run time %.2f s on %d thread%s; one replication %.2f s on average%n", wallS,
+                Math.min(threads, replications), Math.min(threads, replications) == 1 ? "" : "s", each / runs.size());
+        if (outDir != null) {
+            out.println("wrote " + outDir + ": events.csv, trajectories.csv, punctuality-stations.csv,"
+                    + " punctuality-trains.csv, propagation.csv, replications.csv, time-distance.svg, delay-distribution.svg");
+        }
+        return runs.stream().anyMatch(r -> r.deadlock() != null) ? 1 : 0;
+    }
+
+    /** A progress line on stderr for runs that take a while, at most every two seconds. */
+    private static IntConsumer progress(PrintStream err, int total, long t0) {
+        boolean console = System.console() != null;
+        long[] lastPrinted = {t0};
+        return done -> {
+            synchronized (lastPrinted) {
+                long now = System.nanoTime();
+                double elapsed = (now - t0) / 1e9;
+                if (elapsed < PROGRESS_AFTER_S || (now - lastPrinted[0]) / 1e9 < PROGRESS_AFTER_S && done < total) {
+                    return;
+                }
+                lastPrinted[0] = now;
+                double left = elapsed / done * (total - done);
+                String line = String.format(Locale.ROOT, "simulate: %d of %d replications done, %.0f s, about %.0f s left",
+                        done, total, elapsed, left);
+                if (console) {
+                    err.print("\r" + line + (done == total ? "\n" : ""));
+                } else {
+                    err.println(line);
+                }
+                err.flush();
+            }
+        };
+    }
+
+    private static long integer(Arguments args, String option, long min, long max, long dflt) {
+        String v = args.optional(option);
+        if (v == null) {
+            return dflt;
+        }
+        long n;
+        try {
+            n = Long.parseLong(v.trim());
+        } catch (NumberFormatException e) {
+            throw new UsageException(option + " must be a whole number, was '" + Arguments.abbreviated(v) + "'");
+        }
+        if (n < min || n > max) {
+            throw new UsageException(String.format(Locale.ROOT, "%s must be between %d and %d, was %d", option, min, max, n));
+        }
+        return n;
+    }
+
+    private static Path path(String name, String option) {
+        try {
+            return Paths.get(name);
+        } catch (InvalidPathException e) {
+            throw new UsageException(option + " '" + Arguments.abbreviated(name) + "' is no valid file name: "
+                    + e.getReason());
+        }
+    }
+}

@@ -1,0 +1,317 @@
+package org.traindyn.io;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.traindyn.operations.Punctuality;
+import org.traindyn.operations.Replication;
+import org.traindyn.operations.Timetable;
+import org.traindyn.operations.TimetableEvent;
+import org.traindyn.operations.TrainLog;
+
+/**
+ * The outputs of timetable runs as text: the event log, the trajectories, the punctuality tables and the
+ * propagation of delays as CSV, the planned against the actual time–distance graph and the distribution
+ * of delays per station as SVG, and the console summary. Numbers are written with a fixed number of
+ * decimals in the root locale, so that the same runs give the same bytes.
+ */
+public final class OperationsOutput {
+
+    private static final String[] COLOURS = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+        "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
+
+    private OperationsOutput() {
+    }
+
+    private static String f3(double v) {
+        return Double.isNaN(v) ? "" : String.format(Locale.ROOT, "%.3f", v);
+    }
+
+    private static String csv(String s) {
+        if (s == null) {
+            return "";
+        }
+        return s.contains(",") || s.contains("\"") || s.contains("\n") ? "\"" + s.replace("\"", "\"\"") + "\"" : s;
+    }
+
+    private static String kind(TimetableEvent.Kind k) {
+        return k.name().toLowerCase(Locale.ROOT);
+    }
+
+    private static String from(Map<String, Double> caught) {
+        StringBuilder b = new StringBuilder();
+        for (Map.Entry<String, Double> e : caught.entrySet()) {
+            b.append(b.length() == 0 ? "" : " ").append(e.getKey()).append(':').append(f3(e.getValue()));
+        }
+        return b.toString();
+    }
+
+    /**
+     * The event log of every replication: per train and event the plan, the actual time, the delay with its
+     * primary and caught parts, and whom it was caught from.
+     *
+     * @param replications the replications, in order
+     * @return CSV with a header line
+     */
+    public static String eventsCsv(List<Replication> replications) {
+        StringBuilder b = new StringBuilder(1 << 16);
+        b.append("replication,seed,train,type,event,station,platform,planned,actual,planned_s,actual_s,deviation_s,"
+                + "delay_s,primary_s,caught_s,caught_from,speed_mps,journey_m,chainage_m\n");
+        for (int i = 0; i < replications.size(); i++) {
+            Replication r = replications.get(i);
+            for (TrainLog t : r.trains()) {
+                for (TimetableEvent e : t.events()) {
+                    b.append(i + 1).append(',').append(r.seed()).append(',').append(csv(e.train())).append(',')
+                            .append(csv(t.train().type())).append(',').append(kind(e.kind())).append(',')
+                            .append(csv(e.station() == null ? "" : e.station().id())).append(',')
+                            .append(csv(e.platform() == null ? "" : e.platform().id())).append(',')
+                            .append(Double.isNaN(e.plannedS()) ? "" : TimetableJson.clock(e.plannedS())).append(',')
+                            .append(Double.isNaN(e.actualS()) ? "" : TimetableJson.clock(e.actualS())).append(',')
+                            .append(f3(e.plannedS())).append(',').append(f3(e.actualS())).append(',')
+                            .append(f3(e.deviationS())).append(',').append(f3(e.delayS())).append(',')
+                            .append(f3(e.primaryDelayS())).append(',').append(f3(e.caughtDelayS())).append(',')
+                            .append(csv(from(e.caughtFromS()))).append(',').append(f3(e.speedMps())).append(',')
+                            .append(f3(e.journeyM())).append(',').append(f3(e.chainageM())).append('\n');
+                }
+            }
+        }
+        return b.toString();
+    }
+
+    /**
+     * The trajectories of one replication's trains, as sampled.
+     *
+     * @param r a replication run with trajectories
+     * @return CSV with a header line
+     */
+    public static String trajectoriesCsv(Replication r) {
+        StringBuilder b = new StringBuilder(1 << 16);
+        b.append("train,t_s,journey_m,chainage_m,track,offset_m,speed_mps,acceleration_mps2,mode\n");
+        for (TrainLog t : r.trains()) {
+            for (int i = 0; i < t.sampleCount(); i++) {
+                double[] s = t.sample(i);
+                b.append(csv(t.train().id())).append(',').append(f3(s[0])).append(',').append(f3(s[1])).append(',')
+                        .append(f3(s[2])).append(',').append(csv(t.sampleTrack(i))).append(',').append(f3(s[3]))
+                        .append(',').append(String.format(Locale.ROOT, "%.4f", s[4])).append(',')
+                        .append(String.format(Locale.ROOT, "%.4f", s[5])).append(',').append(t.sampleMode(i)).append('\n');
+            }
+        }
+        return b.toString();
+    }
+
+    /**
+     * A punctuality table.
+     *
+     * @param rows the rows (per station or per train)
+     * @param groupName the name of the first column
+     * @return CSV with a header line
+     */
+    public static String punctualityCsv(List<Punctuality.Row> rows, String groupName) {
+        StringBuilder b = new StringBuilder();
+        b.append(groupName).append(",event,count,missing,mean_delay_s,p50_s,p90_s,p95_s,max_s,within_1min,within_3min,"
+                + "within_5min,mean_primary_s,mean_caught_s\n");
+        for (Punctuality.Row r : rows) {
+            b.append(csv(r.group())).append(',').append(r.kind()).append(',').append(r.count()).append(',')
+                    .append(r.missing()).append(',').append(f3(r.meanS())).append(',').append(f3(r.percentileS(50)))
+                    .append(',').append(f3(r.percentileS(90))).append(',').append(f3(r.percentileS(95))).append(',')
+                    .append(f3(r.maxS()));
+            for (double w : Punctuality.WITHIN_S) {
+                b.append(',').append(String.format(Locale.ROOT, "%.4f", r.shareWithin(w)));
+            }
+            b.append(',').append(f3(r.meanPrimaryS())).append(',').append(f3(r.meanCaughtS())).append('\n');
+        }
+        return b.toString().replace(",NaN", ",");
+    }
+
+    /**
+     * The propagation of delays.
+     *
+     * @param p the statistics
+     * @return CSV: from, to, seconds caught per replication
+     */
+    public static String propagationCsv(Punctuality p) {
+        StringBuilder b = new StringBuilder("from,to,caught_s_per_replication\n");
+        for (Map.Entry<String, Map<String, Double>> e : p.caughtFrom().entrySet()) {
+            for (Map.Entry<String, Double> v : e.getValue().entrySet()) {
+                b.append(csv(e.getKey())).append(',').append(csv(v.getKey())).append(',').append(f3(v.getValue()))
+                        .append('\n');
+            }
+        }
+        return b.toString();
+    }
+
+    /**
+     * One line per replication: seed, trains that left, total delay at the trains' last points, deadlock.
+     *
+     * @param replications the replications
+     * @return CSV with a header line
+     */
+    public static String replicationsCsv(List<Replication> replications) {
+        StringBuilder b = new StringBuilder("replication,seed,trains,finished,end_s,total_final_delay_s,"
+                + "total_final_primary_s,total_final_caught_s,deadlock\n");
+        for (int i = 0; i < replications.size(); i++) {
+            Replication r = replications.get(i);
+            int finished = 0;
+            double d = 0.0;
+            double p = 0.0;
+            double c = 0.0;
+            for (TrainLog t : r.trains()) {
+                finished += t.finished() ? 1 : 0;
+                TimetableEvent last = lastPlanned(t);
+                if (last != null && !Double.isNaN(last.delayS())) {
+                    d += last.delayS();
+                    p += last.primaryDelayS();
+                    c += last.caughtDelayS();
+                }
+            }
+            b.append(i + 1).append(',').append(r.seed()).append(',').append(r.trains().size()).append(',')
+                    .append(finished).append(',').append(f3(r.endS())).append(',').append(f3(d)).append(',')
+                    .append(f3(p)).append(',').append(f3(c)).append(',').append(csv(r.deadlock())).append('\n');
+        }
+        return b.toString();
+    }
+
+    private static TimetableEvent lastPlanned(TrainLog t) {
+        TimetableEvent last = null;
+        for (TimetableEvent e : t.events()) {
+            if (!Double.isNaN(e.plannedS()) && e.kind() != TimetableEvent.Kind.ENTRY) {
+                last = e;
+            }
+        }
+        return last;
+    }
+
+    /**
+     * The planned (light) against the actual (dark) time–distance graph of one replication: each train's head
+     * over the line's chainage, planned as straight lines between its timetable points.
+     *
+     * @param timetable the timetable
+     * @param r a replication run with trajectories
+     * @return an SVG document
+     */
+    public static String timeDistanceSvg(Timetable timetable, Replication r) {
+        SvgPlot p = new SvgPlot("Planned (light) and actual (dark) time-distance graph, " + timetable.name()
+                + " (seed " + r.seed() + ")", "time (h)", "place on the line (km)");
+        int k = 0;
+        for (TrainLog t : r.trains()) {
+            String colour = COLOURS[k % COLOURS.length];
+            List<double[]> plan = new ArrayList<>();
+            for (TimetableEvent e : t.events()) {
+                if (e.station() != null && !Double.isNaN(e.plannedS())) {
+                    plan.add(new double[] {e.plannedS() / 3600.0, e.station().chainageM() / 1000.0});
+                }
+            }
+            if (plan.size() > 1) {
+                p.line(k == 0 ? "planned" : "", light(colour), col(plan, 0), col(plan, 1));
+            }
+            List<double[]> actual = new ArrayList<>();
+            for (int i = 0; i < t.sampleCount(); i++) {
+                double[] s = t.sample(i);
+                actual.add(new double[] {s[0] / 3600.0, s[2] / 1000.0});
+            }
+            if (actual.size() > 1) {
+                p.line(k == 0 ? "actual" : "", colour, col(actual, 0), col(actual, 1));
+            }
+            k++;
+        }
+        return p.toSvg();
+    }
+
+    /**
+     * The distribution of arrival and pass delays at each station over all replications: the share of
+     * events with at most a given delay.
+     *
+     * @param p the statistics
+     * @return an SVG document
+     */
+    public static String delayDistributionSvg(Punctuality p) {
+        SvgPlot plot = new SvgPlot("Delays of arrivals and passes per station, " + p.replications() + " replication"
+                + (p.replications() == 1 ? "" : "s"), "delay (min)", "share of events with at most this delay (%)");
+        int k = 0;
+        for (Map.Entry<String, double[]> e : p.arrivalDelaysByStation().entrySet()) {
+            double[] d = e.getValue();
+            double[] x = new double[d.length + 2];
+            double[] y = new double[d.length + 1];
+            x[0] = 0.0;
+            for (int i = 0; i < d.length; i++) {
+                x[i + 1] = d[i] / 60.0;
+                y[i] = 100.0 * i / d.length;
+            }
+            x[d.length + 1] = Math.max(d[d.length - 1] / 60.0 * 1.05, d[d.length - 1] / 60.0 + 0.5);
+            y[d.length] = 100.0;
+            plot.steps(e.getKey(), COLOURS[k++ % COLOURS.length], x, y);
+        }
+        return plot.toSvg();
+    }
+
+    private static double[] col(List<double[]> rows, int c) {
+        double[] out = new double[rows.size()];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = rows.get(i)[c];
+        }
+        return out;
+    }
+
+    private static String light(String hex) {
+        int v = Integer.parseInt(hex.substring(1), 16);
+        int r = (v >> 16 & 255) + (255 - (v >> 16 & 255)) * 3 / 5;
+        int g = (v >> 8 & 255) + (255 - (v >> 8 & 255)) * 3 / 5;
+        int b = (v & 255) + (255 - (v & 255)) * 3 / 5;
+        return String.format(Locale.ROOT, "#%02x%02x%02x", r, g, b);
+    }
+
+    /**
+     * The console summary: punctuality per station and per train, and the delays passed on between trains.
+     *
+     * @param timetable the timetable
+     * @param replications the replications
+     * @param p their statistics
+     * @return lines of text
+     */
+    public static String summary(Timetable timetable, List<Replication> replications, Punctuality p) {
+        StringBuilder b = new StringBuilder();
+        Replication first = replications.get(0);
+        b.append(String.format(Locale.ROOT, "timetable \"%s\" on \"%s\": %d trains, %d replication%s (seeds %d to %d)%n",
+                timetable.name(), timetable.infrastructure().name(), timetable.trains().size(), replications.size(),
+                replications.size() == 1 ? "" : "s", first.seed(), replications.get(replications.size() - 1).seed()));
+        int deadlocks = 0;
+        for (Replication r : replications) {
+            if (r.deadlock() != null) {
+                if (deadlocks++ < 3) {
+                    b.append("seed ").append(r.seed()).append(": ").append(r.deadlock()).append('\n');
+                }
+            }
+        }
+        if (deadlocks > 0) {
+            b.append(deadlocks).append(" replication(s) ended in a deadlock; their unreached events count as missing\n");
+        }
+        b.append("delay = lateness against the plan, s; primary: the train's own perturbations; caught: from other trains\n");
+        table(b, "station", p.byStation());
+        table(b, "train", p.byTrain());
+        if (!p.caughtFrom().isEmpty()) {
+            b.append("delay caught from other trains, s per replication:\n");
+            for (Map.Entry<String, Map<String, Double>> e : p.caughtFrom().entrySet()) {
+                for (Map.Entry<String, Double> v : e.getValue().entrySet()) {
+                    b.append(String.format(Locale.ROOT, "  %-12s from %-12s %10.1f%n", v.getKey(), e.getKey(), v.getValue()));
+                }
+            }
+        }
+        return b.toString();
+    }
+
+    private static void table(StringBuilder b, String group, List<Punctuality.Row> rows) {
+        b.append(String.format(Locale.ROOT, "%-12s %-9s %6s %8s %8s %8s %8s %6s %6s %6s %8s %8s%n", group, "event", "n",
+                "mean", "p50", "p90", "max", "<=1min", "<=3min", "<=5min", "primary", "caught"));
+        for (Punctuality.Row r : rows) {
+            b.append(String.format(Locale.ROOT, "%-12s %-9s %6d %8.1f %8.1f %8.1f %8.1f %5.0f%% %5.0f%% %5.0f%% %8.1f %8.1f%s%n",
+                    cut(r.group()), r.kind(), r.count(), r.meanS(), r.percentileS(50), r.percentileS(90), r.maxS(),
+                    100 * r.shareWithin(60), 100 * r.shareWithin(180), 100 * r.shareWithin(300), r.meanPrimaryS(),
+                    r.meanCaughtS(), r.missing() > 0 ? "  (" + r.missing() + " never reached)" : ""));
+        }
+    }
+
+    private static String cut(String s) {
+        return s.length() > 12 ? s.substring(0, 11) + "~" : s;
+    }
+}
