@@ -12,7 +12,7 @@ import java.util.TreeMap;
  * <p>The delay is the lateness {@code max(0, actual − planned)}: an early arrival or pass counts as on time
  * (a departure is never early). The primary part is the delay the train would have had alone on the network
  * with its own perturbations (its unhindered running times, its dwells and planned departures), at most the
- * delay; the caught part is the rest.
+ * delay; the caught part is the rest (less than 10 ms of it counts as rounding, primary).
  */
 public final class TimetableEvent {
 
@@ -101,7 +101,12 @@ public final class TimetableEvent {
     /** @return the primary part of the delay, s */
     public double primaryDelayS() {
         double d = delayS();
-        return Double.isNaN(d) ? d : Math.max(0.0, Math.min(d, primaryS - plannedS));
+        if (Double.isNaN(d)) {
+            return d;
+        }
+        double p = Math.max(0.0, Math.min(d, primaryS - plannedS));
+        // A train alone and among others runs on the calculation grid at other phases: milliseconds apart.
+        return d - p < TimetableSimulation.ROUNDING_S ? d : p;
     }
 
     /** @return the part of the delay caught from other trains, s */

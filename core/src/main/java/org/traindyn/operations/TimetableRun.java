@@ -424,10 +424,21 @@ final class TimetableRun {
                     departureEvent = -1;
                 }
             }
-            if (train.isWaitingForRoute() && !Double.isNaN(lastT)) {
-                Set<Object> blockers = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
-                model.interlocking().blockersOf(train, blockers);
-                addHindrance(names(blockers), t - lastT);
+            if (!Double.isNaN(lastT) && t > lastT) {
+                if (train.isWaitingForRoute()) {
+                    Set<Object> blockers = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
+                    model.interlocking().blockersOf(train, blockers);
+                    addHindrance(names(blockers), t - lastT);
+                } else {
+                    // On moving block a follower is not refused a route: it brakes on the rear of the train
+                    // ahead. A train ahead within a long braking distance (at 0.3 m/s²) is the one it follows.
+                    double reach = v * v / (2.0 * 0.3) + 10.0 * v + 200.0;
+                    double free = model.occupancy().freeDistanceAhead(train, reach);
+                    Object ahead = model.occupancy().lastOccupantAhead();
+                    if (free < reach && ahead instanceof Train && ahead != train) {
+                        addHindrance(names(List.of(ahead)), t - lastT);
+                    }
+                }
             }
             if (sample) {
                 raw.samples.add(new double[] {t, j, train.getOffset(), v, train.getCurrentAccelerationMps2()});

@@ -23,8 +23,8 @@ import java.util.function.IntConsumer;
  */
 public final class TimetableSimulation {
 
-    /** A caught delay below this is rounding (a train alone and among others differs by microseconds), s. */
-    static final double ROUNDING_S = 1e-3;
+    /** A caught delay below this is rounding (a train alone and among others differs by milliseconds), s. */
+    static final double ROUNDING_S = 0.01;
 
     private final Timetable timetable;
     /** Per train (by index): the actual time of each event when run alone and as planned, model time s. */
