@@ -3,7 +3,7 @@
 
 The files it writes are the corpus; this script only saves typing them. Each case is one small file
 that differs from a good file (bad-input/good/) in one place, and one line of cases.tsv:
-case file, role (train | route | scenario | args), the field path the message must name, a fragment of
+case file, role (train | route | scenario | network | timetable | args), the field path the message must name, a fragment of
 the reason, and for role args the command line. Run from the repository root: tools/make-bad-input.py.
 It removes and rewrites the case directories, and keeps nothing else.
 """
@@ -50,6 +50,7 @@ def case(rel, role, field, reason, content=None, args=""):
 TRAIN = json.load(open("examples/data/train.json", encoding="utf-8"))
 ROUTE = json.load(open("examples/data/route.json", encoding="utf-8"))
 SCENARIO = json.load(open("examples/data/scenario.json", encoding="utf-8"))
+NETWORK = json.load(open("examples/data/passing-loop.network.json", encoding="utf-8"))
 OSRD = json.load(open("../shared/reference/osrd/standard_train.json", encoding="utf-8"))
 
 
@@ -174,7 +175,7 @@ def sv(path, value):
     return s(lambda d: setv(d, path, value))
 
 
-for d in ["good", "trains", "routes", "scenarios"]:
+for d in ["good", "trains", "routes", "scenarios", "networks", "timetables"]:
     shutil.rmtree(os.path.join(ROOT, d), ignore_errors=True)
 write("good/train.json", json.dumps(TRAIN, indent=1) + "\n")
 write("good/route.json", json.dumps(ROUTE, indent=1) + "\n")
@@ -829,6 +830,261 @@ case(A + "example-duration-negative", "args", "--duration", "--duration must be 
      args="example --duration -5 --out {out}")
 case(A + "example-duration-week", "args", "--duration", "was 604800.0 s", args="example --duration 604800 --out {out}")
 case(A + "example-scenario-no-value", "args", "--scenario", "--scenario needs a value", args="example --out {out} --scenario")
+
+# ---------------------------------------------------------------------------------------------------
+# networks and timetables (`traindyn simulate`): good/network.json is examples/data/passing-loop.network.json,
+# good/timetable.json two trains of good/train.json crossing at its loop; each case changes one thing.
+TIMETABLE = {
+    "format": "traindyn-timetable/1",
+    "name": "Corpus: one crossing",
+    "trainTypes": [{"id": "freight", "trainFile": "train.json"}],
+    "perturbations": {
+        "entryDelay": {"share": 0.5, "distribution": {"type": "exponential", "meanS": 60}},
+        "dwellExtension": {"share": 0.5, "distribution": {"type": "log-normal", "scale": 3.0, "shape": 0.5}}},
+    "trains": [
+        {"id": "E1", "type": "freight",
+         "entry": {"station": "West", "platform": "1", "direction": "forward", "time": "6:00:00"},
+         "path": [{"station": "Loop", "platform": "main", "pass": "6:12:00"},
+                  {"station": "East", "platform": "1", "arrival": "6:25:00"}]},
+        {"id": "W1", "type": "freight",
+         "entry": {"station": "East", "platform": "2", "direction": "backward", "time": "5:45:00"},
+         "path": [{"station": "Loop", "platform": "siding", "arrival": "6:00:00", "departure": "6:15:00", "minDwellS": 30},
+                  {"station": "West", "platform": "2", "arrival": "6:30:00"}],
+         "exit": {"track": "west out"}}]}
+# The last point of W1 is a stop followed by an exit: its arrival at West has a departure too.
+TIMETABLE["trains"][1]["path"][1]["departure"] = "6:31:00"
+LONG_TRAIN = copy.deepcopy(TRAIN)
+LONG_TRAIN["name"] = "A train of 900 m"
+LONG_TRAIN["vehicles"] = [TRAIN["vehicles"][0], dict(TRAIN["vehicles"][1], lengthM=880.0)]
+write("good/network.json", json.dumps(NETWORK, indent=1) + "\n")
+write("good/timetable.json", json.dumps(TIMETABLE, indent=1) + "\n")
+write("good/long-train.json", json.dumps(LONG_TRAIN, indent=1) + "\n")
+
+
+def n(f):
+    d = copy.deepcopy(NETWORK)
+    f(d)
+    return d
+
+
+def nv(path, value):
+    return n(lambda d: setv(d, path, value))
+
+
+def tt(f):
+    d = copy.deepcopy(TIMETABLE)
+    d["trainTypes"][0]["trainFile"] = "../good/train.json"
+    f(d)
+    return d
+
+
+def tv(path, value):
+    return tt(lambda d: setv(d, path, value))
+
+
+def add(listpath, item):
+    def f(d):
+        cur = d
+        for k in listpath:
+            cur = cur[k]
+        cur.append(item)
+    return f
+
+
+def ends(t, e):
+    return {"track": t, "end": e}
+
+
+N = "networks/"
+case(N + "format-route.json", "network", "format", 'expected "traindyn-network/1", found "traindyn-route/1" (a route file)',
+     nv(["format"], "traindyn-route/1"))
+case(N + "format-missing.json", "network", "format", "required field is missing", n(lambda d: d.pop("format")))
+case(N + "unknown-field.json", "network", "trackz", "unknown field", nv(["trackz"], []))
+case(N + "array-root.json", "network", "", "expected an object, found an array", [NETWORK])
+case(N + "not-json.json", "network", "", "JSON syntax error at line 1, column 1", "tracks: [west in]\n")
+case(N + "no-tracks.json", "network", "tracks", "expected at least 1 element, found 0", nv(["tracks"], []))
+case(N + "track-twice.json", "network", "tracks[1].id", 'track "west in" is given twice', nv(["tracks", 1, "id"], "west in"))
+case(N + "track-id-blank.json", "network", "tracks[0].id", "must not be blank", nv(["tracks", 0, "id"], " "))
+case(N + "track-one-point.json", "network", "tracks[0].points", "expected at least 2 elements, found 1",
+     nv(["tracks", 0, "points"], [[0, 0]]))
+case(N + "point-three-numbers.json", "network", "tracks[0].points[1]", "expected an array of 2 elements, found 3",
+     nv(["tracks", 0, "points", 1], [1000, 0, 5]))
+case(N + "point-string.json", "network", "tracks[0].points[1][0]", 'expected a number, found the string "1000"',
+     nv(["tracks", 0, "points", 1, 0], "1000"))
+case(N + "point-far-away.json", "network", "tracks[0].points[1][0]", "must be between -10000000 m and 10000000 m, was 1.0E8 m",
+     nv(["tracks", 0, "points", 1, 0], 1e8))
+case(N + "track-zero-length.json", "network", "tracks[0].points", "a polyline must have a length > 0 m",
+     nv(["tracks", 0, "points"], [[5, 5], [5, 5]]))
+case(N + "track-speed-zero.json", "network", "tracks[0].speedLimitKmh", "must be between 1 km/h and 600 km/h, was 0.0 km/h",
+     nv(["tracks", 0, "speedLimitKmh"], 0))
+case(N + "curve-fraction.json", "network", "tracks[2].features.curveRadiusM", "must be a whole number of metres",
+     nv(["tracks", 2, "features"], {"curveRadiusM": 1200.5}))
+case(N + "curve-tight.json", "network", "tracks[2].features.curveRadiusM", "curve radius must be finite and > 30.0 m",
+     nv(["tracks", 2, "features"], {"curveRadiusM": 20}))
+case(N + "gradient-steep.json", "network", "tracks[2].features.gradientPermille",
+     "must be between -150 permille and 150 permille, was 200.0 permille", nv(["tracks", 2, "features"], {"gradientPermille": 200}))
+case(N + "tunnel-unknown.json", "network", "tracks[2].features.tunnel",
+     'expected one of "none", "single-track", "double-track", found "double"', nv(["tracks", 2, "features"], {"tunnel": "double"}))
+case(N + "feature-unknown.json", "network", "tracks[2].features.radius", "unknown field",
+     nv(["tracks", 2, "features"], {"radius": 800}))
+case(N + "switch-kind-unknown.json", "network", "switches[0].kind", 'expected one of "joint", "turnout"',
+     nv(["switches", 0, "kind"], "wye"))
+case(N + "switch-leg-to-nothing.json", "network", "switches[0].branches[1].track", 'no track "nowhere" in this network',
+     nv(["switches", 0, "branches", 1, "track"], "nowhere"))
+case(N + "switch-end-middle.json", "network", "switches[0].toe.end", 'expected one of "start", "end", found "middle"',
+     nv(["switches", 0, "toe", "end"], "middle"))
+case(N + "switch-end-taken.json", "network", "switches[4]", 'which switch "west throat" joins already',
+     n(add(["switches"], {"id": "extra", "kind": "joint", "ends": [ends("west in", "end"), ends("east out", "end")]})))
+case(N + "turnout-one-branch.json", "network", "switches[0].branches", "a turnout needs two or more branches besides its toe, found 1",
+     nv(["switches", 0, "branches"], [ends("west in", "end")]))
+case(N + "joint-three-ends.json", "network", "switches[4].ends", "a joint joins exactly 2 track ends, found 3",
+     n(add(["switches"], {"id": "extra", "kind": "joint", "ends": [ends("west in", "start"), ends("west out", "start"),
+                                                                   ends("east out", "end")]})))
+case(N + "switch-twice.json", "network", "switches[1].id", 'switch "west throat" is given twice',
+     nv(["switches", 1, "id"], "west throat"))
+case(N + "switch-end-listed-twice.json", "network", "switches[0].branches", "lists track end",
+     nv(["switches", 0, "branches"], [ends("west in", "end"), ends("west in", "end")]))
+case(N + "crossing-without-b2.json", "network", "switches[4].b2", "required field is missing",
+     n(add(["switches"], {"id": "diamond", "kind": "crossing", "a1": ends("west in", "start"), "b1": ends("east out", "end"),
+                          "a2": ends("west out", "start")})))
+case(N + "signal-off-its-track.json", "network", "signals[0].offsetM", 'signal "W1" at 1500.0 m is off track "west in"',
+     nv(["signals", 0, "offsetM"], 1500))
+case(N + "signal-unknown-track.json", "network", "signals[0].track", 'no track "west inn" in this network',
+     nv(["signals", 0, "track"], "west inn"))
+case(N + "signal-direction.json", "network", "signals[0].direction", 'expected one of "forward", "backward", found "east"',
+     nv(["signals", 0, "direction"], "east"))
+case(N + "signal-twice.json", "network", "signals[1].id", 'signal "W1" is given twice', nv(["signals", 1, "id"], "W1"))
+case(N + "station-twice.json", "network", "stations[1].id", 'station "West" is given twice', nv(["stations", 1, "id"], "West"))
+case(N + "station-no-platform.json", "network", "stations[0].platforms", "expected at least 1 element, found 0",
+     nv(["stations", 0, "platforms"], []))
+case(N + "station-no-chainage.json", "network", "stations[0].chainageM", "required field is missing",
+     n(lambda d: d["stations"][0].pop("chainageM")))
+case(N + "platform-unknown-track.json", "network", "stations[0].platforms[0].track", 'no track "platform 9" in this network',
+     nv(["stations", 0, "platforms", 0, "track"], "platform 9"))
+case(N + "platform-stop-off-track.json", "network", "stations[0].platforms[0].forwardStopM", 'is off track "west in"',
+     nv(["stations", 0, "platforms", 0, "forwardStopM"], 1200))
+case(N + "platform-without-stop.json", "network", "stations[0].platforms[0]", "a platform needs forwardStopM, backwardStopM or both",
+     n(lambda d: d["stations"][0]["platforms"][0].pop("forwardStopM")))
+case(N + "platform-twice.json", "network", "stations[0].platforms[1].id", 'station "West" has platform "1" twice',
+     nv(["stations", 0, "platforms", 1, "id"], "1"))
+case(N + "timetable-as-network.json", "network", "format", "(a timetable file)", TIMETABLE)
+
+T = "timetables/"
+case(T + "format-network.json", "timetable", "format", 'expected "traindyn-timetable/1", found "traindyn-network/1" (a network file)',
+     NETWORK)
+case(T + "unknown-field.json", "timetable", "trainz", "unknown field", tv(["trainz"], []))
+case(T + "no-trains.json", "timetable", "trains", "required field is missing", tt(lambda d: d.pop("trains")))
+case(T + "unknown-station.json", "timetable", "trains[0].path[0].station", 'no station "Middle" in the network',
+     tv(["trains", 0, "path", 0, "station"], "Middle"))
+case(T + "unknown-platform.json", "timetable", "trains[0].path[0].platform", 'station "Loop" has no platform "3"',
+     tv(["trains", 0, "path", 0, "platform"], "3"))
+case(T + "platform-not-said.json", "timetable", "trains[0].path[0]", 'station "Loop" has 2 platforms: say which',
+     tt(lambda d: d["trains"][0]["path"][0].pop("platform")))
+case(T + "departure-before-arrival.json", "timetable", "trains[1].path[0].departure", "5:59:00 is before the arrival 6:00:00",
+     tv(["trains", 1, "path", 0, "departure"], "5:59:00"))
+case(T + "arrival-before-entry.json", "timetable", "trains[1].path[0].arrival", "5:40:00 is before the entry (5:45:00)",
+     tv(["trains", 1, "path", 0, "arrival"], "5:40:00"))
+case(T + "arrival-before-departure.json", "timetable", "trains[1].path[1].arrival",
+     "6:10:00 is before the departure from Loop (6:15:00)", tv(["trains", 1, "path", 1, "arrival"], "6:10:00"))
+case(T + "dwell-longer-than-stop.json", "timetable", "trains[1].path[0].minDwellS", "is longer than the planned stop",
+     tv(["trains", 1, "path", 0, "minDwellS"], 1200))
+case(T + "dwell-negative.json", "timetable", "trains[1].path[0].minDwellS", "must be between 0 s and 86400 s, was -30.0 s",
+     tv(["trains", 1, "path", 0, "minDwellS"], -30))
+case(T + "train-file-missing.json", "timetable", "trainTypes[0].trainFile", "cannot read the file: it does not exist",
+     tv(["trainTypes", 0, "trainFile"], "../good/no-such-train.json"))
+case(T + "train-file-is-a-route.json", "timetable", "trainTypes[0].trainFile", "not a train",
+     tv(["trainTypes", 0, "trainFile"], "../good/route.json"))
+case(T + "train-file-bad.json", "timetable", "trainTypes[0].trainFile", "vehicles[0].massKg: expected a number",
+     tv(["trainTypes", 0, "trainFile"], "../trains/json/mass-string.json"))
+case(T + "train-twice.json", "timetable", "trains[1].id", 'train "E1" is given twice', tv(["trains", 1, "id"], "E1"))
+case(T + "type-unknown.json", "timetable", "trains[0].type", 'no train type "express" in trainTypes',
+     tv(["trains", 0, "type"], "express"))
+case(T + "type-and-file.json", "timetable", "trains[0]", "not both", tv(["trains", 0, "trainFile"], "../good/train.json"))
+case(T + "type-nor-file.json", "timetable", "trains[0]", "not neither", tt(lambda d: d["trains"][0].pop("type")))
+case(T + "type-twice.json", "timetable", "trainTypes[1].id", 'train type "freight" is given twice',
+     tt(add(["trainTypes"], {"id": "freight", "trainFile": "../good/train.json"})))
+case(T + "entry-track-unknown.json", "timetable", "trains[0].entry.track", 'no track "west" in the network',
+     tv(["trains", 0, "entry"], {"track": "west", "offsetM": 900, "direction": "forward", "time": "6:00:00"}))
+case(T + "entry-off-track.json", "timetable", "trains[0].entry.offsetM", '1900.0 m is off track "west in"',
+     tv(["trains", 0, "entry"], {"track": "west in", "offsetM": 1900, "direction": "forward", "time": "6:00:00"}))
+case(T + "entry-does-not-fit.json", "timetable", "trains[0].entry", 'does not fit on track "west in" behind its entry',
+     tv(["trains", 0, "entry"], {"track": "west in", "offsetM": 30, "direction": "forward", "time": "6:00:00"}))
+case(T + "entry-direction.json", "timetable", "trains[0].entry.direction", 'expected one of "forward", "backward", found "east"',
+     tv(["trains", 0, "entry", "direction"], "east"))
+case(T + "entry-station-and-track.json", "timetable", "trains[0].entry", "not both",
+     tv(["trains", 0, "entry", "track"], "west in"))
+case(T + "entry-platform-wrong-way.json", "timetable", "trains[0].entry.platform",
+     'platform "1" has no stop for trains running backward', tv(["trains", 0, "entry", "direction"], "backward"))
+case(T + "path-empty.json", "timetable", "trains[0].path", "expected at least 1 element, found 0", tv(["trains", 0, "path"], []))
+case(T + "platform-wrong-way.json", "timetable", "trains[0].path[1].platform", "has no stop for trains running forward",
+     tv(["trains", 0, "path", 1, "platform"], "2"))
+case(T + "station-behind.json", "timetable", "trains[0].path[1].platform", "cannot get there from its previous point",
+     tv(["trains", 0, "path", 1], {"station": "West", "platform": "2", "arrival": "6:25:00"}))
+case(T + "train-too-long-for-platform.json", "timetable", "trains[1].path[0].platform",
+     'does not fit on platform "siding": only 798.8 m', tt(lambda d: (d["trainTypes"].append(
+         {"id": "long", "trainFile": "../good/long-train.json"}), d["trains"][1].__setitem__("type", "long"))))
+case(T + "pass-with-arrival.json", "timetable", "trains[0].path[0].pass", "a pass has one time",
+     tv(["trains", 0, "path", 0, "arrival"], "6:11:00"))
+case(T + "time-no-clock.json", "timetable", "trains[0].entry.time", '"25:61" is no clock time',
+     tv(["trains", 0, "entry", "time"], "25:61"))
+case(T + "time-word.json", "timetable", "trains[0].entry.time", 'expected seconds or a clock time H:MM[:SS], found "soon"',
+     tv(["trains", 0, "entry", "time"], "soon"))
+case(T + "time-three-days.json", "timetable", "trains[0].entry.time", "must lie within two days of model time 0",
+     tv(["trains", 0, "entry", "time"], 259200))
+case(T + "exit-unknown.json", "timetable", "trains[1].exit.track", 'no track "west gone" in the network',
+     tv(["trains", 1, "exit", "track"], "west gone"))
+case(T + "exit-unreachable.json", "timetable", "trains[1].exit.track", "cannot get there from its last point",
+     tv(["trains", 1, "exit", "track"], "east out"))
+case(T + "last-stop-departure.json", "timetable", "trains[0].path[1].departure", "its last stop has no departure",
+     tv(["trains", 0, "path", 1, "departure"], "6:26:00"))
+case(T + "distribution-unknown.json", "timetable", "perturbations.entryDelay.distribution.type",
+     'expected one of "exponential", "log-normal", "empirical", "uniform", "fixed", found "gamma"',
+     tv(["perturbations", "entryDelay", "distribution"], {"type": "gamma", "meanS": 60}))
+case(T + "exponential-mean-negative.json", "timetable", "perturbations.entryDelay.distribution.meanS",
+     "exponential: meanS must be > 0", tv(["perturbations", "entryDelay", "distribution", "meanS"], -60))
+case(T + "log-normal-shape-zero.json", "timetable", "perturbations.dwellExtension.distribution.shape",
+     "log-normal: shape must be > 0", tv(["perturbations", "dwellExtension", "distribution", "shape"], 0))
+case(T + "empirical-one-value.json", "timetable", "perturbations.entryDelay.distribution.valuesS",
+     "empirical: valuesS needs at least 2 values, found 1",
+     tv(["perturbations", "entryDelay", "distribution"], {"type": "empirical", "valuesS": [60]}))
+case(T + "empirical-negative.json", "timetable", "perturbations.entryDelay.distribution.valuesS[1]",
+     "must be between 0 s and 86400 s, was -5.0 s",
+     tv(["perturbations", "entryDelay", "distribution"], {"type": "empirical", "valuesS": [0, -5, 60]}))
+case(T + "uniform-upside-down.json", "timetable", "perturbations.entryDelay.distribution.upperS",
+     "uniform: need 0 <= lowerS < upperS <= 86400 s, were 60.0 and 30.0",
+     tv(["perturbations", "entryDelay", "distribution"], {"type": "uniform", "lowerS": 60, "upperS": 30}))
+case(T + "share-above-one.json", "timetable", "perturbations.entryDelay.share", "must be between 0 and 1, was 1.5",
+     tv(["perturbations", "entryDelay", "share"], 1.5))
+case(T + "perturbed-station-unknown.json", "timetable", "perturbations.dwellExtension.stations[0]",
+     'no station "Middle" in the network', tv(["perturbations", "dwellExtension", "stations"], ["Middle"]))
+case(T + "perturbed-type-unknown.json", "timetable", "perturbations.entryDelay.trainTypes[0]",
+     'no train type "express" in trainTypes', tv(["perturbations", "entryDelay", "trainTypes"], ["express"]))
+case(T + "entry-delay-stations.json", "timetable", "perturbations.entryDelay.stations", "unknown field",
+     tv(["perturbations", "entryDelay", "stations"], ["Loop"]))
+case(T + "performance-factor-three.json", "timetable", "trainTypes[0].performanceFactor", "must be between 0.1 and 2, was 3.0",
+     tv(["trainTypes", 0, "performanceFactor"], 3))
+case(T + "period-zero.json", "timetable", "calculationPeriodS", "must be between 0.1 s and 60 s, was 0.0 s",
+     tv(["calculationPeriodS"], 0))
+case(T + "trajectory-period-fraction.json", "timetable", "trajectoryPeriodS", "must be a whole multiple of calculationPeriodS",
+     tv(["trajectoryPeriodS"], 1.5))
+case(T + "seed-fraction.json", "timetable", "seed", "must be a whole number", tv(["seed"], 1.5))
+case(T + "end-before-plan.json", "timetable", "endTime", "is 6:20:00, before the last planned time 6:31:00",
+     tv(["endTime"], "6:20:00"))
+case(T + "array-root.json", "timetable", "", "expected an object, found an array", [TIMETABLE])
+
+SIM = "simulate --network {network} --timetable {timetable} --out {out}"
+case(A + "simulate-network-missing", "args", "--network", "--network is required", args="simulate --timetable {timetable}")
+case(A + "simulate-timetable-missing", "args", "--timetable", "--timetable is required", args="simulate --network {network}")
+case(A + "simulate-replications-zero", "args", "--replications", "--replications must be between 1 and 10000, was 0",
+     args=SIM + " --replications 0")
+case(A + "simulate-replications-word", "args", "--replications", "--replications must be a whole number, was 'many'",
+     args=SIM + " --replications many")
+case(A + "simulate-seed-word", "args", "--seed", "--seed must be a whole number, was 'x'", args=SIM + " --seed x")
+case(A + "simulate-threads-zero", "args", "--threads", "--threads must be between 1 and 256, was 0", args=SIM + " --threads 0")
+case(A + "simulate-out-is-a-file", "args", "--out", "is not a directory",
+     args="simulate --network {network} --timetable {timetable} --out {train}")
+case(A + "simulate-unknown", "args", "--speed", "unknown option --speed (traindyn simulate --help lists its options)",
+     args=SIM + " --speed 3")
 
 with open(os.path.join(ROOT, "cases.tsv"), "w", encoding="utf-8", newline="\n") as f:
     f.write("# Malformed-input corpus: one case a line, tab-separated (see README.md):\n")

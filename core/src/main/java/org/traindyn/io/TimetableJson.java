@@ -171,7 +171,7 @@ public final class TimetableJson {
         try {
             return DataFiles.readTrain(p);
         } catch (DataFormatException e) {
-            throw n.error("the train file does not do: %s", e.getMessage());
+            throw n.error("cannot use the train file: %s", e.getMessage());
         }
     }
 

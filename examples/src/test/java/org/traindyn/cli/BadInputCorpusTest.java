@@ -97,7 +97,13 @@ class BadInputCorpusTest {
         Path train = CORPUS.resolve("good/train.json");
         Path route = CORPUS.resolve("good/route.json");
         String file = CORPUS.resolve(c.file).toString();
+        Path network = CORPUS.resolve("good/network.json");
+        Path timetable = CORPUS.resolve("good/timetable.json");
         switch (c.role) {
+            case "network":
+                return new String[] {"simulate", "--network", file, "--timetable", timetable.toString(), "--out", out.toString()};
+            case "timetable":
+                return new String[] {"simulate", "--network", network.toString(), "--timetable", file, "--out", out.toString()};
             case "train":
                 return new String[] {"runtime", "--train", file, "--path", route.toString(), "--json", "--out", out.toString()};
             case "route":
@@ -107,7 +113,9 @@ class BadInputCorpusTest {
             case "args":
                 // Split first, so that a directory with spaces in its name stays one argument.
                 return Stream.of(c.args.split(" ")).map(a -> a.replace("{train}", train.toString())
-                        .replace("{route}", route.toString()).replace("{out}", out.toString())).toArray(String[]::new);
+                        .replace("{route}", route.toString()).replace("{out}", out.toString())
+                        .replace("{network}", network.toString()).replace("{timetable}", timetable.toString()))
+                        .toArray(String[]::new);
             default:
                 throw new IllegalArgumentException("unknown role " + c.role + " in cases.tsv");
         }
@@ -175,6 +183,9 @@ class BadInputCorpusTest {
         assertEquals(0, r.status, r.stderr);
         // Reading is enough: running the scenario would take seconds.
         ScenarioJson.read(CORPUS.resolve("good/scenario.json"));
+        r = new Run("simulate", "--network", CORPUS.resolve("good/network.json").toString(), "--timetable",
+                CORPUS.resolve("good/timetable.json").toString());
+        assertEquals(0, r.status, r.stderr);
     }
 
     // ------------------------------------------------------------------------------ hostile files made here
