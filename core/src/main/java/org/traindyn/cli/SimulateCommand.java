@@ -17,6 +17,7 @@ import org.traindyn.io.TimetableJson;
 import org.traindyn.operations.Infrastructure;
 import org.traindyn.operations.Punctuality;
 import org.traindyn.operations.Replication;
+import org.traindyn.operations.ReplicationException;
 import org.traindyn.operations.Timetable;
 import org.traindyn.operations.TimetableSimulation;
 
@@ -51,7 +52,8 @@ final class SimulateCommand {
         out.println("  --threads T        parallel runs, 1 - " + MAX_THREADS + " (default: the number of processors)");
         out.println("  --help             this text");
         out.println("Prints punctuality per station and per train and the delays passed on between trains. A run ended");
-        out.println("by a deadlock is reported and exits with status 1; bad input or usage exits with status 2.");
+        out.println("stopped by a deadlock or by an error of the simulation (a collision it reports) is reported, counted");
+        out.println("apart, and makes the exit status 1; bad input or usage exits with status 2.");
     }
 
     /** Runs the command; returns the exit status. */
@@ -95,8 +97,11 @@ final class SimulateCommand {
         List<Replication> runs;
         try {
             runs = simulation.replicate(seed, replications, threads, true, progress(err, replications, t0));
-        } catch (IllegalStateException | IllegalArgumentException e) {
-            throw new DataFormatException(timetableFile, "", "a run could not go on: " + e.getMessage(), e);
+        } catch (ReplicationException e) {
+            // Not bad input: the simulation itself failed (it reports what it could not do rather than go on).
+            err.println("traindyn: simulate: " + e.getMessage().replaceAll("\\s*\\R\\s*", " ")
+                    + " (nothing was written)");
+            return 1;
         }
         double wallS = (System.nanoTime() - t0) / 1e9;
         Punctuality stats = Punctuality.of(timetable, runs);
@@ -124,7 +129,7 @@ final class SimulateCommand {
             out.println("wrote " + outDir + ": events.csv, trajectories.csv, punctuality-stations.csv,"
                     + " punctuality-trains.csv, propagation.csv, replications.csv, time-distance.svg, delay-distribution.svg");
         }
-        return runs.stream().anyMatch(r -> r.deadlock() != null) ? 1 : 0;
+        return runs.stream().allMatch(Replication::complete) ? 0 : 1;
     }
 
     /** A progress line on stderr for runs that take a while, at most every two seconds. */

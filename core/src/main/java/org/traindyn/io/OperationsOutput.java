@@ -149,7 +149,7 @@ public final class OperationsOutput {
      */
     public static String replicationsCsv(List<Replication> replications) {
         StringBuilder b = new StringBuilder("replication,seed,trains,finished,end_s,total_final_delay_s,"
-                + "total_final_primary_s,total_final_caught_s,deadlock\n");
+                + "total_final_primary_s,total_final_caught_s,deadlock,failure\n");
         for (int i = 0; i < replications.size(); i++) {
             Replication r = replications.get(i);
             int finished = 0;
@@ -167,7 +167,8 @@ public final class OperationsOutput {
             }
             b.append(i + 1).append(',').append(r.seed()).append(',').append(r.trains().size()).append(',')
                     .append(finished).append(',').append(f3(r.endS())).append(',').append(f3(d)).append(',')
-                    .append(f3(p)).append(',').append(f3(c)).append(',').append(csv(r.deadlock())).append('\n');
+                    .append(f3(p)).append(',').append(f3(c)).append(',').append(csv(r.deadlock())).append(',')
+                    .append(csv(r.failure())).append('\n');
         }
         return b.toString();
     }
@@ -275,16 +276,18 @@ public final class OperationsOutput {
         b.append(String.format(Locale.ROOT, "timetable \"%s\" on \"%s\": %d trains, %d replication%s (seeds %d to %d)%n",
                 timetable.name(), timetable.infrastructure().name(), timetable.trains().size(), replications.size(),
                 replications.size() == 1 ? "" : "s", first.seed(), replications.get(replications.size() - 1).seed()));
-        int deadlocks = 0;
+        int stopped = 0;
         for (Replication r : replications) {
-            if (r.deadlock() != null) {
-                if (deadlocks++ < 3) {
-                    b.append("seed ").append(r.seed()).append(": ").append(r.deadlock()).append('\n');
+            if (!r.complete()) {
+                if (stopped++ < 3) {
+                    b.append("seed ").append(r.seed()).append(" stopped at ").append(TimetableJson.clock(r.endS()))
+                            .append(": ").append(r.deadlock() != null ? r.deadlock() : r.failure()).append('\n');
                 }
             }
         }
-        if (deadlocks > 0) {
-            b.append(deadlocks).append(" replication(s) ended in a deadlock; their unreached events count as missing\n");
+        if (stopped > 0) {
+            b.append(stopped).append(" replication(s) stopped before the end (deadlock or failure); their unreached"
+                    + " events count as missing\n");
         }
         b.append("delay = lateness against the plan, s; primary: the train's own perturbations; caught: from other trains\n");
         table(b, "station", p.byStation());

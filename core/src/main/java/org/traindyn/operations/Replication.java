@@ -4,19 +4,21 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
-/** One replication of a timetable: its seed, what each train did, a deadlock if one stopped it. Immutable. */
+/** One replication of a timetable: its seed, what each train did, a deadlock or failure if one stopped it. Immutable. */
 public final class Replication {
 
     private final long seed;
     private final List<TrainLog> trains;
     private final String deadlock;
+    private final String failure;
     private final double endS;
     private final double runTimeS;
 
-    Replication(long seed, List<TrainLog> trains, String deadlock, double endS, double runTimeS) {
+    Replication(long seed, List<TrainLog> trains, String deadlock, String failure, double endS, double runTimeS) {
         this.seed = seed;
         this.trains = Collections.unmodifiableList(new ArrayList<>(trains));
         this.deadlock = deadlock;
+        this.failure = failure;
         this.endS = endS;
         this.runTimeS = runTimeS;
     }
@@ -34,6 +36,19 @@ public final class Replication {
     /** @return the deadlock that stopped it (trains and tracks named), or null */
     public String deadlock() {
         return deadlock;
+    }
+
+    /**
+     * @return the error that stopped it (the simulation reports what it cannot do, a collision for one, rather than
+     *     go on), or null
+     */
+    public String failure() {
+        return failure;
+    }
+
+    /** @return whether it ran to its end: no deadlock, no failure */
+    public boolean complete() {
+        return deadlock == null && failure == null;
     }
 
     /** @return the model time it ended at, s */

@@ -98,11 +98,13 @@ final class TimetableRun {
     static final class Outcome {
         final List<RawTrain> trains;
         final String deadlock;
+        final String failure;
         final double endS;
 
-        Outcome(List<RawTrain> trains, String deadlock, double endS) {
+        Outcome(List<RawTrain> trains, String deadlock, String failure, double endS) {
             this.trains = trains;
             this.deadlock = deadlock;
+            this.failure = failure;
             this.endS = endS;
         }
     }
@@ -221,14 +223,21 @@ final class TimetableRun {
             }
             dynamics.calculateSpeeds(sim.time());
         });
+        String failure = null;
         if (!runners.isEmpty()) {
-            sim.runUntil(timetable.endS());
+            try {
+                sim.runUntil(timetable.endS());
+            } catch (RuntimeException e) {
+                // The simulation refused to go on (a collision it reports, a train that cannot start): the day
+                // stops there, as with a deadlock, and says why; what happened until then is kept.
+                failure = e.getMessage() == null ? e.toString() : e.getMessage().replaceAll("\\s*\\R\\s*", " ");
+            }
         }
         List<RawTrain> out = new ArrayList<>();
         for (Runner r : runners) {
             out.add(r.raw);
         }
-        return new Outcome(out, deadlock, sim.time());
+        return new Outcome(out, deadlock, failure, sim.time());
     }
 
     /** Hands each train entering from a shared source to its own chain of blocks. */

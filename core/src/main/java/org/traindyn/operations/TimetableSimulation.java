@@ -82,7 +82,8 @@ public final class TimetableSimulation {
         TimetableRun.RawTrain r = o.trains.get(0);
         if (!r.finished()) {
             throw new IllegalStateException(String.format(Locale.ROOT, "%s cannot run its path even alone on the"
-                    + " network: %s", t, o.deadlock != null ? o.deadlock : "it had not left by the end of the run, "
+                    + " network: %s", t, o.deadlock != null ? o.deadlock : o.failure != null ? o.failure
+                    : "it had not left by the end of the run, "
                     + TimetableRunText.clock(o.endS)));
         }
         double[] times = new double[r.events.size()];
@@ -119,7 +120,7 @@ public final class TimetableSimulation {
         for (int i = 0; i < o.trains.size(); i++) {
             logs.add(log(i, o.trains.get(i)));
         }
-        return new Replication(seed, logs, o.deadlock, o.endS, (System.nanoTime() - t0) / 1e9);
+        return new Replication(seed, logs, o.deadlock, o.failure, o.endS, (System.nanoTime() - t0) / 1e9);
     }
 
     /**
@@ -131,6 +132,7 @@ public final class TimetableSimulation {
      * @param trajectoriesOfFirst whether the first replication keeps the trains' trajectories
      * @param progress told the number of replications done each time one ends (from the worker threads)
      * @return the replications, in seed order
+     * @throws ReplicationException if a replication stopped with an error (the first in seed order)
      */
     public List<Replication> replicate(long firstSeed, int count, int threads, boolean trajectoriesOfFirst,
                                        IntConsumer progress) {
@@ -149,7 +151,12 @@ public final class TimetableSimulation {
                 long seed = firstSeed + i;
                 boolean traj = trajectoriesOfFirst && i == 0;
                 futures.add(pool.submit(() -> {
-                    Replication r = run(seed, true, traj);
+                    Replication r;
+                    try {
+                        r = run(seed, true, traj);
+                    } catch (RuntimeException e) {
+                        throw new ReplicationException(seed, e);
+                    }
                     progress.accept(done.incrementAndGet());
                     return r;
                 }));
