@@ -199,8 +199,10 @@ public final class OperationsOutput {
             String colour = COLOURS[k % COLOURS.length];
             List<double[]> plan = new ArrayList<>();
             for (TimetableEvent e : t.events()) {
-                if (e.station() != null && !Double.isNaN(e.plannedS())) {
-                    plan.add(new double[] {e.plannedS() / 3600.0, e.station().chainageM() / 1000.0});
+                // The entry and exit have no station: they are drawn where the train was then.
+                double place = e.station() != null ? e.station().chainageM() : e.chainageM();
+                if (!Double.isNaN(e.plannedS()) && !Double.isNaN(place)) {
+                    plan.add(new double[] {e.plannedS() / 3600.0, place / 1000.0});
                 }
             }
             if (plan.size() > 1) {
@@ -231,7 +233,7 @@ public final class OperationsOutput {
                 + (p.replications() == 1 ? "" : "s"), "delay (min)", "share of events with at most this delay (%)");
         int k = 0;
         for (Map.Entry<String, double[]> e : p.arrivalDelaysByStation().entrySet()) {
-            double[] d = e.getValue();
+            double[] d = quantiles(e.getValue(), 1000);
             double[] x = new double[d.length + 2];
             double[] y = new double[d.length + 1];
             x[0] = 0.0;
@@ -244,6 +246,18 @@ public final class OperationsOutput {
             plot.steps(e.getKey(), COLOURS[k++ % COLOURS.length], x, y);
         }
         return plot.toSvg();
+    }
+
+    /** At most n evenly spaced order statistics of sorted values (the curve looks the same; the file stays small). */
+    private static double[] quantiles(double[] sorted, int n) {
+        if (sorted.length <= n) {
+            return sorted;
+        }
+        double[] out = new double[n];
+        for (int i = 0; i < n; i++) {
+            out[i] = sorted[(int) Math.round((double) i * (sorted.length - 1) / (n - 1))];
+        }
+        return out;
     }
 
     private static double[] col(List<double[]> rows, int c) {
