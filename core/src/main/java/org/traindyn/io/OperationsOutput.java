@@ -306,12 +306,20 @@ public final class OperationsOutput {
         b.append("delay = lateness against the plan, s; primary: the train's own perturbations; caught: from other trains\n");
         table(b, "station", p.byStation());
         table(b, "train", p.byTrain());
-        if (!p.caughtFrom().isEmpty()) {
-            b.append("delay caught from other trains, s per replication:\n");
-            for (Map.Entry<String, Map<String, Double>> e : p.caughtFrom().entrySet()) {
-                for (Map.Entry<String, Double> v : e.getValue().entrySet()) {
-                    b.append(String.format(Locale.ROOT, "  %-12s from %-12s %10.1f%n", v.getKey(), e.getKey(), v.getValue()));
+        List<String[]> pairs = new ArrayList<>();
+        for (Map.Entry<String, Map<String, Double>> e : p.caughtFrom().entrySet()) {
+            for (Map.Entry<String, Double> v : e.getValue().entrySet()) {
+                // Tenths of a second a day are not worth a line here; propagation.csv has them all.
+                if (v.getValue() >= 0.05) {
+                    pairs.add(new String[] {v.getKey(), e.getKey(), String.format(Locale.ROOT, "%.1f", v.getValue())});
                 }
+            }
+        }
+        if (!pairs.isEmpty()) {
+            pairs.sort((x, y) -> Double.compare(Double.parseDouble(y[2]), Double.parseDouble(x[2])));
+            b.append("delay caught from other trains, s per replication (the largest):\n");
+            for (String[] x : pairs.subList(0, Math.min(20, pairs.size()))) {
+                b.append(String.format(Locale.ROOT, "  %-12s from %-12s %10s%n", x[0], x[1], x[2]));
             }
         }
         return b.toString();
