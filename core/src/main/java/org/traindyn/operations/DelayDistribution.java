@@ -49,6 +49,8 @@ public final class DelayDistribution {
     }
 
     /**
+     * An exponential distribution.
+     *
      * @param meanS the mean delay, s, &gt; 0
      * @return an exponential distribution
      */
@@ -58,6 +60,8 @@ public final class DelayDistribution {
     }
 
     /**
+     * A log-normal distribution, in Commons Math's parameters.
+     *
      * @param scale mean of ln(delay in s)
      * @param shape standard deviation of ln(delay in s), &gt; 0
      * @return a log-normal distribution (median e^scale s)
@@ -72,6 +76,8 @@ public final class DelayDistribution {
     }
 
     /**
+     * An empirical distribution of observed delays.
+     *
      * @param valuesS observed delays, s, at least 2, each 0 – a day
      * @param binCount bins of the empirical distribution, 1 – 1,000
      * @return Commons Math's empirical distribution of the values
@@ -92,6 +98,8 @@ public final class DelayDistribution {
     }
 
     /**
+     * A uniform distribution.
+     *
      * @param lowerS smallest delay, s, &gt;= 0
      * @param upperS largest delay, s, &gt; lowerS
      * @return a uniform distribution
@@ -105,6 +113,8 @@ public final class DelayDistribution {
     }
 
     /**
+     * A fixed delay.
+     *
      * @param valueS the delay, s, 0 – a day
      * @return a distribution that always gives it
      */
@@ -160,7 +170,11 @@ public final class DelayDistribution {
 
     /** Draws delays. */
     public interface Sampler {
-        /** @return a delay, s, 0 – a day */
+        /**
+         * Draws one delay.
+         *
+         * @return a delay, s, 0 – a day
+         */
         double sampleS();
     }
 

@@ -15,6 +15,8 @@ public final class Perturbation {
     private final Set<String> stations;
 
     /**
+     * Creates a perturbation.
+     *
      * @param share the probability that a train (an entry) or a stop (a dwell) is perturbed, 0 – 1
      * @param distribution the delay when it is
      * @param trainTypes the train types it applies to; empty for all

@@ -18,6 +18,8 @@ public final class Platform {
     private final double backwardStopM;
 
     /**
+     * Creates a platform.
+     *
      * @param id the platform's name within its station
      * @param track the platform track
      * @param forwardStopM where the head of a train running forward (START to END) stops, m from the

@@ -85,6 +85,8 @@ public final class Punctuality {
         }
 
         /**
+         * A percentile of the delays.
+         *
          * @param p the percentage, 0 – 100
          * @return the nearest-rank percentile of the delays, s (NaN without events)
          */
@@ -102,6 +104,8 @@ public final class Punctuality {
         }
 
         /**
+         * The share of events within a delay.
+         *
          * @param seconds a threshold
          * @return the share of events with a delay of at most that, 0 – 1
          */

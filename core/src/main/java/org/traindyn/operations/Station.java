@@ -18,6 +18,8 @@ public final class Station {
     private final List<Platform> platforms;
 
     /**
+     * Creates a station.
+     *
      * @param id the station's id, as timetables name it
      * @param name its name for people (the id if null)
      * @param chainageM its place on the line, m (the graphs' distance axis)

@@ -23,6 +23,8 @@ public final class Timetable {
     private final long seed;
 
     /**
+     * Creates a timetable.
+     *
      * @param name a name for reports
      * @param infrastructure the network it runs on
      * @param trains its trains, with different ids

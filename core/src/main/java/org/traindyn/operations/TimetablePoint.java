@@ -19,6 +19,8 @@ public final class TimetablePoint {
     private final double extraDwellS;
 
     /**
+     * Creates a point of a path.
+     *
      * @param station the station
      * @param platform its platform the train uses
      * @param direction the train's direction of travel on the platform track

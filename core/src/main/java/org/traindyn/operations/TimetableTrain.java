@@ -28,6 +28,8 @@ public final class TimetableTrain {
     private final List<List<RailwayTrack>> legs;
 
     /**
+     * Creates a timetabled train (its legs found by the reader).
+     *
      * @param id the train's id, unique in its timetable
      * @param type its train type (perturbations may apply by type)
      * @param characteristics what it runs with (its type's performance factor applied)
