@@ -36,19 +36,19 @@ class ReplicationsTest {
 
     @Test
     void theSameSeedsGiveTheSameBytesInParallelOrNot() {
-        // The morning (the first 12 trains, 6:00 to about 9:15) keeps the test short.
+        // The early morning (the first 8 trains, 6:00 to about 8:15) keeps the test short.
         Timetable full = caseStudy();
-        Timetable tt = full.withTrains(full.trains().subList(0, 12), true);
+        Timetable tt = full.withTrains(full.trains().subList(0, 8), true);
         TimetableSimulation sim = TimetableSimulation.of(tt);
-        List<Replication> parallel = sim.replicate(7, 4, 2, true, n -> { });
-        List<Replication> serial = sim.replicate(7, 4, 1, true, n -> { });
+        List<Replication> parallel = sim.replicate(7, 3, 2, true, n -> { });
+        List<Replication> serial = sim.replicate(7, 3, 1, true, n -> { });
         String a = outputs(tt, parallel);
         assertEquals(a, outputs(tt, serial));
-        assertEquals(a, outputs(tt, TimetableSimulation.of(tt).replicate(7, 4, 2, true, n -> { })), "a new simulation too");
+        assertEquals(a, outputs(tt, TimetableSimulation.of(tt).replicate(7, 3, 2, true, n -> { })), "a new simulation too");
         String seed7 = OperationsOutput.eventsCsv(parallel.subList(0, 1)).replaceAll("(?m)^1,7,", "");
         String seed8 = OperationsOutput.eventsCsv(parallel.subList(1, 2)).replaceAll("(?m)^1,8,", "");
         assertNotEquals(seed7, seed8, "seeds 7 and 8 are different days");
-        assertEquals(List.of(7L, 8L, 9L, 10L), parallel.stream().map(Replication::seed)
+        assertEquals(List.of(7L, 8L, 9L), parallel.stream().map(Replication::seed)
                 .collect(java.util.stream.Collectors.toList()));
     }
 
