@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Direction;
@@ -18,11 +17,12 @@ import org.traindyn.runtime.TestTrains;
  * Reproducer of a collision found by the case-study timetable (seed 18 of traindyn simulate on
  * examples/data/case-study.*.json: 'R2030' and 'IC2020' overlap on 'A-B 1'): two trains standing 10 m before a
  * turnout on its two branches, on moving block (no signals), both sent on over it within a few seconds of each
- * other, overlap just beyond it. Disabled until the interlocking refuses the second train the turnout.
+ * other, overlapped just beyond it: the stretch of each began at the turnout, whose lock was then never checked.
+ * Fixed in Interlocking (a stretch that begins at a switch locks it); kept as a regression.
  */
 class MergeAtTurnoutReproducerTest {
 
-    @Disabled("core bug, reported: two trains merging over a turnout on moving block collide just beyond it")
+
     @Test
     void twoTrainsMergingOverATurnoutNeverOverlap() {
         for (double gapS : new double[] {0.0, 1.0, 3.0}) {
