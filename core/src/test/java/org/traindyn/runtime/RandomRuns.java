@@ -1,0 +1,174 @@
+package org.traindyn.runtime;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * The random-scenario suite of the running-time calculation: each seed's case ({@link RandomScenario}) is
+ * computed twice, once with its trajectory, whose invariants are checked ({@link RunInvariants}), and once
+ * without, which must give the same result to the last bit. {@link RandomRunsTest} runs a few hundred seeds
+ * in {@code mvn test}; the long run is this class's {@link #main}, started by {@code tools/random-runs.sh}.
+ */
+public final class RandomRuns {
+
+    /** A case that takes longer than this has unbounded work, s. */
+    static final double SLOW_CASE_S = 10.0;
+
+    private RandomRuns() {
+    }
+
+    /** What one case gave. */
+    static final class Report {
+        final long seed;
+        /** "ok", or the kind of refusal ("stall", "brakes", ...). */
+        final String outcome;
+        final List<String> violations;
+        final double seconds;
+        final int samples;
+        final double worstPositionM;
+        final double worstSpeedMps;
+
+        Report(long seed, String outcome, List<String> violations, double seconds, int samples, double worstPositionM,
+               double worstSpeedMps) {
+            this.seed = seed;
+            this.outcome = outcome;
+            this.violations = violations;
+            this.seconds = seconds;
+            this.samples = samples;
+            this.worstPositionM = worstPositionM;
+            this.worstSpeedMps = worstSpeedMps;
+        }
+    }
+
+    /**
+     * Runs one seed's case.
+     *
+     * @param seed the seed
+     * @return what it gave
+     */
+    static Report runCase(long seed) {
+        long start = System.nanoTime();
+        RandomScenario sc;
+        try {
+            sc = RandomScenario.generate(seed);
+        } catch (IllegalArgumentException e) {
+            List<String> v = new ArrayList<>();
+            v.add("the generator drew an invalid case: " + e.getMessage());
+            return new Report(seed, "generator", v, 0.0, 0, 0, 0);
+        }
+        return runCase(sc, start);
+    }
+
+    static Report runCase(RandomScenario sc, long startNanos) {
+        List<String> violations = new ArrayList<>();
+        RunningTimeCalculator calc = sc.calculator();
+        String outcome;
+        int samples = 0;
+        RunInvariants inv = new RunInvariants(sc.train, sc.route, sc.massModel, sc.integrator, sc.stepS);
+        try {
+            RunningTimeResult first = calc.calculate(sc.train, sc.route);
+            RunningTimeResult second = calc.calculate(sc.train, sc.route);
+            inv.check(first);
+            violations.addAll(inv.violations());
+            String diff = RunInvariants.sameResult(first, second, true);
+            if (diff != null) {
+                violations.add(diff);
+            }
+            samples = first.trajectory().size();
+            outcome = "ok";
+        } catch (RunningTimeException e) {
+            outcome = "refused";
+            String again = refusal(calc, sc);
+            if (!e.getMessage().equals(again)) {
+                violations.add("not deterministic: refused with '" + e.getMessage() + "', then '" + again + "'");
+            }
+        } catch (RuntimeException | StackOverflowError e) {
+            outcome = "error";
+            StackTraceElement[] st = e.getStackTrace();
+            violations.add(e + (st.length > 0 ? " at " + st[0] : ""));
+        }
+        double seconds = (System.nanoTime() - startNanos) * 1e-9;
+        if (seconds > SLOW_CASE_S) {
+            violations.add(String.format(Locale.ROOT, "took %.1f s", seconds));
+        }
+        return new Report(sc.seed, outcome, violations, seconds, samples, inv.worstPositionM, inv.worstSpeedMps);
+    }
+
+    private static String refusal(RunningTimeCalculator calc, RandomScenario sc) {
+        try {
+            calc.calculate(sc.train, sc.route);
+            return "no refusal";
+        } catch (RunningTimeException e) {
+            return e.getMessage();
+        }
+    }
+
+    /**
+     * Runs many cases and prints what they gave.
+     *
+     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors)
+     * @throws InterruptedException if interrupted while waiting for the threads
+     */
+    public static void main(String[] args) throws InterruptedException {
+        long cases = args.length > 0 ? Long.parseLong(args[0]) : 1_000_000L;
+        long first = args.length > 1 ? Long.parseLong(args[1]) : 1L;
+        int threads = args.length > 2 ? Integer.parseInt(args[2]) : Runtime.getRuntime().availableProcessors();
+        AtomicLong next = new AtomicLong(first);
+        long end = first + cases;
+        Map<String, Long> outcomes = new TreeMap<>();
+        List<Report> failures = new ArrayList<>();
+        double[] worst = new double[4]; // slowest s, its seed, worst position m, worst speed m/s
+        long[] totals = new long[2]; // cases done, samples
+        long t0 = System.nanoTime();
+        Thread[] pool = new Thread[threads];
+        for (int k = 0; k < threads; k++) {
+            pool[k] = new Thread(() -> {
+                for (long seed = next.getAndIncrement(); seed < end; seed = next.getAndIncrement()) {
+                    Report r = runCase(seed);
+                    synchronized (outcomes) {
+                        outcomes.merge(r.outcome, 1L, Long::sum);
+                        totals[0]++;
+                        totals[1] += r.samples;
+                        if (r.seconds > worst[0]) {
+                            worst[0] = r.seconds;
+                            worst[1] = r.seed;
+                        }
+                        worst[2] = Math.max(worst[2], r.worstPositionM);
+                        worst[3] = Math.max(worst[3], r.worstSpeedMps);
+                        if (!r.violations.isEmpty()) {
+                            failures.add(r);
+                            System.out.println("seed " + r.seed + ": " + String.join("; ", r.violations));
+                        }
+                        if (totals[0] % 100_000 == 0) {
+                            System.out.printf(Locale.ROOT, "%d cases, %d with violations, %.0f cases/s%n", totals[0],
+                                    failures.size(), totals[0] / ((System.nanoTime() - t0) * 1e-9));
+                        }
+                    }
+                }
+            }, "random-runs-" + k);
+            pool[k].start();
+        }
+        for (Thread t : pool) {
+            t.join();
+        }
+        double seconds = (System.nanoTime() - t0) * 1e-9;
+        System.out.printf(Locale.ROOT, "seeds %d..%d on %d threads: %d cases in %.1f s, %.0f cases/s (each computed"
+                + " twice and checked)%n", first, end - 1, threads, totals[0], seconds, totals[0] / seconds);
+        System.out.println("outcomes: " + outcomes);
+        System.out.printf(Locale.ROOT, "samples: %.1f per case; slowest case: seed %d, %.3f s%n",
+                (double) totals[1] / Math.max(1, totals[0]), (long) worst[1], worst[0]);
+        System.out.printf(Locale.ROOT, "largest difference of a step against 8 RK4 sub-steps: %.3g m, %.3g m/s%n",
+                worst[2], worst[3]);
+        System.out.println("cases with violations: " + failures.size());
+        for (int i = 0; i < Math.min(5, failures.size()); i++) {
+            System.out.println(RandomScenario.generate(failures.get(i).seed).describe());
+        }
+        if (!failures.isEmpty()) {
+            System.exit(1);
+        }
+    }
+}

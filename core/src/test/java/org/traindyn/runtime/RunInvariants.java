@@ -1,0 +1,431 @@
+package org.traindyn.runtime;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import org.traindyn.physics.DrivingMode;
+import org.traindyn.physics.MassModel;
+import org.traindyn.physics.MotionEquation;
+import org.traindyn.physics.TrackResistance;
+import org.traindyn.physics.TrainModel;
+import org.traindyn.physics.integration.MotionIntegrator;
+import org.traindyn.physics.integration.RungeKutta4Integrator;
+
+/**
+ * The invariants every running-time result must meet, whatever the input in range, checked against
+ * the route and the train independently of the calculator's own bookkeeping (the limits are
+ * recomputed from the sections, each step is integrated again with eight RK4 sub-steps):
+ * <ul>
+ * <li>no NaN, no negative speed; time and position never go back;</li>
+ * <li>each step's distance matches its speeds: exactly the trapezoid for the paper's Euler scheme and for
+ *     pieces of constant acceleration, and for RK4 and Dormand–Prince the same end state as a re-integration
+ *     with eight sub-steps within {@link #POSITION_TOLERANCE_M} and {@link #SPEED_TOLERANCE_MPS};</li>
+ * <li>the reported maximum speed is the largest sample;</li>
+ * <li>no limit is exceeded, at samples nor inside a step, under the head nor before the rear has cleared a
+ *     restriction, by more than {@link #LIMIT_TOLERANCE_MPS};</li>
+ * <li>every stop and the end are reached at exactly 0 m/s at their position, and the train is at rest nowhere
+ *     else; every point of interest is timed at the sample where the head is at it (rear points: one train
+ *     length beyond);</li>
+ * <li>the work is bounded: at most one sample per step of running time plus a few per breakpoint.</li>
+ * </ul>
+ * Determinism is checked by {@link #sameResult}.
+ */
+final class RunInvariants {
+
+    /** The tolerance on limits, m/s. */
+    static final double LIMIT_TOLERANCE_MPS = 1e-6;
+    /**
+     * An RK4 or Dormand–Prince step against the same step in eight RK4 sub-steps. RK4's error per step
+     * is of order h⁵ on smooth forces; kinks of the tractive-effort table inside a step make it of order
+     * h³ times the jump in da/dv. Set from the long random run (README, "Random scenarios"): the largest
+     * differences seen were below a tenth of these.
+     */
+    static final double POSITION_TOLERANCE_M = 1e-3;
+    /** See {@link #POSITION_TOLERANCE_M}, m/s. */
+    static final double SPEED_TOLERANCE_MPS = 1e-4;
+    private static final int SUBSTEPS = 8;
+
+    private final TrainModel train;
+    private final Route route;
+    private final MassModel massModel;
+    private final String integrator;
+    private final double stepS;
+    private final double[] sectionStart;
+    private final double[] sectionEnd;
+    private final double[] sectionLimit;
+    private final double[] trackBreakpoints;
+    private final ClampedTrack track;
+    private final MotionEquation equation;
+    private final MotionIntegrator rk4 = new RungeKutta4Integrator();
+    private final List<String> violations = new ArrayList<>();
+    /** Largest differences seen against the re-integration, for the long run's report. */
+    double worstPositionM;
+    double worstSpeedMps;
+
+    RunInvariants(TrainModel train, Route route, MassModel massModel, String integrator, double stepS) {
+        this.train = train;
+        this.route = route;
+        this.massModel = massModel;
+        this.integrator = integrator;
+        this.stepS = stepS;
+        int n = route.sections().size();
+        sectionStart = new double[n];
+        sectionEnd = new double[n];
+        sectionLimit = new double[n];
+        for (int i = 0; i < n; i++) {
+            Route.Section s = route.sections().get(i);
+            sectionStart[i] = s.startM();
+            sectionEnd[i] = s.endM();
+            sectionLimit[i] = Math.min(s.speedLimit().toMps(), train.maxSpeedMps());
+        }
+        double[] x = route.trackProfile().breakpointsM();
+        if (massModel == MassModel.HOMOGENEOUS_STRIP) {
+            double[] both = Arrays.copyOf(x, 2 * x.length);
+            for (int i = 0; i < x.length; i++) {
+                both[x.length + i] = x[i] + train.lengthM();
+            }
+            x = both;
+        }
+        Arrays.sort(x);
+        trackBreakpoints = x;
+        track = new ClampedTrack(route.trackProfile().resistance(massModel, train.lengthM()));
+        equation = new MotionEquation(train, track);
+    }
+
+    /** @return the violations found so far, each one line */
+    List<String> violations() {
+        return violations;
+    }
+
+    private void fail(String format, Object... args) {
+        if (violations.size() < 20) {
+            violations.add(String.format(Locale.ROOT, format, args));
+        }
+    }
+
+    /**
+     * The lowest limit for the head anywhere in [fromM, toM] (closed: a sample at a change must obey both
+     * sides), the rear-clearing rule included: every section overlapping [fromM − L, toM].
+     */
+    private double limit(double fromM, double toM, boolean open) {
+        double lo = fromM - train.lengthM();
+        int i = Arrays.binarySearch(sectionEnd, lo);
+        i = i >= 0 ? (open ? i + 1 : i) : -i - 1;
+        double lim = train.maxSpeedMps();
+        for (; i < sectionStart.length && (open ? sectionStart[i] < toM : sectionStart[i] <= toM); i++) {
+            if (open && sectionEnd[i] <= lo) {
+                continue;
+            }
+            lim = Math.min(lim, sectionLimit[i]);
+        }
+        return lim;
+    }
+
+    /**
+     * Checks one result.
+     *
+     * @param r the result, computed with its trajectory
+     */
+    void check(RunningTimeResult r) {
+        Trajectory tr = r.trajectory();
+        int n = tr.size();
+        if (n < 2) {
+            fail("trajectory of %d samples", n);
+            return;
+        }
+        double lengthM = train.lengthM();
+        double maxSample = 0.0;
+        double dwellS = 0.0;
+        for (Route.Stop s : route.stops()) {
+            dwellS += s.positionM() < route.endM() ? s.dwellS() : 0.0;
+        }
+        for (int i = 0; i < n; i++) {
+            double t = tr.timeS(i);
+            double s = tr.positionM(i);
+            double v = tr.speedMps(i);
+            if (!Double.isFinite(t) || !Double.isFinite(s) || !Double.isFinite(v)) {
+                fail("sample %d not finite: t %s s %s v %s", i, t, s, v);
+                return;
+            }
+            if (v < 0.0) {
+                fail("negative speed %s at %s m", v, s);
+            }
+            maxSample = Math.max(maxSample, v);
+            double lim = limit(s, s, false);
+            if (v > lim + LIMIT_TOLERANCE_MPS) {
+                fail("speed %.9f m/s above the limit %.9f m/s at %.6f m (sample %d, %s)", v, lim, s, i, tr.mode(i));
+            }
+            if (i > 0) {
+                double t0 = tr.timeS(i - 1);
+                double s0 = tr.positionM(i - 1);
+                if (t < t0) {
+                    fail("time goes back at sample %d: %s s after %s s", i, t, t0);
+                }
+                if (s < s0) {
+                    fail("position goes back at sample %d: %s m after %s m", i, s, s0);
+                }
+                checkStep(tr, i);
+            }
+        }
+        if (r.maxSpeedMps() != maxSample) {
+            fail("reported maximum speed %s m/s, largest sample %s m/s", r.maxSpeedMps(), maxSample);
+        }
+        if (maxSample > train.maxSpeedMps() + LIMIT_TOLERANCE_MPS) {
+            fail("speed %s m/s above the train's maximum %s m/s", maxSample, train.maxSpeedMps());
+        }
+        if (tr.positionM(n - 1) != route.endM() || tr.speedMps(n - 1) != 0.0) {
+            fail("run ends at %s m, %s m/s instead of at rest at %s m", tr.positionM(n - 1), tr.speedMps(n - 1),
+                    route.endM());
+        }
+        if (r.runningTimeS() != tr.timeS(n - 1)) {
+            fail("running time %s s, last sample at %s s", r.runningTimeS(), tr.timeS(n - 1));
+        }
+        if (r.distanceM() != route.lengthM()) {
+            fail("distance %s m, route %s m", r.distanceM(), route.lengthM());
+        }
+        if (!(r.tractionEnergyJ() >= 0.0) || Double.isInfinite(r.tractionEnergyJ())) {
+            fail("traction energy %s J", r.tractionEnergyJ());
+        }
+        checkStops(r, tr);
+        checkPoints(r, tr, lengthM);
+        // Bounded work: one sample per step of moving time, and a few per breakpoint, stop or point.
+        double moving = r.runningTimeS() - dwellS;
+        long bound = (long) Math.ceil(moving / stepS) + 8L * (route.sections().size() * 3L
+                + route.stops().size() + route.pointsOfInterest().size()) + 64;
+        if (n > bound) {
+            fail("%d samples for %.1f s of moving time at %.3f s steps (bound %d)", n, moving, stepS, bound);
+        }
+    }
+
+    private static boolean near(double a, double b) {
+        return Math.abs(a - b) <= 1e-9 * Math.max(1.0, Math.abs(b));
+    }
+
+    private void checkStops(RunningTimeResult r, Trajectory tr) {
+        List<double[]> stops = new ArrayList<>();
+        for (Route.Stop s : route.stops()) {
+            if (s.positionM() < route.endM()) {
+                stops.add(new double[] {s.positionM(), s.dwellS()});
+            }
+        }
+        stops.add(new double[] {route.endM(), 0.0});
+        List<TimedPoint> timed = new ArrayList<>();
+        for (TimedPoint p : r.points()) {
+            if (p.kind() == TimedPoint.Kind.STOP) {
+                timed.add(p);
+            }
+        }
+        if (timed.size() != stops.size()) {
+            fail("%d stops timed, %d on the route (the end included)", timed.size(), stops.size());
+            return;
+        }
+        int k = 1;
+        for (int j = 0; j < stops.size(); j++) {
+            double x = stops.get(j)[0];
+            TimedPoint p = timed.get(j);
+            if (p.positionM() != x || p.speedMps() != 0.0 || p.departureS() != p.timeS() + stops.get(j)[1]) {
+                fail("stop at %s m timed at %s m, %s m/s, departure %s s after %s s", x, p.positionM(), p.speedMps(),
+                        p.departureS(), p.timeS());
+            }
+            // The first sample at rest after the last one: the arrival.
+            while (k < tr.size() && tr.speedMps(k) != 0.0) {
+                k++;
+            }
+            if (k >= tr.size()) {
+                fail("no halt for the stop at %s m", x);
+                return;
+            }
+            if (!near(tr.positionM(k), x) || tr.timeS(k) != p.timeS()) {
+                fail("the train comes to rest at %.9f m at %s s, the stop is at %.9f m (timed %s s)", tr.positionM(k),
+                        tr.timeS(k), x, p.timeS());
+            }
+            // Departure: the sample after the dwell, still at rest at the stop.
+            k++;
+            if (j < stops.size() - 1) {
+                if (k >= tr.size() || tr.speedMps(k) != 0.0 || !near(tr.positionM(k), x)
+                        || tr.timeS(k) != p.departureS()) {
+                    fail("no departure sample at %s m at %s s", x, p.departureS());
+                }
+                k++;
+            }
+        }
+    }
+
+    private void checkPoints(RunningTimeResult r, Trajectory tr, double lengthM) {
+        int count = 0;
+        for (TimedPoint p : r.points()) {
+            if (p.kind() != TimedPoint.Kind.POINT_OF_INTEREST) {
+                continue;
+            }
+            count++;
+            Route.PointOfInterest poi = null;
+            for (Route.PointOfInterest q : route.pointsOfInterest()) {
+                if (q.name().equals(p.name()) && q.positionM() == p.positionM()) {
+                    poi = q;
+                }
+            }
+            if (poi == null) {
+                fail("timed point %s at %s m is on no route point", p.name(), p.positionM());
+                continue;
+            }
+            double head = poi.measuredAt() == Route.Measure.REAR ? poi.positionM() + lengthM : poi.positionM();
+            int i = firstAtOrBeyond(tr, head);
+            if (i < 0 || !near(tr.positionM(i), head) || tr.timeS(i) != p.timeS() || tr.speedMps(i) != p.speedMps()) {
+                fail("point %s (head at %.9f m) timed at %s s, %s m/s; the first sample there: %s", p.name(), head,
+                        p.timeS(), p.speedMps(), i < 0 ? "none" : tr.positionM(i) + " m at " + tr.timeS(i) + " s");
+            }
+        }
+        if (count != route.pointsOfInterest().size()) {
+            fail("%d points of interest timed, %d on the route", count, route.pointsOfInterest().size());
+        }
+    }
+
+    private static int firstAtOrBeyond(Trajectory tr, double x) {
+        for (int i = 0; i < tr.size(); i++) {
+            if (tr.positionM(i) >= x - 1e-9 * Math.max(1.0, Math.abs(x))) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /** The step from sample i − 1 to sample i. */
+    private void checkStep(Trajectory tr, int i) {
+        double t0 = tr.timeS(i - 1);
+        double s0 = tr.positionM(i - 1);
+        double v0 = tr.speedMps(i - 1);
+        double dt = tr.timeS(i) - t0;
+        double s1 = tr.positionM(i);
+        double v1 = tr.speedMps(i);
+        DrivingMode mode = tr.mode(i - 1);
+        double ds = s1 - s0;
+        double trapezoid = 0.5 * (v0 + v1) * dt;
+        if (mode == DrivingMode.STOPPED || dt == 0.0) {
+            if (ds != 0.0 || v0 != 0.0 || v1 != 0.0) {
+                fail("at rest from %s s but moved %s m (%s -> %s m/s)", t0, ds, v0, v1);
+            }
+            return;
+        }
+        double roundM = 1e-9 * Math.max(1.0, Math.abs(s1)) + 1e-12 * ds;
+        boolean constant = (mode == DrivingMode.CRUISING && v0 == v1) || (mode == DrivingMode.BRAKING && v1 == 0.0);
+        if (constant || integrator.equals("euler")) {
+            // A cruise, the last piece to a stop and the paper's scheme move by the mean speed exactly.
+            if (Math.abs(ds - trapezoid) > roundM + 1e-9 * ds) {
+                fail("step at %.6f m (%s, %.6f s): %.9f m run, the mean speed gives %.9f m", s0, mode, dt, ds, trapezoid);
+            }
+            if (integrator.equals("euler") && !constant) {
+                // Euler's speeds are linear in time: the limit need only hold at the samples.
+                return;
+            }
+            if (constant) {
+                return;
+            }
+        }
+        // Integrate the step again in sub-steps from the sample; the track is read on the step's side of the
+        // next change of resistance, as the calculation reads it.
+        track.clampAt(nextTrackBreakpoint(s1));
+        double[] y = {s0, v0, 0.0};
+        double h = dt / SUBSTEPS;
+        double lim = limit(s0, s1, true);
+        double top = v0;
+        for (int k = 0; k < SUBSTEPS; k++) {
+            rk4.step(equation, mode, y, h);
+            if (k < SUBSTEPS - 1) {
+                top = Math.max(top, y[MotionIntegrator.SPEED]);
+            }
+        }
+        track.clampAt(Double.POSITIVE_INFINITY);
+        double dS = Math.abs(y[MotionIntegrator.POSITION] - s1);
+        double dV = Math.abs(y[MotionIntegrator.SPEED] - v1);
+        // A halt ends the step at 0 m/s: the re-integration may run on to a small negative speed.
+        if (v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0) {
+            dV = 0.0;
+        }
+        worstPositionM = Math.max(worstPositionM, dS);
+        worstSpeedMps = Math.max(worstSpeedMps, dV);
+        if (dS > POSITION_TOLERANCE_M || dV > SPEED_TOLERANCE_MPS) {
+            fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; in %d sub-steps at %.9f m %.9f m/s",
+                    s0, v0, mode, dt, s1, v1, SUBSTEPS, y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]);
+        }
+        if (top > lim + LIMIT_TOLERANCE_MPS) {
+            fail("inside the step at %.6f m (%s, %.6f s) the speed reaches %.9f m/s, above the limit %.9f m/s", s0,
+                    mode, dt, top, lim);
+        }
+    }
+
+    private double nextTrackBreakpoint(double positionM) {
+        int i = Arrays.binarySearch(trackBreakpoints, positionM - 1e-9 * Math.max(1.0, Math.abs(positionM)));
+        i = i >= 0 ? i : -i - 1;
+        return i < trackBreakpoints.length ? trackBreakpoints[i] : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * Whether two calculations of one case gave the same result, to the last bit.
+     *
+     * @param a one result
+     * @param b the other
+     * @param trajectories whether both kept their trajectory
+     * @return the first difference, or null
+     */
+    static String sameResult(RunningTimeResult a, RunningTimeResult b, boolean trajectories) {
+        if (Double.compare(a.runningTimeS(), b.runningTimeS()) != 0 || Double.compare(a.tractionEnergyJ(),
+                b.tractionEnergyJ()) != 0 || Double.compare(a.maxSpeedMps(), b.maxSpeedMps()) != 0
+                || Double.compare(a.distanceM(), b.distanceM()) != 0) {
+            return String.format(Locale.ROOT, "not deterministic: %s s %s J %s m/s against %s s %s J %s m/s",
+                    a.runningTimeS(), a.tractionEnergyJ(), a.maxSpeedMps(), b.runningTimeS(), b.tractionEnergyJ(),
+                    b.maxSpeedMps());
+        }
+        if (a.points().size() != b.points().size()) {
+            return "not deterministic: " + a.points().size() + " timed points against " + b.points().size();
+        }
+        for (int i = 0; i < a.points().size(); i++) {
+            TimedPoint p = a.points().get(i);
+            TimedPoint q = b.points().get(i);
+            if (!p.name().equals(q.name()) || Double.compare(p.timeS(), q.timeS()) != 0
+                    || Double.compare(p.speedMps(), q.speedMps()) != 0) {
+                return "not deterministic: point " + p.name() + " at " + p.timeS() + " s against " + q.name() + " at "
+                        + q.timeS() + " s";
+            }
+        }
+        if (trajectories) {
+            Trajectory x = a.trajectory();
+            Trajectory y = b.trajectory();
+            if (x.size() != y.size()) {
+                return "not deterministic: " + x.size() + " samples against " + y.size();
+            }
+            for (int i = 0; i < x.size(); i++) {
+                if (Double.compare(x.timeS(i), y.timeS(i)) != 0 || Double.compare(x.positionM(i), y.positionM(i)) != 0
+                        || Double.compare(x.speedMps(i), y.speedMps(i)) != 0 || x.mode(i) != y.mode(i)) {
+                    return "not deterministic: sample " + i + " differs";
+                }
+            }
+        }
+        return null;
+    }
+
+    /** The track resistance read at most up to a position, as the calculation reads it within a step. */
+    private static final class ClampedTrack implements TrackResistance {
+        private final TrackResistance track;
+        private double limitM = Double.POSITIVE_INFINITY;
+
+        ClampedTrack(TrackResistance track) {
+            this.track = track;
+        }
+
+        void clampAt(double breakpointM) {
+            limitM = Double.isInfinite(breakpointM) ? breakpointM
+                    : breakpointM - 1e-9 * Math.max(1.0, Math.abs(breakpointM));
+        }
+
+        @Override
+        public double specificResistance(double headPositionM) {
+            return track.specificResistance(Math.min(headPositionM, limitM));
+        }
+
+        @Override
+        public void components(double headPositionM, double[] permille) {
+            track.components(Math.min(headPositionM, limitM), permille);
+        }
+    }
+}
