@@ -100,6 +100,10 @@ abstract class BrakingCurve {
     static final class Numeric extends BrakingCurve {
         private static final double GRID_M = 5.0;
         private static final double FIRST_GRID_M = 1e-3;
+        /** The largest change of the deceleration over one grid step relative to v/ds (see the loop). */
+        private static final double STIFFNESS = 0.1;
+        /** The grid never gets finer than this, m. */
+        private static final double MIN_GRID_M = 1e-3;
         /** More grid points than any line of this world needs (10,000 km at 5 m). */
         private static final int MAX_POINTS = 2_000_000;
         private final double targetM;
@@ -170,6 +174,25 @@ abstract class BrakingCurve {
                 // a step that starts there must be short to keep RK4's accuracy, so the grid grows
                 // geometrically from a millimetre to its full spacing.
                 double grid = targetSpeedMps > 0.0 ? GRID_M : Math.min(GRID_M, FIRST_GRID_M * Math.pow(2.0, k - 1));
+                // Where the deceleration changes fast with speed (a light vehicle with a large Davis C), a
+                // step of E over ds changes it by ∂a/∂v·ds/v: no more than a tenth, to keep RK4 accurate.
+                // At low speed the curve bends with the resistance, which depends on v = √(2E): no step
+                // longer than the distance in which E changes by itself (the geometric grid above does
+                // the same from a target at rest).
+                double slopeE = Math.abs(dd[k - 1]);
+                if (energy > 0.0 && slopeE * grid > energy) {
+                    grid = Math.max(MIN_GRID_M, energy / slopeE);
+                }
+                double v = Math.sqrt(2.0 * energy);
+                if (v > 0.0) {
+                    double dv = 1e-6 * Math.max(1.0, v);
+                    double p = pos - 1e-9 * Math.max(1.0, Math.abs(pos));
+                    double slope = (eq.acceleration(DrivingMode.BRAKING, p, v + dv)
+                            - eq.acceleration(DrivingMode.BRAKING, p, v)) / dv;
+                    if (Math.abs(slope) * grid > STIFFNESS * v) {
+                        grid = Math.max(MIN_GRID_M, STIFFNESS * v / Math.abs(slope));
+                    }
+                }
                 double next = Math.max(pos - grid, fromM);
                 while (bp >= 0 && breakpointsM[bp] >= pos) {
                     bp--;

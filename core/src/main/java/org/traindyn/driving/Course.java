@@ -10,6 +10,7 @@ import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.ForceBreakdown;
 import org.traindyn.physics.MassModel;
 import org.traindyn.physics.MotionEquation;
+import org.traindyn.physics.TabulatedTractiveEffort;
 import org.traindyn.physics.PhysicalConstants;
 import org.traindyn.physics.TrackProfile;
 import org.traindyn.physics.TrackResistance;
@@ -50,6 +51,8 @@ public final class Course {
     static final int NO_COMMITMENT = 0;
     static final int BRAKING_FOR_STOP = 1;
     static final int BRAKING_FOR_LIMIT = 2;
+    /** The code of {@link #commitment()} while landing (limits have 2 + 4k). */
+    private static final int LANDING_CODE = 3;
 
     /** Speeds above every limit by this factor are of no interest to braking curves. */
     private static final double CURVE_CAP_FACTOR = 1.01;
@@ -69,6 +72,8 @@ public final class Course {
     private final double uniformTrackPermille;
     private final boolean uniform;
     private final double constantDecelerationMps2;
+    /** Speeds of the tractive-effort table, where its slope changes, m/s (none for a smooth effort). */
+    private final double[] effortCornersMps;
 
     private int breakpointCursor;
     private int limitCursor;
@@ -82,6 +87,8 @@ public final class Course {
 
     private int commitment = NO_COMMITMENT;
     private BrakingCurve committedLimit;
+    /** Braking for the stop, the last piece at constant deceleration has begun (it may be cut at breakpoints). */
+    private boolean landing;
 
     private Course(TrainModel train, TrackProfile profile, TrackResistance resistance, SpeedLimitProfile limits,
                    double[] trackBreakpoints, double[] extraBreakpointsM, double uniformTrackPermille) {
@@ -98,6 +105,8 @@ public final class Course {
         this.constantDecelerationMps2 = braking instanceof ConstantDecelerationBraking
                 ? ((ConstantDecelerationBraking) braking).decelerationMps2() : Double.NaN;
         this.capMps = CURVE_CAP_FACTOR * limits.maxLimitMps();
+        this.effortCornersMps = train.tractiveEffort() instanceof TabulatedTractiveEffort
+                ? ((TabulatedTractiveEffort) train.tractiveEffort()).speedsMps() : new double[0];
         double[] all = new double[trackBreakpoints.length + limits.size() + 1 + extraBreakpointsM.length];
         int k = 0;
         for (double x : trackBreakpoints) {
@@ -316,6 +325,9 @@ public final class Course {
      * @return an opaque code
      */
     public int commitment() {
+        if (commitment == BRAKING_FOR_STOP && landing) {
+            return LANDING_CODE;
+        }
         if (commitment != BRAKING_FOR_LIMIT) {
             return commitment;
         }
@@ -326,6 +338,12 @@ public final class Course {
      * @param code a value returned by {@link #commitment()} on this course
      */
     public void restoreCommitment(int code) {
+        landing = code == LANDING_CODE;
+        if (landing) {
+            commitment = BRAKING_FOR_STOP;
+            committedLimit = null;
+            return;
+        }
         commitment = code >= BRAKING_FOR_LIMIT ? BRAKING_FOR_LIMIT : code;
         committedLimit = code >= BRAKING_FOR_LIMIT ? limitTargets[(code - BRAKING_FOR_LIMIT) / 4] : null;
     }
@@ -371,15 +389,33 @@ public final class Course {
         return stopM > positionM + EPS_M ? Math.min(next, stopM) : next;
     }
 
+    /** The highest speed of the tractive-effort table below a speed, m/s (−∞ if none). */
+    double effortCornerBelow(double speedMps) {
+        int i = Arrays.binarySearch(effortCornersMps, speedMps);
+        i = i >= 0 ? i - 1 : -i - 2;
+        return i >= 0 ? effortCornersMps[i] : Double.NEGATIVE_INFINITY;
+    }
+
+    /** The lowest speed of the tractive-effort table above a speed, m/s (+∞ if none). */
+    double effortCornerAbove(double speedMps) {
+        int i = Arrays.binarySearch(effortCornersMps, speedMps);
+        i = i >= 0 ? i + 1 : -i - 1;
+        return i < effortCornersMps.length ? effortCornersMps[i] : Double.POSITIVE_INFINITY;
+    }
+
     /** Moves the envelope of the lower limits to a position; call before {@link #envelopeAt} in a step. */
     void locate(double positionM) {
         limitEnvelope.advanceTo(positionM + EPS_M);
     }
 
-    /** The lowest braking curve ahead (lower limits and the stop) at a position, m/s. */
+    /**
+     * The lowest braking curve ahead (lower limits and the stop) at a position, m/s. At and beyond the stop
+     * point it is the stop's speed, 0: a step that would carry the train past the stop point crosses the
+     * stop's braking curve, whether it ends beyond it or at it (a breakpoint).
+     */
     double envelopeAt(double positionM) {
         double limit = limitEnvelope.speedAt(positionM);
-        return stopCurve == null || positionM >= stopM ? limit : Math.min(limit, stopCurve.speedAt(positionM));
+        return stopCurve == null ? limit : Math.min(limit, stopCurve.speedAt(positionM));
     }
 
     /** The curve that governs {@link #envelopeAt} there: the stop's or a lower limit's. */
@@ -421,15 +457,29 @@ public final class Course {
     public void commitToStop() {
         commitment = BRAKING_FOR_STOP;
         committedLimit = null;
+        landing = false;
     }
 
     void commitToLimit(BrakingCurve curve) {
         commitment = BRAKING_FOR_LIMIT;
         committedLimit = curve;
+        landing = false;
+    }
+
+    /** The last piece to the stop has begun: it goes on at its constant deceleration until the halt. */
+    void startLanding() {
+        commitment = BRAKING_FOR_STOP;
+        committedLimit = null;
+        landing = true;
+    }
+
+    boolean isLanding() {
+        return landing && commitment == BRAKING_FOR_STOP;
     }
 
     void release() {
         commitment = NO_COMMITMENT;
         committedLimit = null;
+        landing = false;
     }
 }

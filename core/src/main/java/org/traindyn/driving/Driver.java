@@ -37,6 +37,11 @@ public final class Driver {
     private static final double LANDING_S = 1.0;
     /** The last piece to a stop may ask this much more of the brakes than full braking at its start, relative. */
     private static final double LANDING_SLACK = 1e-6;
+    /**
+     * At full traction a train within this share of its balancing speed (its acceleration times the time
+     * constant) runs on at constant speed.
+     */
+    private static final double BALANCE = 1e-9;
 
     private final MotionPropagator propagator;
     private final BrentSolver solver = new BrentSolver(1e-10);
@@ -52,6 +57,8 @@ public final class Driver {
     private double nextM;
     private double limitMps;
     private double cruiseMps;
+    private double cornerBelowMps;
+    private double cornerAboveMps;
 
     /**
      * @param integrator the numerical method for the speeds
@@ -73,7 +80,22 @@ public final class Driver {
                     piece.ending = Piece.Ending.BRAKING_POINT;
                     return MotionEvent.Action.STOP;
                 });
-        this.toLimit = new MotionEvent[] {breakpoint, limit, brakingPoint};
+        // The tractive effort is linear between the points of its table: its slope jumps at each, and a
+        // Runge–Kutta step across one loses its order (an error of h³ times the jump, up to centimetres a
+        // step). Steps under traction end at the table's speeds, as they end at changes of the track.
+        MotionEvent cornerBelow = MotionEvent.when("tractive-effort corner below", (s, v) -> v - cornerBelowMps,
+                (s, v, a) -> a, (e, y) -> {
+                    y[MotionIntegrator.SPEED] = cornerBelowMps;
+                    piece.ending = Piece.Ending.EFFORT_CORNER;
+                    return MotionEvent.Action.RESET_STATE;
+                });
+        MotionEvent cornerAbove = MotionEvent.when("tractive-effort corner above", (s, v) -> v - cornerAboveMps,
+                (s, v, a) -> a, (e, y) -> {
+                    y[MotionIntegrator.SPEED] = cornerAboveMps;
+                    piece.ending = Piece.Ending.EFFORT_CORNER;
+                    return MotionEvent.Action.RESET_STATE;
+                });
+        this.toLimit = new MotionEvent[] {breakpoint, limit, brakingPoint, cornerBelow, cornerAbove};
         this.brakingToLimit = new MotionEvent[] {breakpoint, limit};
         this.watchCurves = new MotionEvent[] {breakpoint, brakingPoint};
         this.onlyBreakpoints = new MotionEvent[] {breakpoint};
@@ -106,6 +128,10 @@ public final class Driver {
         if (stop - s <= 1e-9 * Math.max(1.0, Math.abs(s))) {
             c.release();
             return v == 0.0 ? stand(y, maxDurationS) : brakeToHalt(y, h);
+        }
+        if (c.isLanding() && v > 0.0) {
+            // The last piece to the stop goes on at the deceleration it began with (the same v²/(2·d)).
+            return land(y, v * v / (2.0 * (stop - s)), maxDurationS);
         }
         if (c.committedTo() == Course.BRAKING_FOR_STOP) {
             if (v > 0.0 && stillBrakingForStop(s, v)) {
@@ -140,7 +166,7 @@ public final class Driver {
             piece.startSpeedMps = limit;
             return hold(y, limit, maxDurationS, h);
         }
-        return accelerate(y, limit, h);
+        return accelerate(y, limit, maxDurationS, h);
     }
 
     /**
@@ -182,13 +208,39 @@ public final class Driver {
         return finish(y, DrivingMode.STOPPED, maxDurationS, Piece.Ending.STANDING);
     }
 
-    private Piece accelerate(double[] y, double limit, double h) {
+    private Piece accelerate(double[] y, double limit, double maxDurationS, double h) {
         MotionEquation eq = course.equation();
         double s = y[MotionIntegrator.POSITION];
         if (y[MotionIntegrator.SPEED] == 0.0 && !(eq.acceleration(DrivingMode.ACCELERATING, s, 0.0) > 0.0)) {
             return finish(y, DrivingMode.ACCELERATING, 0.0, Piece.Ending.STALL);
         }
+        return fullPower(y, limit, h, maxDurationS);
+    }
+
+    /**
+     * Full traction until the limit, a braking curve, a breakpoint or a corner of the tractive effort.
+     * A train that has reached its balancing speed on a climb (within a billionth) runs on at it to the
+     * next breakpoint as a cruise does, exactly and in one piece, so that the work of a crawl does not
+     * grow with its length (its steps are no longer than the time constant, see {@link #integrate}).
+     */
+    private Piece fullPower(double[] y, double limit, double h, double maxDurationS) {
         limitMps = limit;
+        double s = y[MotionIntegrator.POSITION];
+        double v = y[MotionIntegrator.SPEED];
+        MotionEquation eq = course.equation();
+        course.limitTrackTo(nextM);
+        double a = eq.acceleration(DrivingMode.ACCELERATING, s, v);
+        double dv = 1e-6 * Math.max(1.0, v);
+        double rate = (eq.acceleration(DrivingMode.ACCELERATING, s, v + dv) - a) / dv;
+        course.limitTrackTo(Double.POSITIVE_INFINITY);
+        if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
+            Piece p = fullPowerCruise(y, v, maxDurationS, rate);
+            if (p != null) {
+                return p;
+            }
+        }
+        cornerBelowMps = course.effortCornerBelow(v);
+        cornerAboveMps = course.effortCornerAbove(v);
         double dt = integrate(DrivingMode.ACCELERATING, y, h, toLimit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
@@ -206,12 +258,7 @@ public final class Driver {
         }
         if (a0 < 0.0) {
             // Full power cannot hold the speed on this climb: it falls until the climb eases.
-            limitMps = limit;
-            double dt = integrate(DrivingMode.ACCELERATING, y, h, toLimit);
-            if (propagator.lastEvent() == MotionEvent.HALT) {
-                piece.ending = Piece.Ending.STALL;
-            }
-            return finish(y, DrivingMode.ACCELERATING, dt, piece.ending);
+            return fullPower(y, limit, h, maxDurationS);
         }
         double end = Math.min(nextM, s + limit * maxDurationS);
         course.limitTrackTo(nextM);
@@ -258,6 +305,42 @@ public final class Driver {
     }
 
     /**
+     * At full traction at the balancing speed: on to the next breakpoint, the braking point or the end of
+     * the time allowed at constant speed, if the forces still balance at the end (the strip's resistance
+     * changes along the way); null otherwise. Traction work is the effort times the distance.
+     */
+    private Piece fullPowerCruise(double[] y, double v, double maxDurationS, double rate) {
+        double s = y[MotionIntegrator.POSITION];
+        double to = Math.min(nextM, s + v * maxDurationS);
+        if (Double.isInfinite(to)) {
+            return null;
+        }
+        double probe = to - 1e-9 * Math.max(1.0, Math.abs(to));
+        Piece.Ending ending = to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME;
+        if (probe > s && course.envelopeAt(probe) < v) {
+            cruiseMps = v;
+            double sb = solver.solve(200, envelopeMinusSpeed, s, probe);
+            if (sb < to) {
+                to = sb;
+                ending = Piece.Ending.BRAKING_POINT;
+            }
+        }
+        MotionEquation eq = course.equation();
+        course.limitTrackTo(nextM);
+        double aEnd = eq.acceleration(DrivingMode.ACCELERATING, Math.max(s, probe), v);
+        double effortN = eq.lastTractionN();
+        course.limitTrackTo(Double.POSITIVE_INFINITY);
+        if (Math.abs(aEnd) > -rate * BALANCE * v) {
+            return null;
+        }
+        double dt = Math.min((to - s) / v, maxDurationS);
+        y[MotionIntegrator.POSITION] = ending == Piece.Ending.TIME ? s + v * dt : to;
+        y[MotionIntegrator.WORK] += effortN * (y[MotionIntegrator.POSITION] - s);
+        piece.constantAcceleration = true;
+        return finish(y, DrivingMode.ACCELERATING, dt, ending);
+    }
+
+    /**
      * Traction work of a balanced cruise from a to b: traction equals the resistance where that is
      * positive, and the resistance is linear in position between breakpoints, so the integral of
      * its positive part is exact.
@@ -297,11 +380,15 @@ public final class Driver {
     }
 
     private Piece brakeForLimit(double[] y, BrakingCurve curve, double h) {
+        double v0 = y[MotionIntegrator.SPEED];
         double dt = integrate(DrivingMode.BRAKING, y, h, onlyBreakpoints);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.HALT;
             course.release();
-        } else if (y[MotionIntegrator.POSITION] >= curve.targetM() - 1e-9) {
+            return finish(y, DrivingMode.BRAKING, dt, piece.ending);
+        }
+        dt = keepOnCurve(y, curve, v0, dt);
+        if (y[MotionIntegrator.POSITION] >= curve.targetM() - 1e-9) {
             piece.ending = Piece.Ending.TARGET_REACHED;
             course.release();
         }
@@ -318,10 +405,19 @@ public final class Driver {
         double v = y[MotionIntegrator.SPEED];
         double d = course.stopM() - s;
         double landing = v * v / (2.0 * d);
-        double full = -course.brakingAccelerationMps2(s, v);
+        // What the brakes give on the way to the halt: the resistance is convex in speed, so the most
+        // is at one end, the present speed or rest (at rest where a fit's negative linear term makes
+        // the resistance fall with speed).
+        double full = Math.max(-course.brakingAccelerationMps2(s, v), -course.brakingAccelerationMps2(s, 0.0));
+        // A train on or below the stop's braking curve can stand at the stop: the curve is full braking all
+        // the way, and v²/(2·d) its mean deceleration, which may exceed the brakes' at this point where they
+        // grow ahead (the strip model's gradient changing under the train).
+        BrakingCurve curve = course.stopCurve();
+        boolean canLand = landing <= full * (1.0 + LANDING_SLACK)
+                || (curve != null && v <= curve.speedAt(s) * (1.0 + 1e-9));
         if (course.stopKind() != Course.StopKind.EXACT) {
-            if (landing <= full * (1.0 + LANDING_SLACK)) {
-                return land(y, Math.min(landing, full), maxDurationS);
+            if (canLand) {
+                return land(y, landing, maxDurationS);
             }
             return brakeToHalt(y, h);
         }
@@ -330,8 +426,8 @@ public final class Driver {
         // every user of the driver lands alike.
         double landingSpeed = -course.brakingAccelerationMps2(s, 0.0) * LANDING_S;
         if (v <= landingSpeed * (1.0 + 1e-12)) {
-            if (landing <= full * (1.0 + LANDING_SLACK)) {
-                return land(y, Math.min(landing, full), maxDurationS);
+            if (canLand) {
+                return land(y, landing, maxDurationS);
             }
             return brakeToHalt(y, h);
         }
@@ -340,33 +436,75 @@ public final class Driver {
         double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         boolean halted = propagator.lastEvent() == MotionEvent.HALT;
         boolean atStop = y[MotionIntegrator.POSITION] >= course.stopM() - 1e-9 * Math.max(1.0, Math.abs(s));
-        if ((halted || atStop) && landing <= full * (1.0 + LANDING_SLACK)) {
+        if ((halted || atStop) && canLand) {
             System.arraycopy(saved, 0, y, 0, saved.length);
-            return land(y, Math.min(landing, full), maxDurationS);
+            return land(y, landing, maxDurationS);
         }
         if (halted) {
             piece.ending = Piece.Ending.HALT;
             course.release();
-        } else if (piece.ending == Piece.Ending.LIMIT_REACHED) {
+            return finish(y, DrivingMode.BRAKING, dt, piece.ending);
+        }
+        dt = keepOnCurve(y, course.stopCurve(), v, dt);
+        if (piece.ending == Piece.Ending.LIMIT_REACHED) {
             piece.ending = Piece.Ending.TIME;
         }
         return finish(y, DrivingMode.BRAKING, dt, piece.ending);
     }
 
     /**
-     * The last piece to the stop at a constant deceleration. Where standing exactly at the stop
-     * would ask a hair more than the brakes give (rounding of positions near the halt, at most the
-     * landing slack), the brakes' own deceleration is kept and the train stands that hair beyond.
+     * A train braking along a braking curve stays on it. The curve is the exact solution of full braking
+     * (integrated in distance); the time integration of the same braking drifts from it by its error, and
+     * a train carried above the curve would reach its target too fast (a limit exceeded, a stop overrun).
+     * Such a train is put back on the curve, as if it had braked harder by the integration error: its speed
+     * becomes the curve's, and the step's time (after a piece that ended at a position) or its distance
+     * (otherwise) is changed so that the mean speed still gives the distance. Where the curve says that
+     * even a standstill cannot be braked to its target (brakes weaker than a fall), nothing is changed: that
+     * is no drift.
+     *
+     * @return the piece's duration, s
+     */
+    private double keepOnCurve(double[] y, BrakingCurve curve, double v0, double dt) {
+        double s1 = y[MotionIntegrator.POSITION];
+        double v1 = y[MotionIntegrator.SPEED];
+        double vc = curve.speedAt(s1);
+        if (!(v1 > vc) || (vc == 0.0 && s1 < curve.targetM())) {
+            return dt;
+        }
+        y[MotionIntegrator.SPEED] = vc;
+        if (piece.ending == Piece.Ending.BREAKPOINT) {
+            return dt * (v0 + v1) / (v0 + vc);
+        }
+        y[MotionIntegrator.POSITION] = s1 - 0.5 * (v1 - vc) * dt;
+        return dt;
+    }
+
+    /**
+     * The last piece to the stop at the constant deceleration v²/(2·d) that stands the train exactly at
+     * the stop point. It may ask a hair more than full braking at the piece's start (rounding of
+     * positions near the halt, at most the landing slack, a millionth): the train stands exactly at the
+     * stop, to the last bit, rather than that hair beyond it.
      */
     private Piece land(double[] y, double decelerationMps2, double maxDurationS) {
         double s = y[MotionIntegrator.POSITION];
         double v = y[MotionIntegrator.SPEED];
         double stop = course.stopM();
-        double reach = v * v / (2.0 * decelerationMps2);
         double t = v / decelerationMps2;
         piece.constantAcceleration = true;
+        if (nextM < stop) {
+            // A breakpoint before the stop (a point of interest, a change of gradient): the piece ends
+            // there, at the same deceleration, so that the point is passed at its exact time and speed.
+            double vx = Math.sqrt(Math.max(0.0, v * v - 2.0 * decelerationMps2 * (nextM - s)));
+            double tx = 2.0 * (nextM - s) / (v + vx);
+            if (tx <= maxDurationS && vx > 0.0) {
+                y[MotionIntegrator.POSITION] = nextM;
+                y[MotionIntegrator.SPEED] = vx;
+                course.startLanding();
+                return finish(y, DrivingMode.BRAKING, tx, Piece.Ending.BREAKPOINT);
+            }
+        }
         if (t <= maxDurationS) {
-            y[MotionIntegrator.POSITION] = Math.max(stop, s + reach);
+            y[MotionIntegrator.POSITION] = stop;
             y[MotionIntegrator.SPEED] = 0.0;
             course.release();
             return finish(y, DrivingMode.BRAKING, t, Piece.Ending.STOPPED_AT_STOP);
@@ -374,15 +512,31 @@ public final class Driver {
         double v1 = Math.max(0.0, v - decelerationMps2 * maxDurationS);
         y[MotionIntegrator.POSITION] = s + 0.5 * (v + v1) * maxDurationS;
         y[MotionIntegrator.SPEED] = v1;
+        course.startLanding();
         return finish(y, DrivingMode.BRAKING, maxDurationS, Piece.Ending.TIME);
     }
 
     // ---------------------------------------------------------------- helpers
 
+    /**
+     * One integration step in a mode, the events watched. The step is no longer than the time constant of
+     * the speed, 1/|∂a/∂v| (for trains tens of seconds; for a light vehicle with a steep tractive effort or
+     * a large Davis C perhaps milliseconds): beyond it every explicit method is inaccurate and, from about
+     * twice it, unstable (Euler at 2, RK4 at 2.8), and a train crawling up a climb at its balancing speed,
+     * or braking against a large resistance, would oscillate until it seemed to stall or to halt.
+     */
     private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events) {
         course.limitTrackTo(nextM);
         try {
-            return propagator.advance(course.equation(), mode, y, h, events);
+            MotionEquation eq = course.equation();
+            double s = y[MotionIntegrator.POSITION];
+            double v = y[MotionIntegrator.SPEED];
+            double dv = 1e-6 * Math.max(1.0, v);
+            double rate = (eq.acceleration(mode, s, v + dv) - eq.acceleration(mode, s, v)) / dv;
+            if (Math.abs(rate) * h > 1.0) {
+                h = 1.0 / Math.abs(rate);
+            }
+            return propagator.advance(eq, mode, y, h, events);
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
         }

@@ -29,7 +29,12 @@ public final class Piece {
         /** Full traction cannot move the train on, or start it: it stands on a climb. */
         STALL,
         /** The brakes cannot hold the limit on a fall: the speed would rise above it. */
-        LIMIT_NOT_HELD
+        LIMIT_NOT_HELD,
+        /**
+         * Under traction, the speed reached a point of the tractive-effort table, where the effort's
+         * slope changes (steps end there so that the integration keeps its order).
+         */
+        EFFORT_CORNER
     }
 
     DrivingMode mode;

@@ -114,7 +114,7 @@ final class FastestRun {
                         "internal error: the train comes to rest at %.9f m, not at the stop at %.9f m on route '%s'",
                         p.endPositionM(), legEnd, route.name()));
             }
-            trajectory.relabelLast(p.mode());
+            trajectory.relabelLast(p.mode(), p.isConstantAcceleration());
             if (p.durationS() > 0.0) {
                 time += p.durationS();
                 maxSpeed = Math.max(maxSpeed, p.endSpeedMps());

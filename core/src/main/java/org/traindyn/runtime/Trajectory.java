@@ -13,6 +13,8 @@ import org.traindyn.physics.VehicleResistance;
 public final class Trajectory {
 
     private static final DrivingMode[] MODES = DrivingMode.values();
+    /** Flag in a mode byte: the interval runs at a constant acceleration. */
+    private static final int CONSTANT = 0x40;
 
     private final MotionEquation equation;
     private final VehicleResistance vehicleResistance;
@@ -50,6 +52,14 @@ public final class Trajectory {
     /** The mode of the interval that starts at the last sample, once the next step has chosen it. */
     void relabelLast(DrivingMode m) {
         mode[size - 1] = (byte) m.ordinal();
+    }
+
+    /**
+     * The mode of the interval that starts at the last sample, and whether the speed changes at a constant
+     * rate over it (a cruise, a crawl at the balancing speed, the last piece to a stop).
+     */
+    void relabelLast(DrivingMode m, boolean constantAcceleration) {
+        mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0));
     }
 
     private void grow() {
@@ -94,14 +104,30 @@ public final class Trajectory {
      * @return driving mode from this sample on
      */
     public DrivingMode mode(int i) {
-        return MODES[mode[i]];
+        return MODES[mode[i] & ~CONSTANT];
+    }
+
+    /**
+     * Whether the speed changes at a constant rate from this sample to the next: a cruise, a crawl at full
+     * traction at the balancing speed, or the last piece to a stop (at the constant deceleration that stands
+     * the train exactly there). Such an interval's distance is exactly its mean speed times its time.
+     *
+     * @param i sample index
+     * @return true for an interval of constant acceleration
+     */
+    public boolean isConstantAcceleration(int i) {
+        return (mode[i] & CONSTANT) != 0;
     }
 
     /**
      * @param i sample index
-     * @return acceleration in the sample's mode, m/s²
+     * @return acceleration from the sample on, m/s²: the forces' in the sample's mode, or the constant rate of
+     *         an interval of {@link #isConstantAcceleration constant acceleration}
      */
     public double accelerationMps2(int i) {
+        if (isConstantAcceleration(i) && i + 1 < size && timeS[i + 1] > timeS[i]) {
+            return (speedMps[i + 1] - speedMps[i]) / (timeS[i + 1] - timeS[i]);
+        }
         return equation.acceleration(mode(i), positionM[i], speedMps[i]);
     }
 

@@ -24,17 +24,20 @@ public final class RandomRuns {
     /** What one case gave. */
     static final class Report {
         final long seed;
-        /** "ok", or the kind of refusal ("stall", "brakes", ...). */
+        /** "ok", "refused" (a {@link RunningTimeException}) or "error" (any other exception). */
         final String outcome;
+        /** Integrator, mass model and step. */
+        final String settings;
         final List<String> violations;
         final double seconds;
         final int samples;
         final double worstPositionM;
         final double worstSpeedMps;
 
-        Report(long seed, String outcome, List<String> violations, double seconds, int samples, double worstPositionM,
-               double worstSpeedMps) {
+        Report(long seed, String outcome, String settings, List<String> violations, double seconds, int samples,
+               double worstPositionM, double worstSpeedMps) {
             this.seed = seed;
+            this.settings = settings;
             this.outcome = outcome;
             this.violations = violations;
             this.seconds = seconds;
@@ -58,7 +61,7 @@ public final class RandomRuns {
         } catch (IllegalArgumentException e) {
             List<String> v = new ArrayList<>();
             v.add("the generator drew an invalid case: " + e.getMessage());
-            return new Report(seed, "generator", v, 0.0, 0, 0, 0);
+            return new Report(seed, "generator", "", v, 0.0, 0, 0, 0);
         }
         return runCase(sc, start);
     }
@@ -95,7 +98,9 @@ public final class RandomRuns {
         if (seconds > SLOW_CASE_S) {
             violations.add(String.format(Locale.ROOT, "took %.1f s", seconds));
         }
-        return new Report(sc.seed, outcome, violations, seconds, samples, inv.worstPositionM, inv.worstSpeedMps);
+        String settings = sc.integrator + " " + sc.massModel + " " + sc.stepS + " s";
+        return new Report(sc.seed, outcome, settings, violations, seconds, samples, inv.worstPositionM,
+                inv.worstSpeedMps);
     }
 
     private static String refusal(RunningTimeCalculator calc, RandomScenario sc) {
@@ -141,7 +146,7 @@ public final class RandomRuns {
                         worst[3] = Math.max(worst[3], r.worstSpeedMps);
                         if (!r.violations.isEmpty()) {
                             failures.add(r);
-                            System.out.println("seed " + r.seed + ": " + String.join("; ", r.violations));
+                            System.out.println("seed " + r.seed + " [" + r.settings + "]: " + String.join("; ", r.violations));
                         }
                         if (totals[0] % 100_000 == 0) {
                             System.out.printf(Locale.ROOT, "%d cases, %d with violations, %.0f cases/s%n", totals[0],

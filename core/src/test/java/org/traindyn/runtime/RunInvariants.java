@@ -15,18 +15,20 @@ import org.traindyn.physics.integration.RungeKutta4Integrator;
 /**
  * The invariants every running-time result must meet, whatever the input in range, checked against
  * the route and the train independently of the calculator's own bookkeeping (the limits are
- * recomputed from the sections, each step is integrated again with eight RK4 sub-steps):
+ * recomputed from the sections, each step is taken again from its first sample):
  * <ul>
  * <li>no NaN, no negative speed; time and position never go back;</li>
- * <li>each step's distance matches its speeds: exactly the trapezoid for the paper's Euler scheme and for
- *     pieces of constant acceleration, and for RK4 and Dormand–Prince the same end state as a re-integration
- *     with eight sub-steps within {@link #POSITION_TOLERANCE_M} and {@link #SPEED_TOLERANCE_MPS};</li>
+ * <li>each step's distance matches its speeds: pieces at constant speed or constant deceleration move by the
+ *     mean speed exactly; an integrated step ends where one step of the case's own method from its first
+ *     sample ends (the paper's Euler scheme: exactly the mean speed), to rounding and the root finder's
+ *     tolerance, or, braking along a braking curve, within the method's own error (measured against eight
+ *     RK4 sub-steps);</li>
  * <li>the reported maximum speed is the largest sample;</li>
- * <li>no limit is exceeded, at samples nor inside a step, under the head nor before the rear has cleared a
- *     restriction, by more than {@link #LIMIT_TOLERANCE_MPS};</li>
- * <li>every stop and the end are reached at exactly 0 m/s at their position, and the train is at rest nowhere
- *     else; every point of interest is timed at the sample where the head is at it (rear points: one train
- *     length beyond);</li>
+ * <li>no limit is exceeded, at samples nor inside a step (eight RK4 sub-steps), under the head nor before the
+ *     rear has cleared a restriction, by more than {@link #LIMIT_TOLERANCE_MPS};</li>
+ * <li>every stop and the end are reached at exactly 0 m/s at exactly their position, and the train is at rest
+ *     nowhere else; every point of interest is timed at the sample where the head is at it (rear points: one
+ *     train length beyond);</li>
  * <li>the work is bounded: at most one sample per step of running time plus a few per breakpoint.</li>
  * </ul>
  * Determinism is checked by {@link #sameResult}.
@@ -35,15 +37,6 @@ final class RunInvariants {
 
     /** The tolerance on limits, m/s. */
     static final double LIMIT_TOLERANCE_MPS = 1e-6;
-    /**
-     * An RK4 or Dormand–Prince step against the same step in eight RK4 sub-steps. RK4's error per step
-     * is of order h⁵ on smooth forces; kinks of the tractive-effort table inside a step make it of order
-     * h³ times the jump in da/dv. Set from the long random run (README, "Random scenarios"): the largest
-     * differences seen were below a tenth of these.
-     */
-    static final double POSITION_TOLERANCE_M = 1e-3;
-    /** See {@link #POSITION_TOLERANCE_M}, m/s. */
-    static final double SPEED_TOLERANCE_MPS = 1e-4;
     private static final int SUBSTEPS = 8;
 
     private final TrainModel train;
@@ -54,10 +47,11 @@ final class RunInvariants {
     private final double[] sectionStart;
     private final double[] sectionEnd;
     private final double[] sectionLimit;
-    private final double[] trackBreakpoints;
+    private final double[] breakpoints;
     private final ClampedTrack track;
     private final MotionEquation equation;
     private final MotionIntegrator rk4 = new RungeKutta4Integrator();
+    private final MotionIntegrator own;
     private final List<String> violations = new ArrayList<>();
     /** Largest differences seen against the re-integration, for the long run's report. */
     double worstPositionM;
@@ -69,6 +63,7 @@ final class RunInvariants {
         this.massModel = massModel;
         this.integrator = integrator;
         this.stepS = stepS;
+        this.own = RandomScenario.integratorFactory(integrator).get();
         int n = route.sections().size();
         sectionStart = new double[n];
         sectionEnd = new double[n];
@@ -87,8 +82,24 @@ final class RunInvariants {
             }
             x = both;
         }
-        Arrays.sort(x);
-        trackBreakpoints = x;
+        // Every place where the calculation ends a step: changes of track resistance and of the limit, stops,
+        // points of interest (rear points one train length on), the end.
+        double[] extra = new double[route.stops().size() + route.pointsOfInterest().size() + 1];
+        int k = 0;
+        for (Route.Stop st : route.stops()) {
+            extra[k++] = st.positionM();
+        }
+        for (Route.PointOfInterest p : route.pointsOfInterest()) {
+            extra[k++] = p.measuredAt() == Route.Measure.REAR ? p.positionM() + train.lengthM() : p.positionM();
+        }
+        extra[k] = route.endM();
+        org.traindyn.driving.SpeedLimitProfile lp = route.speedLimitProfile(train.maxSpeedMps(), train.lengthM());
+        double[] starts = new double[lp.size()];
+        for (int j = 0; j < lp.size(); j++) {
+            starts[j] = lp.startM(j);
+        }
+        breakpoints = java.util.stream.DoubleStream.concat(java.util.stream.DoubleStream.concat(
+                Arrays.stream(x), Arrays.stream(extra)), Arrays.stream(starts)).sorted().distinct().toArray();
         track = new ClampedTrack(route.trackProfile().resistance(massModel, train.lengthM()));
         equation = new MotionEquation(train, track);
     }
@@ -109,14 +120,15 @@ final class RunInvariants {
      * sides), the rear-clearing rule included: every section overlapping [fromM − L, toM].
      */
     private double limit(double fromM, double toM, boolean open) {
-        double lo = fromM - train.lengthM();
+        // Positions are compared within rounding (a restriction's end plus the train's length, less it again,
+        // is not always the end): an open interval shrinks by a nanometre per metre, a closed one grows.
+        double eps = (open ? 1e-9 : -1e-9) * Math.max(1.0, Math.abs(fromM));
+        double lo = fromM - train.lengthM() + eps;
+        double hi = toM - eps;
         int i = Arrays.binarySearch(sectionEnd, lo);
         i = i >= 0 ? (open ? i + 1 : i) : -i - 1;
         double lim = train.maxSpeedMps();
-        for (; i < sectionStart.length && (open ? sectionStart[i] < toM : sectionStart[i] <= toM); i++) {
-            if (open && sectionEnd[i] <= lo) {
-                continue;
-            }
+        for (; i < sectionStart.length && (open ? sectionStart[i] < hi : sectionStart[i] <= hi); i++) {
             lim = Math.min(lim, sectionLimit[i]);
         }
         return lim;
@@ -307,24 +319,24 @@ final class RunInvariants {
             }
             return;
         }
-        double roundM = 1e-9 * Math.max(1.0, Math.abs(s1)) + 1e-12 * ds;
-        boolean constant = (mode == DrivingMode.CRUISING && v0 == v1) || (mode == DrivingMode.BRAKING && v1 == 0.0);
-        if (constant || integrator.equals("euler")) {
-            // A cruise, the last piece to a stop and the paper's scheme move by the mean speed exactly.
+        double roundM = 1e-9 * Math.max(1.0, Math.abs(s1));
+        // Pieces at constant speed (a cruise, a crawl at full power at the balancing speed) and the last piece
+        // to a stop, at constant deceleration, move by the mean speed exactly.
+        boolean constant = tr.isConstantAcceleration(i - 1);
+        if (constant) {
             if (Math.abs(ds - trapezoid) > roundM + 1e-9 * ds) {
                 fail("step at %.6f m (%s, %.6f s): %.9f m run, the mean speed gives %.9f m", s0, mode, dt, ds, trapezoid);
             }
-            if (integrator.equals("euler") && !constant) {
-                // Euler's speeds are linear in time: the limit need only hold at the samples.
-                return;
-            }
-            if (constant) {
-                return;
-            }
+            return;
         }
-        // Integrate the step again in sub-steps from the sample; the track is read on the step's side of the
-        // next change of resistance, as the calculation reads it.
-        track.clampAt(nextTrackBreakpoint(s1));
+        // The same step again from the sample, with the case's own method: the calculation must have done what
+        // its integrator does (events only snap a speed or a position to its exact value, within the root
+        // finder's 1e-10 s). The track is read on the step's side of the next breakpoint, as the calculation
+        // reads it.
+        double next = nextBreakpoint(s0);
+        track.clampAt(next);
+        double[] one = {s0, v0, 0.0};
+        own.step(equation, mode, one, dt);
         double[] y = {s0, v0, 0.0};
         double h = dt / SUBSTEPS;
         double lim = limit(s0, s1, true);
@@ -336,28 +348,42 @@ final class RunInvariants {
             }
         }
         track.clampAt(Double.POSITIVE_INFINITY);
-        double dS = Math.abs(y[MotionIntegrator.POSITION] - s1);
-        double dV = Math.abs(y[MotionIntegrator.SPEED] - v1);
-        // A halt ends the step at 0 m/s: the re-integration may run on to a small negative speed.
-        if (v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0) {
-            dV = 0.0;
+        double accuracyS = Math.abs(y[MotionIntegrator.POSITION] - s1);
+        double accuracyV = Math.abs(y[MotionIntegrator.SPEED] - v1);
+        if (!(v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0)) {
+            worstPositionM = Math.max(worstPositionM, accuracyS);
+            worstSpeedMps = Math.max(worstSpeedMps, accuracyV);
         }
-        worstPositionM = Math.max(worstPositionM, dS);
-        worstSpeedMps = Math.max(worstSpeedMps, dV);
-        if (dS > POSITION_TOLERANCE_M || dV > SPEED_TOLERANCE_MPS) {
-            fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; in %d sub-steps at %.9f m %.9f m/s",
-                    s0, v0, mode, dt, s1, v1, SUBSTEPS, y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]);
+        double dS = Math.abs(one[MotionIntegrator.POSITION] - s1);
+        double dV = Math.abs(one[MotionIntegrator.SPEED] - v1);
+        // A halt ends the step at 0 m/s where the method may run on to a small negative speed.
+        boolean halt = v1 == 0.0 && one[MotionIntegrator.SPEED] <= 0.0;
+        double tolS = roundM + 1e-9 * Math.abs(v0 + v1);
+        double tolV = 1e-9 * Math.max(1.0, v1) + 1e-9 * Math.abs(v1 - v0);
+        if (mode == DrivingMode.BRAKING) {
+            // A train braking along a braking curve is put back on it where integration has drifted above it:
+            // by at most the integration's own error, which the sub-steps measure.
+            tolS += 2 * Math.abs(one[MotionIntegrator.POSITION] - y[MotionIntegrator.POSITION]) + 0.5 * dt * dV;
+            // The curve itself is integrated in distance (RK4, 5 m grid, Hermite interpolation): within a few
+            // parts in 10^8.
+            tolV += 2 * Math.abs(one[MotionIntegrator.SPEED] - y[MotionIntegrator.SPEED]) + 1e-7 * v1;
         }
-        if (top > lim + LIMIT_TOLERANCE_MPS) {
+        if (!halt && (dS > tolS || dV > tolV)) {
+            fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s",
+                    s0, v0, mode, dt, s1, v1, one[MotionIntegrator.POSITION], one[MotionIntegrator.SPEED]);
+        }
+        if (!integrator.equals("euler") && top > lim + LIMIT_TOLERANCE_MPS) {
+            // Euler's speed is linear in time within a step: it reaches its extremes at the samples.
             fail("inside the step at %.6f m (%s, %.6f s) the speed reaches %.9f m/s, above the limit %.9f m/s", s0,
                     mode, dt, top, lim);
         }
     }
 
-    private double nextTrackBreakpoint(double positionM) {
-        int i = Arrays.binarySearch(trackBreakpoints, positionM - 1e-9 * Math.max(1.0, Math.abs(positionM)));
-        i = i >= 0 ? i : -i - 1;
-        return i < trackBreakpoints.length ? trackBreakpoints[i] : Double.POSITIVE_INFINITY;
+    /** The first place after a position where the calculation ends its steps (as Course does). */
+    private double nextBreakpoint(double positionM) {
+        int i = Arrays.binarySearch(breakpoints, positionM + 1e-9);
+        i = i >= 0 ? i + 1 : -i - 1;
+        return i < breakpoints.length ? breakpoints[i] : Double.POSITIVE_INFINITY;
     }
 
     /**

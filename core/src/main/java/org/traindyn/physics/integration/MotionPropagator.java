@@ -30,7 +30,15 @@ public final class MotionPropagator {
     private final double[] start = new double[MotionIntegrator.STATE_SIZE];
     private final double[] crossingS = new double[MAX_EVENTS + 1];
     private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
+    private final boolean[] found = new boolean[MAX_EVENTS + 1];
     private MotionEvent lastEvent;
+    // The step being taken, for the helpers.
+    private MotionEquation equation;
+    private DrivingMode mode;
+    private boolean startAccelerationKnown;
+    private double startAccelerationMps2;
+    private boolean endAccelerationKnown;
+    private double endAccelerationMps2;
 
     /**
      * @param integrator the numerical method
@@ -46,6 +54,15 @@ public final class MotionPropagator {
 
     /**
      * Advances the state by at most one step.
+     *
+     * <p>An event is found where its switching function changes sign between the start and the end of the
+     * step. Two things make a sign check at the step's end alone miss events, and both are handled here:
+     * an earlier event that ends the step shortens the interval, and a function that had crossed zero by then
+     * may have crossed back by the full step's end (a braking point passed just before a breakpoint); so the
+     * search is repeated on the shortened interval until no earlier crossing appears. And a function whose
+     * rate is known may turn inside the step (speed peaking where the strip model's resistance grows under a
+     * train): where its rate changes sign over the interval the turning point is located, and a crossing
+     * before it is found there.
      *
      * @param equation the forces
      * @param mode what the driver does, held during the step
@@ -65,22 +82,40 @@ public final class MotionPropagator {
         }
         System.arraycopy(y, 0, start, 0, MotionIntegrator.STATE_SIZE);
         integrator.step(equation, mode, y, stepS);
+        this.equation = equation;
+        this.mode = mode;
+        startAccelerationKnown = false;
+        double end = stepS;
         int n = 0;
-        for (MotionEvent e : events) {
-            double t = crossing(equation, mode, e, stepS, y);
-            if (t <= stepS) {
-                crossingS[n] = t;
-                crossed[n++] = e;
+        Arrays.fill(found, 0, events.length + 1, false);
+        while (true) {
+            endAccelerationKnown = false;
+            int before = n;
+            for (int k = 0; k <= events.length; k++) {
+                if (found[k]) {
+                    continue;
+                }
+                MotionEvent e = k < events.length ? events[k] : MotionEvent.HALT;
+                double t = k < events.length ? crossing(e, end, y) : haltCrossing(end, y);
+                if (t <= end) {
+                    crossingS[n] = t;
+                    crossed[n++] = e;
+                    found[k] = true;
+                }
             }
-        }
-        if (y[MotionIntegrator.SPEED] < 0.0) {
-            crossingS[n] = locate(equation, mode, MotionEvent.HALT, stepS);
-            crossed[n++] = MotionEvent.HALT;
-        } else if (y[MotionIntegrator.SPEED] == 0.0 && start[MotionIntegrator.SPEED] > 0.0) {
-            // A step can end at exactly 0 m/s (constant deceleration, v0/b a multiple of h): a halt
-            // too, reported now rather than on the next call as a step of 0 s.
-            crossingS[n] = stepS;
-            crossed[n++] = MotionEvent.HALT;
+            if (n == before) {
+                break;
+            }
+            double earliest = end;
+            for (int i = 0; i < n; i++) {
+                earliest = Math.min(earliest, crossingS[i]);
+            }
+            if (!(earliest < end)) {
+                break;
+            }
+            // The step ends at the earliest crossing unless its handler says otherwise: look again there.
+            end = earliest;
+            replay(equation, mode, y, end);
         }
         if (n == 0) {
             return stepS;
@@ -128,47 +163,111 @@ public final class MotionPropagator {
         }
     }
 
-    private boolean crossed(MotionEvent event, double[] end) {
-        double g0 = event.g(start);
-        double g1 = event.g(end);
-        return g0 != 0.0 && (g1 == 0.0 || (g0 < 0.0) != (g1 < 0.0));
+    /**
+     * The halt: the speed below zero at the interval's end, or exactly zero there after a start in motion
+     * (constant deceleration, v0/b a multiple of h: a halt too, reported now rather than on the next call as
+     * a step of 0 s); or a dip below zero inside the interval found by its turning point.
+     */
+    private double haltCrossing(double end, double[] y) {
+        double v = y[MotionIntegrator.SPEED];
+        if (v < 0.0) {
+            return locate(MotionEvent.HALT, end);
+        }
+        if (v == 0.0) {
+            return start[MotionIntegrator.SPEED] > 0.0 ? end : Double.POSITIVE_INFINITY;
+        }
+        return start[MotionIntegrator.SPEED] > 0.0 ? crossingAtTurn(MotionEvent.HALT, end, y)
+                : Double.POSITIVE_INFINITY;
     }
 
-    /** Time of the event's crossing within the step, or +∞ if it does not cross. */
-    private double crossing(MotionEquation equation, DrivingMode mode, MotionEvent event, double stepS, double[] end) {
-        if (!crossed(event, end)) {
+    /** Time of the event's first crossing within [0, end], or +∞ if it does not cross there. */
+    private double crossing(MotionEvent event, double end, double[] y) {
+        double g0 = event.g(start);
+        double g1 = event.g(y);
+        if (g0 == 0.0) {
+            // At its threshold already: the event happened when the state got there.
             return Double.POSITIVE_INFINITY;
         }
-        if (event.g(end) == 0.0) {
-            return stepS;
+        if (g1 == 0.0) {
+            return end;
         }
-        return locate(equation, mode, event, stepS);
+        if ((g0 < 0.0) != (g1 < 0.0)) {
+            return locate(event, end);
+        }
+        return crossingAtTurn(event, end, y);
     }
 
-    private double locate(MotionEquation equation, DrivingMode mode, MotionEvent event, double stepS) {
-        partial.set(equation, mode, event);
+    /**
+     * A crossing hidden by a turn of the switching function inside [0, end]: it moves towards zero at the
+     * start and away from it at the end. The turn is where its rate vanishes; if the function has reached
+     * zero by then, the crossing lies before the turn.
+     */
+    private double crossingAtTurn(MotionEvent event, double end, double[] y) {
+        MotionEvent.Rate rate = event.rate();
+        if (rate == null) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double g0 = event.g(start);
+        double r0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+        if (r0 == 0.0 || (r0 > 0.0) == (g0 > 0.0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double r1 = rate.dgdt(y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED], endAcceleration(y));
+        if (r1 == 0.0 || (r1 > 0.0) == (r0 > 0.0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        partial.set(equation, mode, event, true);
+        double turn = solver.solve(MAX_EVALUATIONS, partial, 0.0, end);
+        partial.set(equation, mode, event, false);
+        double gTurn = partial.value(turn);
+        if (gTurn != 0.0 && (gTurn < 0.0) == (g0 < 0.0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return gTurn == 0.0 ? turn : locate(event, turn);
+    }
+
+    private double startAcceleration() {
+        if (!startAccelerationKnown) {
+            startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
+                    start[MotionIntegrator.SPEED]);
+            startAccelerationKnown = true;
+        }
+        return startAccelerationMps2;
+    }
+
+    private double endAcceleration(double[] y) {
+        if (!endAccelerationKnown) {
+            endAccelerationMps2 = equation.acceleration(mode, y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]);
+            endAccelerationKnown = true;
+        }
+        return endAccelerationMps2;
+    }
+
+    /** Where the event's function crosses zero in [0, end], its sign differing at the two ends. */
+    private double locate(MotionEvent event, double end) {
+        partial.set(equation, mode, event, false);
         if (event.rate() != null) {
-            double t = newton(equation, mode, event, stepS);
+            double t = newton(event, end);
             if (!Double.isNaN(t)) {
                 return t;
             }
         }
-        return solver.solve(MAX_EVALUATIONS, partial, 0.0, stepS);
+        return solver.solve(MAX_EVALUATIONS, partial, 0.0, end);
     }
 
     /**
-     * Newton's method on the partial-step length, kept inside the bracket [0, h] where g changes
+     * Newton's method on the partial-step length, kept inside the bracket [0, end] where g changes
      * sign; NaN if it does not converge quickly, and Brent takes over.
      */
-    private double newton(MotionEquation equation, DrivingMode mode, MotionEvent event, double stepS) {
+    private double newton(MotionEvent event, double end) {
         double lo = 0.0;
-        double hi = stepS;
+        double hi = end;
         double gLo = event.g(start);
         double[] p = partial.probe;
         // First guess from the start state's own rate: exact for a linear switching function.
         double rate0 = event.rate().dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED],
-                equation.acceleration(mode, start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED]));
-        double t = rate0 != 0.0 ? -gLo / rate0 : 0.5 * stepS;
+                startAcceleration());
+        double t = rate0 != 0.0 ? -gLo / rate0 : 0.5 * end;
         for (int k = 0; k < 8; k++) {
             if (!(t > lo && t < hi)) {
                 t = 0.5 * (lo + hi);
@@ -200,17 +299,22 @@ public final class MotionPropagator {
         }
     }
 
-    /** The switching function as a function of the length of a partial step from the start state. */
+    /**
+     * The switching function, or its rate, as a function of the length of a partial step from the start
+     * state.
+     */
     private final class PartialStep implements UnivariateFunction {
         private final double[] probe = new double[MotionIntegrator.STATE_SIZE];
         private MotionEquation equation;
         private DrivingMode mode;
         private MotionEvent event;
+        private boolean ofRate;
 
-        void set(MotionEquation equation, DrivingMode mode, MotionEvent event) {
-            this.equation = equation;
-            this.mode = mode;
-            this.event = event;
+        void set(MotionEquation newEquation, DrivingMode newMode, MotionEvent newEvent, boolean rate) {
+            this.equation = newEquation;
+            this.mode = newMode;
+            this.event = newEvent;
+            this.ofRate = rate;
         }
 
         @Override
@@ -219,7 +323,12 @@ public final class MotionPropagator {
             if (tau > 0.0) {
                 integrator.step(equation, mode, probe, tau);
             }
-            return event.g(probe);
+            if (!ofRate) {
+                return event.g(probe);
+            }
+            double s = probe[MotionIntegrator.POSITION];
+            double v = probe[MotionIntegrator.SPEED];
+            return event.rate().dgdt(s, v, equation.acceleration(mode, s, v));
         }
     }
 }
