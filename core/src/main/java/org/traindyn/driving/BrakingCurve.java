@@ -95,94 +95,115 @@ abstract class BrakingCurve {
     /**
      * Integrated backwards in distance with RK4 on E = v²/2 (dE/ds = a while braking), sampled on a
      * grid that includes every change of track resistance, and interpolated by cubic Hermite
-     * polynomials using the known slopes dE/ds. Immutable.
+     * polynomials using the known slopes dE/ds. It is computed back to a given position and can be
+     * extended further back ({@link #extendTo}), so that each curve of a line covers only the stretch
+     * where it governs and the work of all curves together grows with the line's length, not with the
+     * number of targets times it. Not thread-safe while it grows.
      */
     static final class Numeric extends BrakingCurve {
         private static final double GRID_M = 5.0;
         private static final double FIRST_GRID_M = 1e-3;
         /** The largest change of the deceleration over one grid step relative to v/ds (see the loop). */
-        private static final double STIFFNESS = 0.1;
+        private static final double STIFFNESS = 0.05;
+        /** The largest change of E over one grid step relative to E (see the loop). */
+        private static final double BENDING = 0.25;
         /** The grid never gets finer than this, m. */
         private static final double MIN_GRID_M = 1e-3;
         /** More grid points than any line of this world needs (10,000 km at 5 m). */
         private static final int MAX_POINTS = 2_000_000;
+        private final MotionEquation eq;
+        private final double[] breakpointsM;
         private final double targetM;
         private final double targetSpeedMps;
-        private final double[] s;
-        private final double[] e;
+        private final double capE;
+        private double[] s;
+        private double[] e;
         /** dE/ds at each sample, read just before it (the interval towards the target) and just after it. */
-        private final double[] slopeBefore;
-        private final double[] slopeAfter;
-        private final int n;
+        private double[] slopeBefore;
+        private double[] slopeAfter;
+        private int n;
+        /** The next breakpoint at or before the last sample. */
+        private int bp;
+        /** The curve has reached the speed of no interest, or zero: it ends at its last sample. */
+        private boolean finished;
         /** Before this position even a standstill cannot be braked to the target (brakes weaker than the fall), m. */
-        private final double unbrakeableBeforeM;
+        private double unbrakeableBeforeM = Double.NEGATIVE_INFINITY;
 
         /**
          * @param eq the train's equation of motion, reading the track on both sides of a breakpoint
          * @param targetM target position, m
          * @param targetSpeedMps speed to have at the target, m/s
-         * @param fromM where the curve may start at the earliest, m (may be −∞)
+         * @param fromM where the curve starts for now (it may be extended), m (may be −∞)
          * @param capMps speed above which the curve is of no interest, m/s
          * @param breakpointsM positions where the track resistance changes, m, sorted
          */
         Numeric(MotionEquation eq, double targetM, double targetSpeedMps, double fromM, double capMps,
                 double[] breakpointsM) {
+            this.eq = eq;
+            this.breakpointsM = breakpointsM;
             this.targetM = targetM;
             this.targetSpeedMps = targetSpeedMps;
+            this.capE = 0.5 * capMps * capMps;
             int cap = 64;
-            double[] ss = new double[cap];
-            double[] ee = new double[cap];
-            double[] dd = new double[cap];
-            double[] da = new double[cap];
-            double pos = targetM;
-            double energy = 0.5 * targetSpeedMps * targetSpeedMps;
-            int k = 0;
-            int bp = Arrays.binarySearch(breakpointsM, targetM);
-            bp = bp >= 0 ? bp - 1 : -bp - 2;
-            double capE = 0.5 * capMps * capMps;
-            double unbrakeable = Double.NEGATIVE_INFINITY;
-            while (true) {
-                if (k == cap) {
-                    if (cap >= MAX_POINTS) {
-                        throw new IllegalStateException(String.format(Locale.ROOT,
-                                "braking curve to %.1f m at %.3f m/s did not reach %.3f m/s within %.0f m",
-                                targetM, targetSpeedMps, capMps, targetM - pos));
-                    }
-                    cap *= 2;
-                    ss = Arrays.copyOf(ss, cap);
-                    ee = Arrays.copyOf(ee, cap);
-                    dd = Arrays.copyOf(dd, cap);
-                    da = Arrays.copyOf(da, cap);
+            s = new double[cap];
+            e = new double[cap];
+            slopeBefore = new double[cap];
+            slopeAfter = new double[cap];
+            int k = Arrays.binarySearch(breakpointsM, targetM);
+            bp = k >= 0 ? k - 1 : -k - 2;
+            add(targetM, 0.5 * targetSpeedMps * targetSpeedMps);
+            extendTo(fromM);
+        }
+
+        private void add(double pos, double energy) {
+            if (n == s.length) {
+                if (n >= MAX_POINTS) {
+                    throw new IllegalStateException(String.format(Locale.ROOT,
+                            "braking curve to %.1f m at %.3f m/s has more than %d points at %.1f m", targetM,
+                            targetSpeedMps, MAX_POINTS, pos));
                 }
-                ss[k] = pos;
-                ee[k] = energy;
-                // At a change of resistance the slope jumps: each interval interpolates with the
-                // slopes read inside it.
-                double eps = 1e-9 * Math.max(1.0, Math.abs(pos));
-                dd[k] = deriv(eq, pos - eps, energy);
-                da[k] = deriv(eq, pos + eps, energy);
-                k++;
-                if (pos <= fromM || energy > capE) {
-                    break;
-                }
-                if (energy <= 0.0 && k > 1) {
-                    // Braking still speeds the train up here: nothing before this point can meet the target.
-                    unbrakeable = pos;
+                int cap = 2 * n;
+                s = Arrays.copyOf(s, cap);
+                e = Arrays.copyOf(e, cap);
+                slopeBefore = Arrays.copyOf(slopeBefore, cap);
+                slopeAfter = Arrays.copyOf(slopeAfter, cap);
+            }
+            s[n] = pos;
+            e[n] = energy;
+            // At a change of resistance the slope jumps: each interval interpolates with the slopes read
+            // inside it.
+            double eps = 1e-9 * Math.max(1.0, Math.abs(pos));
+            slopeBefore[n] = deriv(eq, pos - eps, energy);
+            slopeAfter[n] = deriv(eq, pos + eps, energy);
+            n++;
+        }
+
+        /**
+         * Extends the curve back to a position (or to where it reaches the speed of no interest, or zero).
+         *
+         * @param fromM where the curve must start at the latest, m
+         */
+        void extendTo(double fromM) {
+            double pos = s[n - 1];
+            double energy = e[n - 1];
+            while (!finished && pos > fromM) {
+                if (energy > capE) {
+                    finished = true;
                     break;
                 }
                 // Near a target speed of 0 the slope dE/ds holds sqrt(E) (resistance grows with speed):
                 // a step that starts there must be short to keep RK4's accuracy, so the grid grows
                 // geometrically from a millimetre to its full spacing.
-                double grid = targetSpeedMps > 0.0 ? GRID_M : Math.min(GRID_M, FIRST_GRID_M * Math.pow(2.0, k - 1));
-                // Where the deceleration changes fast with speed (a light vehicle with a large Davis C), a
-                // step of E over ds changes it by ∂a/∂v·ds/v: no more than a tenth, to keep RK4 accurate.
+                double grid = targetSpeedMps > 0.0 ? GRID_M : Math.min(GRID_M, FIRST_GRID_M * Math.pow(2.0, n - 1));
                 // At low speed the curve bends with the resistance, which depends on v = √(2E): no step
-                // longer than the distance in which E changes by itself (the geometric grid above does
-                // the same from a target at rest).
-                double slopeE = Math.abs(dd[k - 1]);
-                if (energy > 0.0 && slopeE * grid > energy) {
-                    grid = Math.max(MIN_GRID_M, energy / slopeE);
+                // longer than the distance in which E changes by a quarter of itself (the geometric grid
+                // above does the same from a target at rest).
+                double slopeE = Math.abs(slopeBefore[n - 1]);
+                if (energy > 0.0 && slopeE * grid > BENDING * energy) {
+                    grid = Math.max(MIN_GRID_M, BENDING * energy / slopeE);
                 }
+                // Where the deceleration changes fast with speed (a light vehicle with a large Davis C), a
+                // step of E over ds changes it by ∂a/∂v·ds/v: no more than a twentieth, to keep RK4 accurate.
                 double v = Math.sqrt(2.0 * energy);
                 if (v > 0.0) {
                     double dv = 1e-6 * Math.max(1.0, v);
@@ -202,13 +223,18 @@ abstract class BrakingCurve {
                 }
                 energy = Math.max(0.0, rk4Back(eq, pos, energy, pos - next));
                 pos = next;
+                add(pos, energy);
+                if (energy <= 0.0) {
+                    // Braking still speeds the train up here: nothing before this point can meet the target.
+                    unbrakeableBeforeM = pos;
+                    finished = true;
+                }
             }
-            this.s = ss;
-            this.e = ee;
-            this.slopeBefore = dd;
-            this.slopeAfter = da;
-            this.n = k;
-            this.unbrakeableBeforeM = unbrakeable;
+        }
+
+        /** @return the first position the curve is known for, m (before it: +∞, or 0 if unbrakeable) */
+        double coveredFromM() {
+            return finished ? Double.NEGATIVE_INFINITY : s[n - 1];
         }
 
         /** dE/ds = a(s, v) while braking; positive slope backwards means E grows as s falls. */

@@ -1,8 +1,5 @@
 package org.traindyn.driving;
 
-import java.util.ArrayList;
-import java.util.List;
-
 /**
  * The lowest braking curve ahead of each position for a set of fixed targets (the lower limits of a
  * train's way): the speed at which the train must start braking for one of them. Braking curves of
@@ -14,25 +11,12 @@ final class BrakingEnvelope {
     private final BrakingCurve[] curves;
     private int cursor;
 
-    private BrakingEnvelope(BrakingCurve[] curves) {
-        this.curves = curves;
-    }
-
     /**
-     * @param targets candidate targets, in order of position
-     * @return the envelope with the targets that matter
+     * @param relevant the curves that govern somewhere, in order of their targets' positions; each must be
+     *                 known back to the previous one's target (or to the start of the line)
      */
-    static BrakingEnvelope of(List<BrakingCurve> targets) {
-        List<BrakingCurve> relevant = new ArrayList<>();
-        BrakingCurve governing = null;
-        for (int i = targets.size() - 1; i >= 0; i--) {
-            BrakingCurve c = targets.get(i);
-            if (governing == null || governing.speedAt(c.targetM()) > c.targetSpeedMps()) {
-                relevant.add(0, c);
-                governing = c;
-            }
-        }
-        return new BrakingEnvelope(relevant.toArray(new BrakingCurve[0]));
+    BrakingEnvelope(BrakingCurve[] relevant) {
+        this.curves = relevant;
     }
 
     /**

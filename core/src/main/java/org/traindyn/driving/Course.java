@@ -121,7 +121,7 @@ public final class Course {
         }
         this.breakpoints = Arrays.stream(all).sorted().distinct().toArray();
         this.limitTargets = lowerLimitCurves();
-        this.limitEnvelope = BrakingEnvelope.of(Arrays.asList(limitTargets));
+        this.limitEnvelope = new BrakingEnvelope(limitTargets);
     }
 
     /**
@@ -190,15 +190,83 @@ public final class Course {
         return Arrays.stream(both).sorted().distinct().toArray();
     }
 
+    /**
+     * The braking curves the train must keep below, those that matter: one for each lower limit at its
+     * start, and, where the brakes cannot hold the limit (full braking at the limit still speeds the train
+     * up on a fall), one at the end of each such stretch, at its limit: a train that enters the stretch on
+     * that curve leaves it at the limit, and one that entered faster would exceed it. Built from the last
+     * target back: a target below the curve of a later one is covered by that curve and dropped, and each
+     * numeric curve is integrated only back to the previous target (extended past the targets it covers),
+     * so that the work over a line grows with its length.
+     */
     private BrakingCurve[] lowerLimitCurves() {
-        List<BrakingCurve> targets = new ArrayList<>();
-        double from = limits.startM(0);
+        List<double[]> specs = new ArrayList<>();
         for (int i = 1; i < limits.size(); i++) {
             if (limits.limitMps(i) < limits.limitMps(i - 1)) {
-                targets.add(curve(limits.startM(i), limits.limitMps(i), from));
+                specs.add(new double[] {limits.startM(i), limits.limitMps(i)});
             }
         }
-        return targets.toArray(new BrakingCurve[0]);
+        if (Double.isNaN(constantDecelerationMps2)) {
+            addUnholdableStretches(specs);
+        }
+        // By position, and at one position the lower speed last, so that it governs and the other is dropped.
+        specs.sort((a, b) -> a[0] != b[0] ? Double.compare(a[0], b[0]) : Double.compare(b[1], a[1]));
+        double start = limits.startM(0);
+        List<BrakingCurve> relevant = new ArrayList<>();
+        BrakingCurve governing = null;
+        for (int i = specs.size() - 1; i >= 0; i--) {
+            double x = specs.get(i)[0];
+            double w = specs.get(i)[1];
+            if (governing != null) {
+                extend(governing, x);
+                if (governing.speedAt(x) <= w) {
+                    continue;
+                }
+            }
+            governing = curve(x, w, i > 0 ? specs.get(i - 1)[0] : start);
+            relevant.add(governing);
+        }
+        if (governing != null) {
+            extend(governing, start);
+        }
+        java.util.Collections.reverse(relevant);
+        return relevant.toArray(new BrakingCurve[0]);
+    }
+
+    private static void extend(BrakingCurve curve, double fromM) {
+        if (curve instanceof BrakingCurve.Numeric) {
+            ((BrakingCurve.Numeric) curve).extendTo(fromM);
+        }
+    }
+
+    /**
+     * Adds a target at the end of each stretch where full braking at the limit still accelerates the train
+     * (a braking force weaker than the fall). The stretches between changes of limit and of track
+     * resistance have one limit and a resistance linear in position (constant for the point mass), so the
+     * braking acceleration at the limit is linear there: the part where it is positive is an interval, and
+     * the target lies where it ends, at the limit.
+     */
+    private void addUnholdableStretches(List<double[]> specs) {
+        double[] x = breakpoints;
+        double end = limits.endM(limits.size() - 1);
+        int k = 0;
+        for (int i = 0; i + 1 < x.length && x[i] < end; i++) {
+            double a = x[i];
+            double b = Math.min(x[i + 1], end);
+            if (!(b > a)) {
+                continue;
+            }
+            k = limits.indexAt(0.5 * (a + b), k);
+            double lim = limits.limitMps(k);
+            double eps = 1e-9 * Math.max(1.0, Math.max(Math.abs(a), Math.abs(b)));
+            double fa = brakingEquation.acceleration(DrivingMode.BRAKING, Math.min(a + eps, 0.5 * (a + b)), lim);
+            double fb = brakingEquation.acceleration(DrivingMode.BRAKING, Math.max(b - eps, 0.5 * (a + b)), lim);
+            if (fb > 0.0) {
+                specs.add(new double[] {b, lim});
+            } else if (fa > 0.0) {
+                specs.add(new double[] {a + (b - a) * fa / (fa - fb), lim});
+            }
+        }
     }
 
     private BrakingCurve curve(double targetM, double targetSpeedMps, double fromM) {
@@ -247,9 +315,13 @@ public final class Course {
             stopCurve = uniformStop;
             return;
         }
+        // The curve is needed only from where the train is (trains run forwards); a curve kept for the same
+        // stop is extended if the train is further back than it reaches.
+        double fromM = Math.max(limits.startM(0), Math.min(headM, positionM) - 1.0);
         if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > EPS_M * Math.max(1.0, Math.abs(positionM))) {
-            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, limits.startM(0), capMps,
-                    trackBreakpoints);
+            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, fromM, capMps, trackBreakpoints);
+        } else if (fixedStop.coveredFromM() > fromM) {
+            fixedStop.extendTo(fromM);
         }
         stopCurve = fixedStop;
     }
@@ -266,6 +338,84 @@ public final class Course {
         double r1 = train.vehicleResistance().forceN(Math.max(0.0, speedMps));
         double decel = -train.braking().brakingAcceleration(-(Math.min(r0, r1) + trackN), train.equivalentMassKg());
         return Math.max(1e-3, decel);
+    }
+
+    /**
+     * A target that no train can meet from a position on, its brakes being weaker than a fall before it:
+     * full braking speeds the train up even from a standstill.
+     */
+    public static final class Unreachable {
+        private final double positionM;
+        private final double targetM;
+        private final double targetSpeedMps;
+        private final double accelerationMps2;
+
+        Unreachable(double positionM, double targetM, double targetSpeedMps, double accelerationMps2) {
+            this.positionM = positionM;
+            this.targetM = targetM;
+            this.targetSpeedMps = targetSpeedMps;
+            this.accelerationMps2 = accelerationMps2;
+        }
+
+        /** @return where even a train at rest, braking fully, would arrive at the target too fast, m */
+        public double positionM() {
+            return positionM;
+        }
+
+        /** @return where the speed must be met: a lower limit's start, the end of a fall, the stop, m */
+        public double targetM() {
+            return targetM;
+        }
+
+        /** @return the speed to have there at most, m/s (0 for a stop) */
+        public double targetSpeedMps() {
+            return targetSpeedMps;
+        }
+
+        /** @return the acceleration under full braking at rest just after {@link #positionM()}, m/s², positive */
+        public double accelerationMps2() {
+            return accelerationMps2;
+        }
+    }
+
+    /**
+     * The first braking curve of a lower limit, or of a stretch whose limit the brakes cannot hold, that no
+     * train starting at a position can keep to.
+     *
+     * @param fromM where the train starts, m
+     * @return the target, or null if every one can be met
+     */
+    public Unreachable unreachableLimit(double fromM) {
+        for (BrakingCurve c : limitTargets) {
+            Unreachable u = unreachable(c, fromM);
+            if (u != null) {
+                return u;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * Whether the stop point set last can be met by a train starting at a position.
+     *
+     * @param fromM where the train starts, m
+     * @return the stop as a target that cannot be met, or null if it can
+     */
+    public Unreachable unreachableStop(double fromM) {
+        return stopCurve == null ? null : unreachable(stopCurve, fromM);
+    }
+
+    private Unreachable unreachable(BrakingCurve c, double fromM) {
+        if (!(c instanceof BrakingCurve.Numeric)) {
+            return null;
+        }
+        double u = ((BrakingCurve.Numeric) c).unbrakeableBeforeM();
+        if (!(u > fromM)) {
+            return null;
+        }
+        double probe = Math.min(c.targetM(), u + 1e-6 * Math.max(1.0, Math.abs(u)));
+        return new Unreachable(u, c.targetM(), c.targetSpeedMps(),
+                brakingEquation.acceleration(DrivingMode.BRAKING, probe, 0.0));
     }
 
     /** @return where the train must stand, m (+∞ if nowhere) */

@@ -146,13 +146,7 @@ public final class Driver {
             c.release();
         }
         if (v > 0.0 && v >= c.envelopeAt(s) - EPS_SPEED) {
-            if (c.stopGoverns(s)) {
-                c.commitToStop();
-                return brakeForStop(y, maxDurationS, h);
-            }
-            BrakingCurve curve = c.governingLimitCurve(s);
-            c.commitToLimit(curve);
-            return brakeForLimit(y, curve, h);
+            return startBraking(y, maxDurationS, h);
         }
         if (v > limit + EPS_SPEED) {
             return brakeTo(y, limit, h);
@@ -167,6 +161,23 @@ public final class Driver {
             return hold(y, limit, maxDurationS, h);
         }
         return accelerate(y, limit, maxDurationS, h);
+    }
+
+    /** At a braking point: brakes for the stop or for the lower limit whose curve governs here. */
+    private Piece startBraking(double[] y, double maxDurationS, double h) {
+        double s = y[MotionIntegrator.POSITION];
+        BrakingCurve curve = course.governingLimitCurve(s);
+        BrakingCurve governing = curve == null || course.stopGoverns(s) ? course.stopCurve() : curve;
+        if (governing != null && governing.speedAt(s) == 0.0 && s < governing.targetM()) {
+            // Not even a standstill here can be braked to the target: the brakes are weaker than the fall.
+            return finish(y, DrivingMode.BRAKING, 0.0, Piece.Ending.LIMIT_NOT_HELD);
+        }
+        if (curve == null || course.stopGoverns(s)) {
+            course.commitToStop();
+            return brakeForStop(y, maxDurationS, h);
+        }
+        course.commitToLimit(curve);
+        return brakeForLimit(y, curve, h);
     }
 
     /**
@@ -234,7 +245,7 @@ public final class Driver {
         double rate = (eq.acceleration(DrivingMode.ACCELERATING, s, v + dv) - a) / dv;
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
-            Piece p = fullPowerCruise(y, v, maxDurationS, rate);
+            Piece p = fullPowerCruise(y, v, maxDurationS, rate, h);
             if (p != null) {
                 return p;
             }
@@ -272,7 +283,7 @@ public final class Driver {
             }
             return finish(y, DrivingMode.CRUISING, dt, piece.ending);
         }
-        return cruise(y, limit, end, maxDurationS);
+        return cruise(y, limit, end, maxDurationS, h);
     }
 
     /**
@@ -280,7 +291,7 @@ public final class Driver {
      * runs to the next breakpoint, its braking point or the end of the time allowed. Traction is
      * linear in position between breakpoints (strip) or constant (point mass), so its mean is exact.
      */
-    private Piece cruise(double[] y, double v, double end, double maxDurationS) {
+    private Piece cruise(double[] y, double v, double end, double maxDurationS, double h) {
         double s = y[MotionIntegrator.POSITION];
         double to = Math.min(nextM, end);
         Piece.Ending ending = to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME;
@@ -291,6 +302,10 @@ public final class Driver {
             if (sb < to) {
                 to = sb;
                 ending = Piece.Ending.BRAKING_POINT;
+            }
+            if (to - s <= 1e-9 * Math.max(1.0, Math.abs(s))) {
+                // The braking point is here, within the resolution of positions: brake now.
+                return startBraking(y, maxDurationS, h);
             }
         }
         if (Double.isInfinite(to)) {
@@ -309,7 +324,7 @@ public final class Driver {
      * the time allowed at constant speed, if the forces still balance at the end (the strip's resistance
      * changes along the way); null otherwise. Traction work is the effort times the distance.
      */
-    private Piece fullPowerCruise(double[] y, double v, double maxDurationS, double rate) {
+    private Piece fullPowerCruise(double[] y, double v, double maxDurationS, double rate, double h) {
         double s = y[MotionIntegrator.POSITION];
         double to = Math.min(nextM, s + v * maxDurationS);
         if (Double.isInfinite(to)) {
@@ -323,6 +338,9 @@ public final class Driver {
             if (sb < to) {
                 to = sb;
                 ending = Piece.Ending.BRAKING_POINT;
+            }
+            if (to - s <= 1e-9 * Math.max(1.0, Math.abs(s))) {
+                return startBraking(y, maxDurationS, h);
             }
         }
         MotionEquation eq = course.equation();
@@ -446,6 +464,12 @@ public final class Driver {
             return finish(y, DrivingMode.BRAKING, dt, piece.ending);
         }
         dt = keepOnCurve(y, course.stopCurve(), v, dt);
+        if (y[MotionIntegrator.SPEED] == 0.0 && atStop) {
+            // Put back on the curve at the stop itself: the halt there.
+            y[MotionIntegrator.POSITION] = course.stopM();
+            course.release();
+            return finish(y, DrivingMode.BRAKING, dt, Piece.Ending.STOPPED_AT_STOP);
+        }
         if (piece.ending == Piece.Ending.LIMIT_REACHED) {
             piece.ending = Piece.Ending.TIME;
         }
@@ -491,7 +515,7 @@ public final class Driver {
         double stop = course.stopM();
         double t = v / decelerationMps2;
         piece.constantAcceleration = true;
-        if (nextM < stop) {
+        if (stop - nextM > 1e-9 * Math.max(1.0, Math.abs(stop))) {
             // A breakpoint before the stop (a point of interest, a change of gradient): the piece ends
             // there, at the same deceleration, so that the point is passed at its exact time and speed.
             double vx = Math.sqrt(Math.max(0.0, v * v - 2.0 * decelerationMps2 * (nextM - s)));

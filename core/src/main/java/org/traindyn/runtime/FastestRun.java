@@ -21,6 +21,8 @@ final class FastestRun {
 
     /** More pieces than any leg of a real line needs at any step in range (a day of 1 ms steps). */
     private static final long MAX_PIECES_PER_LEG = 100_000_000L;
+    /** Pieces of no time in a row that mean the driver is stuck (a few events can end at one instant). */
+    private static final int MAX_IDLE_PIECES = 64;
 
     private final Route route;
     private final double stepS;
@@ -64,6 +66,10 @@ final class FastestRun {
     }
 
     RunningTimeResult run() {
+        Course.Unreachable lim = course.unreachableLimit(route.startM());
+        if (lim != null) {
+            throw brakesTooWeak(lim);
+        }
         y[MotionIntegrator.POSITION] = route.startM();
         trajectory.add(time, route.startM(), 0.0, DrivingMode.STOPPED);
         pois.passedUpTo(route.startM(), time, 0.0, points);
@@ -84,27 +90,70 @@ final class FastestRun {
         return new RunningTimeResult(time, route.lengthM(), y[MotionIntegrator.WORK], maxSpeed, points, trajectory);
     }
 
+    private static boolean atLegEnd(double positionM, double legEnd) {
+        return Math.abs(positionM - legEnd) <= 1e-9 * Math.max(1.0, Math.abs(legEnd));
+    }
+
+    /** The run is impossible: not even a train at rest could keep to a limit or stop at a stop ahead. */
+    private RunningTimeException brakesTooWeak(Course.Unreachable u) {
+        String what = u.targetSpeedMps() == 0.0
+                ? String.format(Locale.ROOT, "stop at the stop at %.1f m", u.targetM())
+                : String.format(Locale.ROOT, "keep to %.1f km/h at %.1f m", u.targetSpeedMps() * 3.6, u.targetM());
+        return new RunningTimeException(RunningTimeException.Reason.BRAKES_TOO_WEAK, u.positionM(),
+                u.targetSpeedMps(), String.format(Locale.ROOT, "the train's brakes are too weak for the fall at %.1f m"
+                        + " on route '%s': braking fully it still speeds up there (by %.3f m/s^2 at rest), so that even"
+                        + " from a standstill it cannot %s; it needs stronger brakes or a gentler fall",
+                        u.positionM(), route.name(), u.accelerationMps2(), what));
+    }
+
     private void runLeg(double legEnd) {
-        course.setStop(legEnd, Course.StopKind.EXACT, y[MotionIntegrator.POSITION], 0.0);
+        double legStart = y[MotionIntegrator.POSITION];
+        course.setStop(legEnd, Course.StopKind.EXACT, legStart, 0.0);
+        Course.Unreachable stop = course.unreachableStop(legStart);
+        if (stop != null) {
+            throw brakesTooWeak(stop);
+        }
+        int idle = 0;
         for (long n = 0; n < MAX_PIECES_PER_LEG; n++) {
             Piece p = driver.drive(course, y, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, stepS);
+            // A piece of no time is an event at the start of a step; a run of them is a loop.
+            idle = p.durationS() > 0.0 ? 0 : idle + 1;
+            if (idle > MAX_IDLE_PIECES) {
+                throw new IllegalStateException(String.format(Locale.ROOT, "internal error: no progress at %.9f m,"
+                        + " %.9f m/s on route '%s' (%s)", p.endPositionM(), p.endSpeedMps(), route.name(), p));
+            }
             switch (p.ending()) {
                 case STALL:
-                    throw new RunningTimeException(String.format(Locale.ROOT,
-                            "train stalls at %.1f m on route '%s': its tractive effort cannot overcome the resistance"
-                                    + " there", p.startPositionM(), route.name()));
+                    throw new RunningTimeException(RunningTimeException.Reason.STALL, p.endPositionM(),
+                            p.endSpeedMps(), String.format(Locale.ROOT, "the train stalls at %.1f m on route '%s':"
+                                    + " its full tractive effort cannot move it on against the resistance there; it"
+                                    + " needs more tractive effort or a gentler climb", p.endPositionM(),
+                                    route.name()));
                 case LIMIT_NOT_HELD:
-                    throw new RunningTimeException(String.format(Locale.ROOT,
-                            "the train's brakes cannot hold %.1f km/h at %.1f m on route '%s': the fall is steeper than"
-                                    + " they can hold", p.startSpeedMps() * 3.6, p.startPositionM(), route.name()));
+                    throw new RunningTimeException(RunningTimeException.Reason.BRAKES_TOO_WEAK, p.startPositionM(),
+                            p.startSpeedMps(), String.format(Locale.ROOT, "the train's brakes cannot hold %.1f km/h at"
+                                    + " %.1f m on route '%s': the fall there is steeper than they can hold",
+                                    p.startSpeedMps() * 3.6, p.startPositionM(), route.name()));
                 default:
                     break;
             }
             if (p.ending() == Piece.Ending.STANDING) {
-                if (Math.abs(p.endPositionM() - legEnd) > 1e-9 * Math.max(1.0, Math.abs(legEnd))) {
+                if (!atLegEnd(p.endPositionM(), legEnd)) {
                     throw new IllegalStateException(String.format(Locale.ROOT,
                             "internal error: the train stands at %.9f m, not at the stop at %.9f m on route '%s'",
                             p.endPositionM(), legEnd, route.name()));
+                }
+                trajectory.relabelLast(DrivingMode.STOPPED);
+                return;
+            }
+            if (p.ending() == Piece.Ending.HALT && atLegEnd(p.endPositionM(), legEnd)) {
+                // Come to rest at the stop within rounding (a speed of 1e-13 m/s left at it): the arrival.
+                y[MotionIntegrator.POSITION] = legEnd;
+                if (p.durationS() > 0.0) {
+                    trajectory.relabelLast(p.mode(), p.isConstantAcceleration());
+                    time += p.durationS();
+                    trajectory.add(time, legEnd, 0.0, DrivingMode.STOPPED);
+                    pois.passedUpTo(legEnd, time, 0.0, points);
                 }
                 trajectory.relabelLast(DrivingMode.STOPPED);
                 return;
@@ -126,8 +175,10 @@ final class FastestRun {
                 return;
             }
         }
-        throw new RunningTimeException(String.format(Locale.ROOT,
-                "the calculation of the leg to %.1f m on route '%s' took more than %d steps; make the step longer",
-                legEnd, route.name(), MAX_PIECES_PER_LEG));
+        throw new RunningTimeException(RunningTimeException.Reason.TOO_MANY_STEPS, y[MotionIntegrator.POSITION],
+                y[MotionIntegrator.SPEED], String.format(Locale.ROOT, "the calculation of the leg from %.1f m to %.1f m"
+                        + " on route '%s' took more than %d steps of at most %s s (it had got to %.1f m at %.3f m/s);"
+                        + " a longer step (--step, up to 60 s) makes it shorter", legStart, legEnd, route.name(),
+                        MAX_PIECES_PER_LEG, stepS, y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]));
     }
 }

@@ -1,14 +1,55 @@
 package org.traindyn.runtime;
 
-/** A running time that cannot be computed: the route is impossible for the train (e.g. it stalls on a climb). */
+/**
+ * A running time that cannot be computed because the run is physically impossible for the train, or would
+ * take more work than any real line needs: it names the position, the speed and the cause.
+ */
 public final class RunningTimeException extends RuntimeException {
 
     private static final long serialVersionUID = 1L;
 
+    /** Why the run cannot be computed. */
+    public enum Reason {
+        /** Full traction cannot move the train on (or start it) on a climb: it stands there. */
+        STALL,
+        /**
+         * The brakes are weaker than a fall: even a train at rest there, braking fully, would exceed a lower
+         * limit ahead, the limit of the fall itself, or run past a stop.
+         */
+        BRAKES_TOO_WEAK,
+        /** The calculation of one leg took more integration steps than any line in range needs. */
+        TOO_MANY_STEPS
+    }
+
+    private final Reason reason;
+    private final double positionM;
+    private final double speedMps;
+
     /**
-     * @param message what went wrong, with the position and speed concerned
+     * @param reason why the run cannot be computed
+     * @param positionM where, m (head position on the route)
+     * @param speedMps the speed concerned, m/s (the speed the train is at, or must keep to)
+     * @param message the whole explanation, with the position, the speed and what to change
      */
-    public RunningTimeException(String message) {
+    public RunningTimeException(Reason reason, double positionM, double speedMps, String message) {
         super(message);
+        this.reason = reason;
+        this.positionM = positionM;
+        this.speedMps = speedMps;
+    }
+
+    /** @return why the run cannot be computed */
+    public Reason reason() {
+        return reason;
+    }
+
+    /** @return where, m */
+    public double positionM() {
+        return positionM;
+    }
+
+    /** @return the speed concerned, m/s */
+    public double speedMps() {
+        return speedMps;
     }
 }

@@ -24,7 +24,7 @@ public final class RandomRuns {
     /** What one case gave. */
     static final class Report {
         final long seed;
-        /** "ok", "refused" (a {@link RunningTimeException}) or "error" (any other exception). */
+        /** "ok", "refused REASON" (a {@link RunningTimeException}) or "error" (any other exception). */
         final String outcome;
         /** Integrator, mass model and step. */
         final String settings;
@@ -84,7 +84,9 @@ public final class RandomRuns {
             samples = first.trajectory().size();
             outcome = "ok";
         } catch (RunningTimeException e) {
-            outcome = "refused";
+            outcome = "refused " + e.reason();
+            inv.checkRefusal(e);
+            violations.addAll(inv.violations());
             String again = refusal(calc, sc);
             if (!e.getMessage().equals(again)) {
                 violations.add("not deterministic: refused with '" + e.getMessage() + "', then '" + again + "'");

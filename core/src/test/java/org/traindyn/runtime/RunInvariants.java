@@ -135,6 +135,42 @@ final class RunInvariants {
     }
 
     /**
+     * Checks that a refusal is physically justified: a stall where full traction at rest cannot move the train
+     * on, brakes too weak where full braking at rest still speeds it up. No input in range may need more steps
+     * than the cap.
+     *
+     * @param e the refusal
+     */
+    void checkRefusal(RunningTimeException e) {
+        double x = e.positionM();
+        double eps = 1e-6 * Math.max(1.0, Math.abs(x));
+        switch (e.reason()) {
+            case STALL: {
+                track.clampAt(Double.POSITIVE_INFINITY);
+                double a = Math.max(equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
+                        equation.acceleration(DrivingMode.ACCELERATING, x + eps, 0.0));
+                if (a > 1e-9) {
+                    fail("refused as a stall at %s m, but full traction there at rest gives %s m/s^2: %s", x, a,
+                            e.getMessage());
+                }
+                break;
+            }
+            case BRAKES_TOO_WEAK: {
+                double a = Math.max(equation.acceleration(DrivingMode.BRAKING, x, 0.0),
+                        equation.acceleration(DrivingMode.BRAKING, x + eps, 0.0));
+                double atSpeed = equation.acceleration(DrivingMode.BRAKING, x + eps, e.speedMps());
+                if (!(a > 0.0) && !(atSpeed > 0.0)) {
+                    fail("refused for weak brakes at %s m, but full braking there gives %s m/s^2 at rest: %s", x, a,
+                            e.getMessage());
+                }
+                break;
+            }
+            default:
+                fail("refused: %s", e.getMessage());
+        }
+    }
+
+    /**
      * Checks one result.
      *
      * @param r the result, computed with its trajectory
@@ -369,8 +405,9 @@ final class RunInvariants {
             tolV += 2 * Math.abs(one[MotionIntegrator.SPEED] - y[MotionIntegrator.SPEED]) + 1e-7 * v1;
         }
         if (!halt && (dS > tolS || dV > tolV)) {
-            fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s",
-                    s0, v0, mode, dt, s1, v1, one[MotionIntegrator.POSITION], one[MotionIntegrator.SPEED]);
+            fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s"
+                    + " (%d RK4 sub-steps: %.9f m %.9f m/s)", s0, v0, mode, dt, s1, v1, one[MotionIntegrator.POSITION],
+                    one[MotionIntegrator.SPEED], SUBSTEPS, y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]);
         }
         if (!integrator.equals("euler") && top > lim + LIMIT_TOLERANCE_MPS) {
             // Euler's speed is linear in time within a step: it reaches its extremes at the samples.
