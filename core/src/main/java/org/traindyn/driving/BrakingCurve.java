@@ -172,7 +172,7 @@ abstract class BrakingCurve {
             e[n] = energy;
             // At a change of resistance the slope jumps: each interval interpolates with the slopes read
             // inside it.
-            double eps = 1e-9 * Math.max(1.0, Math.abs(pos));
+            double eps = Course.rounding(pos);
             slopeBefore[n] = deriv(eq, pos - eps, energy);
             slopeAfter[n] = deriv(eq, pos + eps, energy);
             n++;
@@ -207,7 +207,7 @@ abstract class BrakingCurve {
                 double v = Math.sqrt(2.0 * energy);
                 if (v > 0.0) {
                     double dv = 1e-6 * Math.max(1.0, v);
-                    double p = pos - 1e-9 * Math.max(1.0, Math.abs(pos));
+                    double p = pos - Course.rounding(pos);
                     double slope = (eq.acceleration(DrivingMode.BRAKING, p, v + dv)
                             - eq.acceleration(DrivingMode.BRAKING, p, v)) / dv;
                     if (Math.abs(slope) * grid > STIFFNESS * v) {
@@ -245,9 +245,9 @@ abstract class BrakingCurve {
 
         private static double rk4Back(MotionEquation eq, double pos, double energy, double ds) {
             // Integrate dE/ds from pos down to pos - ds; evaluate just inside the interval.
-            double p0 = pos - 1e-9 * Math.max(1.0, Math.abs(pos));
+            double p0 = pos - Course.rounding(pos);
             double p1 = pos - 0.5 * ds;
-            double p2 = pos - ds + 1e-9 * Math.max(1.0, Math.abs(pos));
+            double p2 = pos - ds + Course.rounding(pos);
             double k1 = deriv(eq, p0, energy);
             double k2 = deriv(eq, p1, energy - 0.5 * ds * k1);
             double k3 = deriv(eq, p1, energy - 0.5 * ds * k2);

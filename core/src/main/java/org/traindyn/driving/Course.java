@@ -58,6 +58,17 @@ public final class Course {
     private static final double CURVE_CAP_FACTOR = 1.01;
     private static final double EPS_M = 1e-9;
 
+    /**
+     * Positions this close are one (rounding): a nanometre, or eight units in the last place where
+     * chainages of thousands of kilometres make that coarser.
+     *
+     * @param positionM a position, m
+     * @return the tolerance, m
+     */
+    static double rounding(double positionM) {
+        return Math.max(EPS_M, 8.0 * Math.ulp(positionM));
+    }
+
     private final TrainModel train;
     private final TrackProfile profile;
     private final OneSidedTrack track;
@@ -258,7 +269,7 @@ public final class Course {
             }
             k = limits.indexAt(0.5 * (a + b), k);
             double lim = limits.limitMps(k);
-            double eps = 1e-9 * Math.max(1.0, Math.max(Math.abs(a), Math.abs(b)));
+            double eps = rounding(b);
             double fa = brakingEquation.acceleration(DrivingMode.BRAKING, Math.min(a + eps, 0.5 * (a + b)), lim);
             double fb = brakingEquation.acceleration(DrivingMode.BRAKING, Math.max(b - eps, 0.5 * (a + b)), lim);
             if (fb > 0.0) {
@@ -436,7 +447,7 @@ public final class Course {
      * @return the limit, m/s
      */
     public double limitAt(double positionM) {
-        limitCursor = limits.indexAt(positionM + EPS_M, limitCursor);
+        limitCursor = limits.indexAt(positionM + rounding(positionM), limitCursor);
         return limits.limitMps(limitCursor);
     }
 
@@ -517,26 +528,33 @@ public final class Course {
      * @return the breakpoint, or the position itself
      */
     double snapToBreakpoint(double positionM) {
-        nextBreakpointAfter(positionM - 2 * EPS_M);
+        double eps = rounding(positionM);
+        nextBreakpointAfter(positionM - 2 * eps);
         int i = breakpointCursor;
-        if (i < breakpoints.length && Math.abs(breakpoints[i] - positionM) <= EPS_M) {
+        if (i < breakpoints.length && Math.abs(breakpoints[i] - positionM) <= eps) {
             return breakpoints[i];
         }
-        return Math.abs(stopM - positionM) <= EPS_M ? stopM : positionM;
+        return Math.abs(stopM - positionM) <= eps ? stopM : positionM;
     }
 
     /** The first place after a position where a step must end: a change of resistance or limit, or the stop. */
     double nextBreakpointAfter(double positionM) {
         int i = breakpointCursor;
-        while (i > 0 && breakpoints[i - 1] > positionM + EPS_M) {
+        double eps = rounding(positionM);
+        while (i > 0 && breakpoints[i - 1] > positionM + eps) {
             i--;
         }
-        while (i < breakpoints.length && breakpoints[i] <= positionM + EPS_M) {
+        while (i < breakpoints.length && breakpoints[i] <= positionM + eps) {
             i++;
         }
         breakpointCursor = i;
         double next = i < breakpoints.length ? breakpoints[i] : Double.POSITIVE_INFINITY;
-        return stopM > positionM + EPS_M ? Math.min(next, stopM) : next;
+        if (!(stopM > positionM + eps)) {
+            return next;
+        }
+        // A breakpoint within rounding before the stop (a rear point of interest one train length before it,
+        // say) is the stop: a step must not end an ulp short of it with a speed of 1e-13 m/s left.
+        return next < stopM - rounding(stopM) ? next : stopM;
     }
 
     /** The highest speed of the tractive-effort table below a speed, m/s (−∞ if none). */
@@ -555,7 +573,7 @@ public final class Course {
 
     /** Moves the envelope of the lower limits to a position; call before {@link #envelopeAt} in a step. */
     void locate(double positionM) {
-        limitEnvelope.advanceTo(positionM + EPS_M);
+        limitEnvelope.advanceTo(positionM + rounding(positionM));
     }
 
     /**
@@ -574,7 +592,7 @@ public final class Course {
     }
 
     BrakingCurve governingLimitCurve(double positionM) {
-        return limitEnvelope.advanceTo(positionM + EPS_M);
+        return limitEnvelope.advanceTo(positionM + rounding(positionM));
     }
 
     BrakingCurve stopCurve() {

@@ -125,7 +125,7 @@ public final class Driver {
         double limit = Math.min(c.limitAt(s), speedCapMps);
         double h = Math.min(stepS, maxDurationS);
         double stop = c.stopM();
-        if (stop - s <= 1e-9 * Math.max(1.0, Math.abs(s))) {
+        if (stop - s <= Course.rounding(stop)) {
             c.release();
             return v == 0.0 ? stand(y, maxDurationS) : brakeToHalt(y, h);
         }
@@ -295,7 +295,7 @@ public final class Driver {
         double s = y[MotionIntegrator.POSITION];
         double to = Math.min(nextM, end);
         Piece.Ending ending = to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME;
-        double probe = Double.isInfinite(to) ? s + 1e7 : to - 1e-9 * Math.max(1.0, Math.abs(to));
+        double probe = Double.isInfinite(to) ? s + 1e7 : to - Course.rounding(to);
         if (probe > s && course.envelopeAt(probe) < v) {
             cruiseMps = v;
             double sb = solver.solve(200, envelopeMinusSpeed, s, probe);
@@ -303,7 +303,7 @@ public final class Driver {
                 to = sb;
                 ending = Piece.Ending.BRAKING_POINT;
             }
-            if (to - s <= 1e-9 * Math.max(1.0, Math.abs(s))) {
+            if (to - s <= Course.rounding(s)) {
                 // The braking point is here, within the resolution of positions: brake now.
                 return startBraking(y, maxDurationS, h);
             }
@@ -330,7 +330,7 @@ public final class Driver {
         if (Double.isInfinite(to)) {
             return null;
         }
-        double probe = to - 1e-9 * Math.max(1.0, Math.abs(to));
+        double probe = to - Course.rounding(to);
         Piece.Ending ending = to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME;
         if (probe > s && course.envelopeAt(probe) < v) {
             cruiseMps = v;
@@ -339,7 +339,7 @@ public final class Driver {
                 to = sb;
                 ending = Piece.Ending.BRAKING_POINT;
             }
-            if (to - s <= 1e-9 * Math.max(1.0, Math.abs(s))) {
+            if (to - s <= Course.rounding(s)) {
                 return startBraking(y, maxDurationS, h);
             }
         }
@@ -406,7 +406,7 @@ public final class Driver {
             return finish(y, DrivingMode.BRAKING, dt, piece.ending);
         }
         dt = keepOnCurve(y, curve, v0, dt);
-        if (y[MotionIntegrator.POSITION] >= curve.targetM() - 1e-9) {
+        if (y[MotionIntegrator.POSITION] >= curve.targetM() - Course.rounding(curve.targetM())) {
             piece.ending = Piece.Ending.TARGET_REACHED;
             course.release();
         }
@@ -453,7 +453,7 @@ public final class Driver {
         limitMps = landingSpeed;
         double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         boolean halted = propagator.lastEvent() == MotionEvent.HALT;
-        boolean atStop = y[MotionIntegrator.POSITION] >= course.stopM() - 1e-9 * Math.max(1.0, Math.abs(s));
+        boolean atStop = y[MotionIntegrator.POSITION] >= course.stopM() - Course.rounding(course.stopM());
         if ((halted || atStop) && canLand) {
             System.arraycopy(saved, 0, y, 0, saved.length);
             return land(y, landing, maxDurationS);
@@ -515,7 +515,7 @@ public final class Driver {
         double stop = course.stopM();
         double t = v / decelerationMps2;
         piece.constantAcceleration = true;
-        if (stop - nextM > 1e-9 * Math.max(1.0, Math.abs(stop))) {
+        if (stop - nextM > Course.rounding(stop)) {
             // A breakpoint before the stop (a point of interest, a change of gradient): the piece ends
             // there, at the same deceleration, so that the point is passed at its exact time and speed.
             double vx = Math.sqrt(Math.max(0.0, v * v - 2.0 * decelerationMps2 * (nextM - s)));
@@ -547,7 +547,9 @@ public final class Driver {
      * the speed, 1/|∂a/∂v| (for trains tens of seconds; for a light vehicle with a steep tractive effort or
      * a large Davis C perhaps milliseconds): beyond it every explicit method is inaccurate and, from about
      * twice it, unstable (Euler at 2, RK4 at 2.8), and a train crawling up a climb at its balancing speed,
-     * or braking against a large resistance, would oscillate until it seemed to stall or to halt.
+     * or braking against a large resistance, would oscillate until it seemed to stall or to halt. Nor does
+     * it change the speed by more than half of itself or 1 m/s: a step of a minute from rest would
+     * evaluate the forces at speeds the train never reaches.
      */
     private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events) {
         course.limitTrackTo(nextM);
@@ -555,15 +557,35 @@ public final class Driver {
             MotionEquation eq = course.equation();
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
-            double dv = 1e-6 * Math.max(1.0, v);
-            double rate = (eq.acceleration(mode, s, v + dv) - eq.acceleration(mode, s, v)) / dv;
-            if (Math.abs(rate) * h > 1.0) {
-                h = 1.0 / Math.abs(rate);
-            }
+            h = Math.min(h, stepCapS(eq, mode, s, v));
             return propagator.advance(eq, mode, y, h, events);
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
         }
+    }
+
+    /**
+     * The longest step the state allows (see {@link #integrate}): the speed's time constant, and the time
+     * to change the speed by the larger of 1 m/s and half of itself, s (+∞ if neither binds).
+     *
+     * @param eq the forces, the track read on the step's side of the next breakpoint
+     * @param mode what the driver does
+     * @param positionM head position, m
+     * @param speedMps speed, m/s
+     * @return the cap, s
+     */
+    public static double stepCapS(MotionEquation eq, DrivingMode mode, double positionM, double speedMps) {
+        double a = eq.acceleration(mode, positionM, speedMps);
+        double dv = 1e-6 * Math.max(1.0, speedMps);
+        double rate = (eq.acceleration(mode, positionM, speedMps + dv) - a) / dv;
+        double cap = Double.POSITIVE_INFINITY;
+        if (rate != 0.0) {
+            cap = 1.0 / Math.abs(rate);
+        }
+        if (a != 0.0) {
+            cap = Math.min(cap, Math.max(1.0, 0.5 * speedMps) / Math.abs(a));
+        }
+        return cap;
     }
 
     private Piece finish(double[] y, DrivingMode mode, double durationS, Piece.Ending ending) {

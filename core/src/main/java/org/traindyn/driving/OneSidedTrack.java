@@ -20,7 +20,7 @@ final class OneSidedTrack implements TrackResistance {
     /** @param breakpointM the breakpoint the coming step ends at or before, m (+∞: no limit) */
     void limitTo(double breakpointM) {
         this.limitM = Double.isInfinite(breakpointM) ? breakpointM
-                : breakpointM - 1e-9 * Math.max(1.0, Math.abs(breakpointM));
+                : breakpointM - Course.rounding(breakpointM);
     }
 
     @Override

@@ -91,7 +91,8 @@ final class FastestRun {
     }
 
     private static boolean atLegEnd(double positionM, double legEnd) {
-        return Math.abs(positionM - legEnd) <= 1e-9 * Math.max(1.0, Math.abs(legEnd));
+        // As the driver compares positions (Course's rounding): a nanometre, or eight ulps at huge chainages.
+        return Math.abs(positionM - legEnd) <= Math.max(1e-9, 8.0 * Math.ulp(legEnd));
     }
 
     /** The run is impossible: not even a train at rest could keep to a limit or stop at a stop ahead. */

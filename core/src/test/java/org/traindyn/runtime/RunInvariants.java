@@ -29,7 +29,8 @@ import org.traindyn.physics.integration.RungeKutta4Integrator;
  * <li>every stop and the end are reached at exactly 0 m/s at exactly their position, and the train is at rest
  *     nowhere else; every point of interest is timed at the sample where the head is at it (rear points: one
  *     train length beyond);</li>
- * <li>the work is bounded: at most one sample per step of running time plus a few per breakpoint.</li>
+ * <li>the work is bounded: every step is as long as the step and its caps allow, but for a number of events
+ *     bounded by the breakpoints and the corners of the tractive effort.</li>
  * </ul>
  * Determinism is checked by {@link #sameResult}.
  */
@@ -53,6 +54,10 @@ final class RunInvariants {
     private final MotionIntegrator rk4 = new RungeKutta4Integrator();
     private final MotionIntegrator own;
     private final List<String> violations = new ArrayList<>();
+    /** Steps shorter than the step and its caps allow: ended by an event. */
+    private long shortSteps;
+    /** Speeds of the tractive-effort table (its corners). */
+    private final int corners;
     /** Largest differences seen against the re-integration, for the long run's report. */
     double worstPositionM;
     double worstSpeedMps;
@@ -64,6 +69,8 @@ final class RunInvariants {
         this.integrator = integrator;
         this.stepS = stepS;
         this.own = RandomScenario.integratorFactory(integrator).get();
+        this.corners = train.tractiveEffort() instanceof org.traindyn.physics.TabulatedTractiveEffort
+                ? ((org.traindyn.physics.TabulatedTractiveEffort) train.tractiveEffort()).speedsMps().length : 0;
         int n = route.sections().size();
         sectionStart = new double[n];
         sectionEnd = new double[n];
@@ -184,10 +191,6 @@ final class RunInvariants {
         }
         double lengthM = train.lengthM();
         double maxSample = 0.0;
-        double dwellS = 0.0;
-        for (Route.Stop s : route.stops()) {
-            dwellS += s.positionM() < route.endM() ? s.dwellS() : 0.0;
-        }
         for (int i = 0; i < n; i++) {
             double t = tr.timeS(i);
             double s = tr.positionM(i);
@@ -237,12 +240,14 @@ final class RunInvariants {
         }
         checkStops(r, tr);
         checkPoints(r, tr, lengthM);
-        // Bounded work: one sample per step of moving time, and a few per breakpoint, stop or point.
-        double moving = r.runningTimeS() - dwellS;
-        long bound = (long) Math.ceil(moving / stepS) + 8L * (route.sections().size() * 3L
-                + route.stops().size() + route.pointsOfInterest().size()) + 64;
-        if (n > bound) {
-            fail("%d samples for %.1f s of moving time at %.3f s steps (bound %d)", n, moving, stepS, bound);
+        // Bounded work: every step is as long as the step allows (the longest step, shortened to the speed's
+        // time constant and to a change of speed of max(1 m/s, v/2)), unless an event ended it: a breakpoint,
+        // a corner of the tractive effort, the limit or a braking curve met, a halt. Events are bounded by
+        // the breakpoints and the corners crossed in each phase between them.
+        long bound = 8L * breakpoints.length + 2L * corners * (breakpoints.length + 1) + 64;
+        if (shortSteps > bound) {
+            fail("%d steps shorter than the step allows, more than events can explain (%d breakpoints, %d corners)",
+                    shortSteps, breakpoints.length, corners);
         }
     }
 
@@ -371,6 +376,10 @@ final class RunInvariants {
         // reads it.
         double next = nextBreakpoint(s0);
         track.clampAt(next);
+        double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(equation, mode, s0, v0));
+        if (dt < allowed * (1.0 - 1e-9)) {
+            shortSteps++;
+        }
         double[] one = {s0, v0, 0.0};
         own.step(equation, mode, one, dt);
         double[] y = {s0, v0, 0.0};
@@ -400,9 +409,13 @@ final class RunInvariants {
             // A train braking along a braking curve is put back on it where integration has drifted above it:
             // by at most the integration's own error, which the sub-steps measure.
             tolS += 2 * Math.abs(one[MotionIntegrator.POSITION] - y[MotionIntegrator.POSITION]) + 0.5 * dt * dV;
-            // The curve itself is integrated in distance (RK4, 5 m grid, Hermite interpolation): within a few
-            // parts in 10^8.
-            tolV += 2 * Math.abs(one[MotionIntegrator.SPEED] - y[MotionIntegrator.SPEED]) + 1e-7 * v1;
+            // The curve is v(s): an error in position moves along it by the slope a/v. The curve itself is
+            // integrated in distance (RK4, Hermite interpolation between its samples): within a few parts in
+            // 10^8, and a few in 10^6 in the last metre before a halt, where E(s) has a √d term from the
+            // linear term of the resistance.
+            double slope = Math.abs(equation.acceleration(mode, s1, v1)) / Math.max(v1, 1e-3);
+            tolV += 2 * (Math.abs(one[MotionIntegrator.SPEED] - y[MotionIntegrator.SPEED])
+                    + slope * Math.abs(one[MotionIntegrator.POSITION] - y[MotionIntegrator.POSITION])) + 1e-5 * v1;
         }
         if (!halt && (dS > tolS || dV > tolV)) {
             fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s"
@@ -416,9 +429,14 @@ final class RunInvariants {
         }
     }
 
+    /** Positions this close are one, as the calculation compares them: a nanometre, or 8 ulps at huge chainages. */
+    static double rounding(double positionM) {
+        return Math.max(1e-9, 8.0 * Math.ulp(positionM));
+    }
+
     /** The first place after a position where the calculation ends its steps (as Course does). */
     private double nextBreakpoint(double positionM) {
-        int i = Arrays.binarySearch(breakpoints, positionM + 1e-9);
+        int i = Arrays.binarySearch(breakpoints, positionM + rounding(positionM));
         i = i >= 0 ? i + 1 : -i - 1;
         return i < breakpoints.length ? breakpoints[i] : Double.POSITIVE_INFINITY;
     }
@@ -477,8 +495,7 @@ final class RunInvariants {
         }
 
         void clampAt(double breakpointM) {
-            limitM = Double.isInfinite(breakpointM) ? breakpointM
-                    : breakpointM - 1e-9 * Math.max(1.0, Math.abs(breakpointM));
+            limitM = Double.isInfinite(breakpointM) ? breakpointM : breakpointM - rounding(breakpointM);
         }
 
         @Override

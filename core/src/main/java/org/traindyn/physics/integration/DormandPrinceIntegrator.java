@@ -18,13 +18,17 @@ public final class DormandPrinceIntegrator implements MotionIntegrator {
     private final double[] work = new double[STATE_SIZE];
 
     /**
-     * @param absoluteTolerance absolute error allowed per step on s (m), v (m/s) and W (scaled), > 0
-     * @param relativeTolerance relative error allowed per step, > 0
+     * @param absoluteTolerance absolute error allowed per step on s (m) and v (m/s), &gt; 0
+     * @param relativeTolerance relative error allowed per step on s and v, &gt; 0
      */
     public DormandPrinceIntegrator(double absoluteTolerance, double relativeTolerance) {
         Checks.positive("absolute tolerance", absoluteTolerance);
         Checks.positive("relative tolerance", relativeTolerance);
-        this.integrator = new DormandPrince54Integrator(1e-9, 1e6, absoluteTolerance, relativeTolerance);
+        // The work W rides along but does not steer the step size: its tolerance is absolute only (1 kJ, in
+        // MJ), so that a step from a state does not depend on the work done before it.
+        this.integrator = new DormandPrince54Integrator(1e-9, 1e6,
+                new double[] {absoluteTolerance, absoluteTolerance, 1e-3},
+                new double[] {relativeTolerance, relativeTolerance, 0.0});
     }
 
     /** With tolerances of 1e-9 absolute and 1e-10 relative. */
@@ -37,7 +41,7 @@ public final class DormandPrinceIntegrator implements MotionIntegrator {
         problem.equation = equation;
         problem.mode = mode;
         System.arraycopy(y, 0, work, 0, STATE_SIZE);
-        // Work is integrated in MJ so that one absolute tolerance suits all three components.
+        // Work is integrated in MJ (its own absolute tolerance, see the constructor).
         work[WORK] = y[WORK] * 1e-6;
         integrator.integrate(problem, 0.0, work, stepS, work);
         y[POSITION] = work[POSITION];
