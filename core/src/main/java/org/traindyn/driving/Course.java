@@ -66,7 +66,8 @@ public final class Course {
      * @return the tolerance, m
      */
     static double rounding(double positionM) {
-        return Math.max(EPS_M, 8.0 * Math.ulp(positionM));
+        // Infinite positions (no stop) compare with the plain nanometre.
+        return Double.isInfinite(positionM) ? EPS_M : Math.max(EPS_M, 8.0 * Math.ulp(positionM));
     }
 
     private final TrainModel train;

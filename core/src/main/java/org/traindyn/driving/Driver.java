@@ -35,13 +35,22 @@ public final class Driver {
     private static final double RELEASE_FRACTION = 0.5;
     /** The last piece to a stop begins when the brakes need this long to halt the train, s. */
     private static final double LANDING_S = 1.0;
-    /** The last piece to a stop may ask this much more of the brakes than full braking at its start, relative. */
-    private static final double LANDING_SLACK = 1e-6;
+    /**
+     * The last piece to a stop may ask this much more of the brakes than full braking at its ends, relative
+     * (the curve's accuracy near a halt: a few parts in 10^6, E(s) having a √d term from the resistance's
+     * linear term). A train on or below its braking curve lands whatever this says: it brakes at the curve's
+     * mean deceleration over the last second, which exceeds the brakes' at the lowest speeds by the change of
+     * the resistance over that second relative to the braking force (parts in 10^4 for real trains), and
+     * stands exactly at the stop.
+     */
+    private static final double LANDING_SLACK = 1e-4;
     /**
      * At full traction a train within this share of its balancing speed (its acceleration times the time
      * constant) runs on at constant speed.
      */
     private static final double BALANCE = 1e-9;
+    /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
+    private static final double MIN_SPEED_CHANGE_MPS = 0.05;
 
     private final MotionPropagator propagator;
     private final BrentSolver solver = new BrentSolver(1e-10);
@@ -241,8 +250,7 @@ public final class Driver {
         MotionEquation eq = course.equation();
         course.limitTrackTo(nextM);
         double a = eq.acceleration(DrivingMode.ACCELERATING, s, v);
-        double dv = 1e-6 * Math.max(1.0, v);
-        double rate = (eq.acceleration(DrivingMode.ACCELERATING, s, v + dv) - a) / dv;
+        double rate = speedRate(eq, DrivingMode.ACCELERATING, s, v, a);
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
             Piece p = fullPowerCruise(y, v, maxDurationS, rate, h);
@@ -423,13 +431,13 @@ public final class Driver {
         double v = y[MotionIntegrator.SPEED];
         double d = course.stopM() - s;
         double landing = v * v / (2.0 * d);
-        // What the brakes give on the way to the halt: the resistance is convex in speed, so the most
-        // is at one end, the present speed or rest (at rest where a fit's negative linear term makes
-        // the resistance fall with speed).
-        double full = Math.max(-course.brakingAccelerationMps2(s, v), -course.brakingAccelerationMps2(s, 0.0));
-        // A train on or below the stop's braking curve can stand at the stop: the curve is full braking all
-        // the way, and v²/(2·d) its mean deceleration, which may exceed the brakes' at this point where they
-        // grow ahead (the strip model's gradient changing under the train).
+        // What the brakes give on the way to the halt, at its ends: here at this speed, and at rest here and
+        // at the stop (the resistance is convex in speed, so the most is at one end of the speeds; at rest
+        // where a fit's negative linear term makes it fall with speed; the strip's gradient changes along).
+        double full = Math.max(Math.max(-course.brakingAccelerationMps2(s, v), -course.brakingAccelerationMps2(s, 0.0)),
+                -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0));
+        // A train on or below the stop's braking curve can stand exactly at the stop: v²/(2·d) is then the
+        // curve's mean deceleration over what is left.
         BrakingCurve curve = course.stopCurve();
         boolean canLand = landing <= full * (1.0 + LANDING_SLACK)
                 || (curve != null && v <= curve.speedAt(s) * (1.0 + 1e-9));
@@ -505,9 +513,8 @@ public final class Driver {
 
     /**
      * The last piece to the stop at the constant deceleration v²/(2·d) that stands the train exactly at
-     * the stop point. It may ask a hair more than full braking at the piece's start (rounding of
-     * positions near the halt, at most the landing slack, a millionth): the train stands exactly at the
-     * stop, to the last bit, rather than that hair beyond it.
+     * the stop point, to the last bit. It may ask a little more than full braking at the piece's ends (see
+     * {@link #LANDING_SLACK}).
      */
     private Piece land(double[] y, double decelerationMps2, double maxDurationS) {
         double s = y[MotionIntegrator.POSITION];
@@ -548,8 +555,9 @@ public final class Driver {
      * a large Davis C perhaps milliseconds): beyond it every explicit method is inaccurate and, from about
      * twice it, unstable (Euler at 2, RK4 at 2.8), and a train crawling up a climb at its balancing speed,
      * or braking against a large resistance, would oscillate until it seemed to stall or to halt. Nor does
-     * it change the speed by more than half of itself or 1 m/s: a step of a minute from rest would
-     * evaluate the forces at speeds the train never reaches.
+     * it change the speed by more than half of itself or 5 cm/s: a long step from rest, or of a train
+     * crawling up a climb at walking pace, would evaluate the forces at speeds the train never reaches
+     * (below zero, or on the far side of several points of a tractive-effort table).
      */
     private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events) {
         course.limitTrackTo(nextM);
@@ -557,7 +565,7 @@ public final class Driver {
             MotionEquation eq = course.equation();
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
-            h = Math.min(h, stepCapS(eq, mode, s, v));
+            h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v));
             return propagator.advance(eq, mode, y, h, events);
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
@@ -565,27 +573,40 @@ public final class Driver {
     }
 
     /**
-     * The longest step the state allows (see {@link #integrate}): the speed's time constant, and the time
-     * to change the speed by the larger of 1 m/s and half of itself, s (+∞ if neither binds).
+     * The longest step the state allows (see {@link #integrate}), as the method asks for it
+     * ({@link MotionIntegrator#stepCapS}) from the speed's time constant and the time to change the speed by
+     * the larger of 5 cm/s and half of itself.
      *
+     * @param integrator the method
      * @param eq the forces, the track read on the step's side of the next breakpoint
      * @param mode what the driver does
      * @param positionM head position, m
      * @param speedMps speed, m/s
-     * @return the cap, s
+     * @return the cap, s (+∞ if nothing binds)
      */
-    public static double stepCapS(MotionEquation eq, DrivingMode mode, double positionM, double speedMps) {
+    public static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
+                                  double speedMps) {
         double a = eq.acceleration(mode, positionM, speedMps);
+        double rate = speedRate(eq, mode, positionM, speedMps, a);
+        double tau = rate != 0.0 ? 1.0 / Math.abs(rate) : Double.POSITIVE_INFINITY;
+        double change = a != 0.0 ? Math.max(MIN_SPEED_CHANGE_MPS, 0.5 * speedMps) / Math.abs(a)
+                : Double.POSITIVE_INFINITY;
+        return integrator.stepCapS(tau, change);
+    }
+
+    /**
+     * ∂a/∂v at a state, the steeper of the two one-sided differences: at a corner of the tractive effort
+     * the slope differs on either side, and the step may go either way.
+     */
+    private static double speedRate(MotionEquation eq, DrivingMode mode, double positionM, double speedMps,
+                                    double a) {
         double dv = 1e-6 * Math.max(1.0, speedMps);
-        double rate = (eq.acceleration(mode, positionM, speedMps + dv) - a) / dv;
-        double cap = Double.POSITIVE_INFINITY;
-        if (rate != 0.0) {
-            cap = 1.0 / Math.abs(rate);
+        double up = (eq.acceleration(mode, positionM, speedMps + dv) - a) / dv;
+        if (speedMps < dv) {
+            return up;
         }
-        if (a != 0.0) {
-            cap = Math.min(cap, Math.max(1.0, 0.5 * speedMps) / Math.abs(a));
-        }
-        return cap;
+        double down = (a - eq.acceleration(mode, positionM, speedMps - dv)) / dv;
+        return Math.abs(down) > Math.abs(up) ? down : up;
     }
 
     private Piece finish(double[] y, DrivingMode mode, double durationS, Piece.Ending ending) {

@@ -129,7 +129,7 @@ final class RunInvariants {
     private double limit(double fromM, double toM, boolean open) {
         // Positions are compared within rounding (a restriction's end plus the train's length, less it again,
         // is not always the end): an open interval shrinks by a nanometre per metre, a closed one grows.
-        double eps = (open ? 1e-9 : -1e-9) * Math.max(1.0, Math.abs(fromM));
+        double eps = (open ? 1.0 : -1.0) * rounding(fromM);
         double lo = fromM - train.lengthM() + eps;
         double hi = toM - eps;
         int i = Arrays.binarySearch(sectionEnd, lo);
@@ -354,7 +354,14 @@ final class RunInvariants {
         DrivingMode mode = tr.mode(i - 1);
         double ds = s1 - s0;
         double trapezoid = 0.5 * (v0 + v1) * dt;
-        if (mode == DrivingMode.STOPPED || dt == 0.0) {
+        if (dt == 0.0 && mode != DrivingMode.STOPPED) {
+            // A piece shorter than the clock's resolution at this time (an event a femtosecond after another).
+            if (Math.abs(ds) > rounding(s1) || Math.abs(v1 - v0) > 1e-9 * Math.max(1.0, v0)) {
+                fail("no time passes from %s s but the train moves %s m, %s -> %s m/s", t0, ds, v0, v1);
+            }
+            return;
+        }
+        if (mode == DrivingMode.STOPPED) {
             if (ds != 0.0 || v0 != 0.0 || v1 != 0.0) {
                 fail("at rest from %s s but moved %s m (%s -> %s m/s)", t0, ds, v0, v1);
             }
@@ -376,7 +383,7 @@ final class RunInvariants {
         // reads it.
         double next = nextBreakpoint(s0);
         track.clampAt(next);
-        double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(equation, mode, s0, v0));
+        double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(own, equation, mode, s0, v0));
         if (dt < allowed * (1.0 - 1e-9)) {
             shortSteps++;
         }
@@ -431,7 +438,7 @@ final class RunInvariants {
 
     /** Positions this close are one, as the calculation compares them: a nanometre, or 8 ulps at huge chainages. */
     static double rounding(double positionM) {
-        return Math.max(1e-9, 8.0 * Math.ulp(positionM));
+        return Double.isInfinite(positionM) ? 1e-9 : Math.max(1e-9, 8.0 * Math.ulp(positionM));
     }
 
     /** The first place after a position where the calculation ends its steps (as Course does). */

@@ -31,6 +31,19 @@ public interface MotionIntegrator {
      */
     void step(MotionEquation equation, DrivingMode mode, double[] y, double stepS);
 
+    /**
+     * The longest step this method should take from a state, given how fast the speed responds there. A
+     * method that evaluates the forces at intermediate states (Runge–Kutta) needs them near the path: no
+     * longer than the time constant and than the time in which the speed would change a lot. The default.
+     *
+     * @param timeConstantS the speed's time constant there, 1/|∂a/∂v|, s (+∞ if the forces do not depend on it)
+     * @param speedChangeS the time in which the speed would change by half of itself (or 5 cm/s), s
+     * @return the longest step, s
+     */
+    default double stepCapS(double timeConstantS, double speedChangeS) {
+        return Math.min(timeConstantS, speedChangeS);
+    }
+
     /** @return the method's order of convergence on smooth problems */
     int order();
 

@@ -22,6 +22,15 @@ public final class PaperEulerIntegrator implements MotionIntegrator {
         y[POSITION] = s1;
     }
 
+    /**
+     * Only the time constant: the scheme evaluates the forces at the start of the step alone, and beyond
+     * the time constant it overshoots (unstable beyond twice it). Below it, the steps are the paper's.
+     */
+    @Override
+    public double stepCapS(double timeConstantS, double speedChangeS) {
+        return timeConstantS;
+    }
+
     @Override
     public int order() {
         return 1;
