@@ -70,7 +70,9 @@ final class RuntimeCommand {
                 throw new UsageException("--out " + outDir + " is not a directory");
             }
         }
-        RunningTimeCalculator calc = calculator(args);
+        // Only --out writes the samples: without it none are kept, so that neither the memory nor the work of
+        // storing them grows with the number of steps.
+        RunningTimeCalculator calc = calculator(args).withTrajectory(outDir != null);
         args.rejectUnused();
 
         TrainCharacteristics train = DataFiles.readTrain(trainFile);

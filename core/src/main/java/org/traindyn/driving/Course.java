@@ -330,7 +330,7 @@ public final class Course {
         // The curve is needed only from where the train is (trains run forwards); a curve kept for the same
         // stop is extended if the train is further back than it reaches.
         double fromM = Math.max(limits.startM(0), Math.min(headM, positionM) - 1.0);
-        if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > EPS_M * Math.max(1.0, Math.abs(positionM))) {
+        if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > rounding(positionM)) {
             fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, fromM, capMps, trackBreakpoints);
         } else if (fixedStop.coveredFromM() > fromM) {
             fixedStop.extendTo(fromM);

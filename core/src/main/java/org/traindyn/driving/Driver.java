@@ -407,13 +407,20 @@ public final class Driver {
 
     private Piece brakeForLimit(double[] y, BrakingCurve curve, double h) {
         double v0 = y[MotionIntegrator.SPEED];
-        double dt = integrate(DrivingMode.BRAKING, y, h, onlyBreakpoints);
+        // Braking ends at the target speed even before the target: a long step of a first-order method,
+        // braking at the deceleration of its start, falls below the curve and would otherwise halt short.
+        limitMps = curve.targetSpeedMps();
+        double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.HALT;
             course.release();
             return finish(y, DrivingMode.BRAKING, dt, piece.ending);
         }
         dt = keepOnCurve(y, curve, v0, dt);
+        if (piece.ending == Piece.Ending.LIMIT_REACHED) {
+            // At the target speed before the target: below the curve, free to run on at that speed.
+            course.release();
+        }
         if (y[MotionIntegrator.POSITION] >= curve.targetM() - Course.rounding(curve.targetM())) {
             piece.ending = Piece.Ending.TARGET_REACHED;
             course.release();

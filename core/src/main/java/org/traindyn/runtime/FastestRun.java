@@ -36,7 +36,8 @@ final class FastestRun {
     private double time;
     private double maxSpeed;
 
-    FastestRun(TrainModel train, Route route, MassModel massModel, double stepS, MotionIntegrator integrator) {
+    FastestRun(TrainModel train, Route route, MassModel massModel, double stepS, MotionIntegrator integrator,
+               boolean keepTrajectory) {
         this.route = route;
         this.stepS = stepS;
         TrackProfile profile = route.trackProfile();
@@ -54,7 +55,7 @@ final class FastestRun {
                 extra);
         this.driver = new Driver(integrator);
         this.trajectory = new Trajectory(new MotionEquation(train, profile.resistance(massModel, train.lengthM())),
-                expectedSamples(route, train, stepS));
+                expectedSamples(route, train, stepS), keepTrajectory);
     }
 
     /** A first guess of the samples a run takes, so that the trajectory rarely has to grow. */

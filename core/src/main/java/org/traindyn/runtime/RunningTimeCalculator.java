@@ -3,6 +3,7 @@ package org.traindyn.runtime;
 import java.util.function.Supplier;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.MassModel;
+import org.traindyn.physics.PhysicalRange;
 import org.traindyn.physics.TrainModel;
 import org.traindyn.physics.integration.MotionIntegrator;
 import org.traindyn.physics.integration.RungeKutta4Integrator;
@@ -24,16 +25,19 @@ public final class RunningTimeCalculator {
     private final MassModel massModel;
     private final double stepS;
     private final Supplier<MotionIntegrator> integrator;
+    private final boolean keepTrajectory;
 
-    private RunningTimeCalculator(MassModel massModel, double stepS, Supplier<MotionIntegrator> integrator) {
+    private RunningTimeCalculator(MassModel massModel, double stepS, Supplier<MotionIntegrator> integrator,
+                                  boolean keepTrajectory) {
         this.massModel = massModel;
         this.stepS = stepS;
         this.integrator = integrator;
+        this.keepTrajectory = keepTrajectory;
     }
 
-    /** @return point mass, RK4, 2 s steps (with every event located exactly) */
+    /** @return point mass, RK4, 2 s steps (with every event located exactly), the trajectory kept */
     public static RunningTimeCalculator withDefaults() {
-        return new RunningTimeCalculator(MassModel.POINT_MASS, DEFAULT_STEP_S, RungeKutta4Integrator::new);
+        return new RunningTimeCalculator(MassModel.POINT_MASS, DEFAULT_STEP_S, RungeKutta4Integrator::new, true);
     }
 
     /**
@@ -41,15 +45,17 @@ public final class RunningTimeCalculator {
      * @return a copy with the mass model
      */
     public RunningTimeCalculator withMassModel(MassModel model) {
-        return new RunningTimeCalculator(Checks.notNull("mass model", model), stepS, integrator);
+        return new RunningTimeCalculator(Checks.notNull("mass model", model), stepS, integrator, keepTrajectory);
     }
 
     /**
-     * @param seconds the longest integration step, s, > 0
+     * @param seconds the longest integration step, s, within {@link PhysicalRange#STEP_S} (0.01 – 60 s)
      * @return a copy with the step
+     * @throws IllegalArgumentException outside that range (the work grows as 1/step)
      */
     public RunningTimeCalculator withStepS(double seconds) {
-        return new RunningTimeCalculator(massModel, Checks.positive("step (s)", seconds), integrator);
+        return new RunningTimeCalculator(massModel, PhysicalRange.STEP_S.check("step (s)", seconds), integrator,
+                keepTrajectory);
     }
 
     /**
@@ -57,7 +63,24 @@ public final class RunningTimeCalculator {
      * @return a copy with the integrator
      */
     public RunningTimeCalculator withIntegrator(Supplier<MotionIntegrator> factory) {
-        return new RunningTimeCalculator(massModel, stepS, Checks.notNull("integrator", factory));
+        return new RunningTimeCalculator(massModel, stepS, Checks.notNull("integrator", factory), keepTrajectory);
+    }
+
+    /**
+     * Whether results keep their trajectory (every sample of the run). Without it the memory of a calculation
+     * is bounded by the route (its points and stops), not by the number of steps, which grows as 1/step:
+     * for the totals and the timed points alone.
+     *
+     * @param keep true (the default) to keep it, false not to
+     * @return a copy with the choice
+     */
+    public RunningTimeCalculator withTrajectory(boolean keep) {
+        return new RunningTimeCalculator(massModel, stepS, integrator, keep);
+    }
+
+    /** @return whether results keep their trajectory */
+    public boolean keepsTrajectory() {
+        return keepTrajectory;
     }
 
     /** @return the mass model */
@@ -76,8 +99,10 @@ public final class RunningTimeCalculator {
      * @param train the train
      * @param route the route
      * @return running time, timed points, energy and trajectory
-     * @throws IllegalArgumentException if the route is shorter than the train
-     * @throws RunningTimeException if the train cannot complete the run (it stalls on a climb)
+     * @throws IllegalArgumentException if the route is shorter than the train, or a point of interest measured
+     *         at the rear lies where this train's rear never gets (within its length of the route's end)
+     * @throws RunningTimeException if the run is physically impossible (the train stalls on a climb, or its
+     *         brakes are too weak for a fall), with the position, the speed and the cause
      */
     public RunningTimeResult calculate(TrainModel train, Route route) {
         Checks.notNull("train", train);
@@ -87,6 +112,14 @@ public final class RunningTimeCalculator {
                     "route '%s' is %.1f m long, shorter than the train (%.1f m)", route.name(), route.lengthM(),
                     train.lengthM()));
         }
-        return new FastestRun(train, route, massModel, stepS, integrator.get()).run();
+        for (Route.PointOfInterest p : route.pointsOfInterest()) {
+            if (p.measuredAt() == Route.Measure.REAR && p.positionM() + train.lengthM() > route.endM()) {
+                throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
+                        "route '%s': point of interest '%s' at %s m is measured at the rear, which this train"
+                                + " (%.1f m long) never gets past: the run ends with its rear at %.3f m",
+                        route.name(), p.name(), p.positionM(), train.lengthM(), route.endM() - train.lengthM()));
+            }
+        }
+        return new FastestRun(train, route, massModel, stepS, integrator.get(), keepTrajectory).run();
     }
 }

@@ -53,8 +53,20 @@ public final class RunningTimeResult {
         return points;
     }
 
-    /** @return the sampled run */
+    /** @return whether the calculation kept the sampled run ({@link RunningTimeCalculator#withTrajectory}) */
+    public boolean hasTrajectory() {
+        return trajectory.isKept();
+    }
+
+    /**
+     * @return the sampled run
+     * @throws IllegalStateException if the calculator was told not to keep it
+     */
     public Trajectory trajectory() {
+        if (!trajectory.isKept()) {
+            throw new IllegalStateException("the trajectory was not kept: this result comes from a calculator"
+                    + " made with withTrajectory(false)");
+        }
         return trajectory;
     }
 }

@@ -18,6 +18,8 @@ public final class Trajectory {
 
     private final MotionEquation equation;
     private final VehicleResistance vehicleResistance;
+    /** False for a calculation whose outputs need no samples: nothing is stored, the work and memory stay bounded. */
+    private final boolean kept;
     private int size;
     private double[] timeS;
     private double[] positionM;
@@ -27,18 +29,28 @@ public final class Trajectory {
     /**
      * @param equation forces of the run, to compute accelerations and forces at samples when asked
      * @param expectedSamples room to reserve
+     * @param kept whether samples are stored at all
      */
-    Trajectory(MotionEquation equation, int expectedSamples) {
+    Trajectory(MotionEquation equation, int expectedSamples, boolean kept) {
         this.equation = equation;
         this.vehicleResistance = equation.train().vehicleResistance();
-        int n = Math.max(16, expectedSamples);
+        this.kept = kept;
+        int n = kept ? Math.max(16, expectedSamples) : 0;
         timeS = new double[n];
         positionM = new double[n];
         speedMps = new double[n];
         mode = new byte[n];
     }
 
+    /** @return whether the samples were kept (see {@link RunningTimeCalculator#withTrajectory}) */
+    boolean isKept() {
+        return kept;
+    }
+
     void add(double t, double s, double v, DrivingMode m) {
+        if (!kept) {
+            return;
+        }
         if (size == timeS.length) {
             grow();
         }
@@ -51,7 +63,9 @@ public final class Trajectory {
 
     /** The mode of the interval that starts at the last sample, once the next step has chosen it. */
     void relabelLast(DrivingMode m) {
-        mode[size - 1] = (byte) m.ordinal();
+        if (kept) {
+            mode[size - 1] = (byte) m.ordinal();
+        }
     }
 
     /**
@@ -59,11 +73,13 @@ public final class Trajectory {
      * rate over it (a cruise, a crawl at the balancing speed, the last piece to a stop).
      */
     void relabelLast(DrivingMode m, boolean constantAcceleration) {
-        mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0));
+        if (kept) {
+            mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0));
+        }
     }
 
     private void grow() {
-        int n = size * 2;
+        int n = Math.max(16, size * 2);
         timeS = Arrays.copyOf(timeS, n);
         positionM = Arrays.copyOf(positionM, n);
         speedMps = Arrays.copyOf(speedMps, n);

@@ -252,7 +252,7 @@ final class RunInvariants {
     }
 
     private static boolean near(double a, double b) {
-        return Math.abs(a - b) <= 1e-9 * Math.max(1.0, Math.abs(b));
+        return Math.abs(a - b) <= rounding(b);
     }
 
     private void checkStops(RunningTimeResult r, Trajectory tr) {
@@ -336,7 +336,7 @@ final class RunInvariants {
 
     private static int firstAtOrBeyond(Trajectory tr, double x) {
         for (int i = 0; i < tr.size(); i++) {
-            if (tr.positionM(i) >= x - 1e-9 * Math.max(1.0, Math.abs(x))) {
+            if (tr.positionM(i) >= x - rounding(x)) {
                 return i;
             }
         }

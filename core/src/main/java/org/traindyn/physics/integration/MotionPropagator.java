@@ -185,8 +185,10 @@ public final class MotionPropagator {
         double g0 = event.g(start);
         double g1 = event.g(y);
         if (g0 == 0.0) {
-            // At its threshold already: the event happened when the state got there.
-            return Double.POSITIVE_INFINITY;
+            // At its threshold already: the event happened when the state got there. Unless the function
+            // leaves zero one way and is on the other side by the end (a train at its limit that slows at full
+            // power where its resistance then falls): it turned back and crossed.
+            return crossingAfterLeavingZero(event, end, y, g1);
         }
         if (g1 == 0.0) {
             return end;
@@ -224,6 +226,32 @@ public final class MotionPropagator {
             return Double.POSITIVE_INFINITY;
         }
         return gTurn == 0.0 ? turn : locate(event, turn);
+    }
+
+    private double crossingAfterLeavingZero(MotionEvent event, double end, double[] y, double g1) {
+        MotionEvent.Rate rate = event.rate();
+        if (rate == null || g1 == 0.0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double r0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+        if (r0 == 0.0 || (r0 > 0.0) == (g1 > 0.0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double r1 = rate.dgdt(y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED], endAcceleration(y));
+        double turn;
+        if (r1 != 0.0 && (r1 > 0.0) != (r0 > 0.0)) {
+            partial.set(equation, mode, event, true);
+            turn = solver.solve(MAX_EVALUATIONS, partial, 0.0, end);
+        } else {
+            // Turned twice (back again by the end): the bisection below needs only one point on the far side.
+            turn = 0.5 * end;
+        }
+        partial.set(equation, mode, event, false);
+        double gTurn = partial.value(turn);
+        if (gTurn == 0.0 || (gTurn > 0.0) == (g1 > 0.0)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return solver.solve(MAX_EVALUATIONS, partial, turn, end);
     }
 
     private double startAcceleration() {
