@@ -617,6 +617,9 @@ public final class Driver {
     }
 
     private Piece finish(double[] y, DrivingMode mode, double durationS, Piece.Ending ending) {
+        // A piece that ends within rounding of a breakpoint (an event at the target speed a nanometre short of
+        // a lower limit) ends at it: where the next piece begins, and on the side of it the train runs on.
+        y[MotionIntegrator.POSITION] = course.snapToBreakpoint(y[MotionIntegrator.POSITION]);
         piece.mode = mode;
         piece.durationS = durationS;
         piece.ending = ending;
