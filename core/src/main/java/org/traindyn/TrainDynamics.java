@@ -515,6 +515,9 @@ public final class TrainDynamics {
         boolean holds = true;
         double haltS = Double.NaN;
         boolean haltedAtStop = false;
+        double brakingFromS = Double.NaN;
+        double brakingFromM = Double.NaN;
+        double brakingFromMps = Double.NaN;
         for (int guard = 0; tau < horizonS - 1e-12 && guard < MAX_PIECES_PER_PLAN; guard++) {
             double allowed = Double.isNaN(firstS) ? Math.min(horizonS, maxStepS) - tau : horizonS - tau;
             Piece p = d.drive(c, y, st.requiredMps, allowed, maxStepS);
@@ -534,6 +537,11 @@ public final class TrainDynamics {
             } else if ((p.mode() != DrivingMode.CRUISING && p.mode() != DrivingMode.STOPPED)
                     || p.endSpeedMps() != firstEndSpeed) {
                 holds = false;
+            }
+            if (Double.isNaN(brakingFromS) && p.mode() == DrivingMode.BRAKING) {
+                brakingFromS = tau;
+                brakingFromM = p.startPositionM();
+                brakingFromMps = p.startSpeedMps();
             }
             if (Double.isNaN(haltS) && p.endSpeedMps() == 0.0) {
                 haltS = p.mode() == DrivingMode.STOPPED ? tau : tau + dt;
@@ -561,6 +569,10 @@ public final class TrainDynamics {
             double decel = Math.max(c.stopDecelerationMps2(), needed);
             if (firstMode == DrivingMode.BRAKING || needed >= decel) {
                 train.driveMps(0.0, v0);
+            } else if (brakingFromS > 0.0) {
+                // Up to the plan's braking point in one command (the plan may cut it in several pieces), so
+                // that the host's own braking point is the plan's.
+                command(st, v0, brakingFromMps, brakingFromS, brakingFromM - s0);
             } else {
                 command(st, v0, firstEndSpeed, firstS, firstEndM - s0);
             }

@@ -10,6 +10,7 @@ import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.ForceBreakdown;
 import org.traindyn.physics.MassModel;
 import org.traindyn.physics.MotionEquation;
+import org.traindyn.physics.TabulatedTractiveEffort;
 import org.traindyn.physics.PhysicalConstants;
 import org.traindyn.physics.TrackProfile;
 import org.traindyn.physics.TrackResistance;
@@ -50,10 +51,24 @@ public final class Course {
     static final int NO_COMMITMENT = 0;
     static final int BRAKING_FOR_STOP = 1;
     static final int BRAKING_FOR_LIMIT = 2;
+    /** The code of {@link #commitment()} while landing (limits have 2 + 4k). */
+    private static final int LANDING_CODE = 3;
 
     /** Speeds above every limit by this factor are of no interest to braking curves. */
     private static final double CURVE_CAP_FACTOR = 1.01;
     private static final double EPS_M = 1e-9;
+
+    /**
+     * Positions this close are one (rounding): a nanometre, or eight units in the last place where
+     * chainages of thousands of kilometres make that coarser.
+     *
+     * @param positionM a position, m
+     * @return the tolerance, m
+     */
+    static double rounding(double positionM) {
+        // Infinite positions (no stop) compare with the plain nanometre.
+        return Double.isInfinite(positionM) ? EPS_M : Math.max(EPS_M, 8.0 * Math.ulp(positionM));
+    }
 
     private final TrainModel train;
     private final TrackProfile profile;
@@ -69,6 +84,8 @@ public final class Course {
     private final double uniformTrackPermille;
     private final boolean uniform;
     private final double constantDecelerationMps2;
+    /** Speeds of the tractive-effort table, where its slope changes, m/s (none for a smooth effort). */
+    private final double[] effortCornersMps;
 
     private int breakpointCursor;
     private int limitCursor;
@@ -82,6 +99,8 @@ public final class Course {
 
     private int commitment = NO_COMMITMENT;
     private BrakingCurve committedLimit;
+    /** Braking for the stop, the last piece at constant deceleration has begun (it may be cut at breakpoints). */
+    private boolean landing;
 
     private Course(TrainModel train, TrackProfile profile, TrackResistance resistance, SpeedLimitProfile limits,
                    double[] trackBreakpoints, double[] extraBreakpointsM, double uniformTrackPermille) {
@@ -98,6 +117,8 @@ public final class Course {
         this.constantDecelerationMps2 = braking instanceof ConstantDecelerationBraking
                 ? ((ConstantDecelerationBraking) braking).decelerationMps2() : Double.NaN;
         this.capMps = CURVE_CAP_FACTOR * limits.maxLimitMps();
+        this.effortCornersMps = train.tractiveEffort() instanceof TabulatedTractiveEffort
+                ? ((TabulatedTractiveEffort) train.tractiveEffort()).speedsMps() : new double[0];
         double[] all = new double[trackBreakpoints.length + limits.size() + 1 + extraBreakpointsM.length];
         int k = 0;
         for (double x : trackBreakpoints) {
@@ -112,7 +133,7 @@ public final class Course {
         }
         this.breakpoints = Arrays.stream(all).sorted().distinct().toArray();
         this.limitTargets = lowerLimitCurves();
-        this.limitEnvelope = BrakingEnvelope.of(Arrays.asList(limitTargets));
+        this.limitEnvelope = new BrakingEnvelope(limitTargets);
     }
 
     /**
@@ -181,15 +202,83 @@ public final class Course {
         return Arrays.stream(both).sorted().distinct().toArray();
     }
 
+    /**
+     * The braking curves the train must keep below, those that matter: one for each lower limit at its
+     * start, and, where the brakes cannot hold the limit (full braking at the limit still speeds the train
+     * up on a fall), one at the end of each such stretch, at its limit: a train that enters the stretch on
+     * that curve leaves it at the limit, and one that entered faster would exceed it. Built from the last
+     * target back: a target below the curve of a later one is covered by that curve and dropped, and each
+     * numeric curve is integrated only back to the previous target (extended past the targets it covers),
+     * so that the work over a line grows with its length.
+     */
     private BrakingCurve[] lowerLimitCurves() {
-        List<BrakingCurve> targets = new ArrayList<>();
-        double from = limits.startM(0);
+        List<double[]> specs = new ArrayList<>();
         for (int i = 1; i < limits.size(); i++) {
             if (limits.limitMps(i) < limits.limitMps(i - 1)) {
-                targets.add(curve(limits.startM(i), limits.limitMps(i), from));
+                specs.add(new double[] {limits.startM(i), limits.limitMps(i)});
             }
         }
-        return targets.toArray(new BrakingCurve[0]);
+        if (Double.isNaN(constantDecelerationMps2)) {
+            addUnholdableStretches(specs);
+        }
+        // By position, and at one position the lower speed last, so that it governs and the other is dropped.
+        specs.sort((a, b) -> a[0] != b[0] ? Double.compare(a[0], b[0]) : Double.compare(b[1], a[1]));
+        double start = limits.startM(0);
+        List<BrakingCurve> relevant = new ArrayList<>();
+        BrakingCurve governing = null;
+        for (int i = specs.size() - 1; i >= 0; i--) {
+            double x = specs.get(i)[0];
+            double w = specs.get(i)[1];
+            if (governing != null) {
+                extend(governing, x);
+                if (governing.speedAt(x) <= w) {
+                    continue;
+                }
+            }
+            governing = curve(x, w, i > 0 ? specs.get(i - 1)[0] : start);
+            relevant.add(governing);
+        }
+        if (governing != null) {
+            extend(governing, start);
+        }
+        java.util.Collections.reverse(relevant);
+        return relevant.toArray(new BrakingCurve[0]);
+    }
+
+    private static void extend(BrakingCurve curve, double fromM) {
+        if (curve instanceof BrakingCurve.Numeric) {
+            ((BrakingCurve.Numeric) curve).extendTo(fromM);
+        }
+    }
+
+    /**
+     * Adds a target at the end of each stretch where full braking at the limit still accelerates the train
+     * (a braking force weaker than the fall). The stretches between changes of limit and of track
+     * resistance have one limit and a resistance linear in position (constant for the point mass), so the
+     * braking acceleration at the limit is linear there: the part where it is positive is an interval, and
+     * the target lies where it ends, at the limit.
+     */
+    private void addUnholdableStretches(List<double[]> specs) {
+        double[] x = breakpoints;
+        double end = limits.endM(limits.size() - 1);
+        int k = 0;
+        for (int i = 0; i + 1 < x.length && x[i] < end; i++) {
+            double a = x[i];
+            double b = Math.min(x[i + 1], end);
+            if (!(b > a)) {
+                continue;
+            }
+            k = limits.indexAt(0.5 * (a + b), k);
+            double lim = limits.limitMps(k);
+            double eps = rounding(b);
+            double fa = brakingEquation.acceleration(DrivingMode.BRAKING, Math.min(a + eps, 0.5 * (a + b)), lim);
+            double fb = brakingEquation.acceleration(DrivingMode.BRAKING, Math.max(b - eps, 0.5 * (a + b)), lim);
+            if (fb > 0.0) {
+                specs.add(new double[] {b, lim});
+            } else if (fa > 0.0) {
+                specs.add(new double[] {a + (b - a) * fa / (fa - fb), lim});
+            }
+        }
     }
 
     private BrakingCurve curve(double targetM, double targetSpeedMps, double fromM) {
@@ -212,6 +301,11 @@ public final class Course {
     public void setStop(double positionM, StopKind kind, double headM, double speedMps) {
         if (Double.isNaN(positionM)) {
             throw new IllegalArgumentException("stop position must be a number of metres or +inf, was NaN");
+        }
+        if (landing && Math.abs(positionM - stopM) > rounding(positionM)) {
+            // The last piece was for a stop point that has moved (the rear of the train ahead): it ends, and
+            // the driver decides again whether to brake for the new one.
+            landing = false;
         }
         stopM = positionM;
         stopKind = Checks.notNull("stop kind", kind);
@@ -238,9 +332,13 @@ public final class Course {
             stopCurve = uniformStop;
             return;
         }
-        if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > EPS_M * Math.max(1.0, Math.abs(positionM))) {
-            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, limits.startM(0), capMps,
-                    trackBreakpoints);
+        // The curve is needed only from where the train is (trains run forwards); a curve kept for the same
+        // stop is extended if the train is further back than it reaches.
+        double fromM = Math.max(limits.startM(0), Math.min(headM, positionM) - 1.0);
+        if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > rounding(positionM)) {
+            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, fromM, capMps, trackBreakpoints);
+        } else if (fixedStop.coveredFromM() > fromM) {
+            fixedStop.extendTo(fromM);
         }
         stopCurve = fixedStop;
     }
@@ -257,6 +355,84 @@ public final class Course {
         double r1 = train.vehicleResistance().forceN(Math.max(0.0, speedMps));
         double decel = -train.braking().brakingAcceleration(-(Math.min(r0, r1) + trackN), train.equivalentMassKg());
         return Math.max(1e-3, decel);
+    }
+
+    /**
+     * A target that no train can meet from a position on, its brakes being weaker than a fall before it:
+     * full braking speeds the train up even from a standstill.
+     */
+    public static final class Unreachable {
+        private final double positionM;
+        private final double targetM;
+        private final double targetSpeedMps;
+        private final double accelerationMps2;
+
+        Unreachable(double positionM, double targetM, double targetSpeedMps, double accelerationMps2) {
+            this.positionM = positionM;
+            this.targetM = targetM;
+            this.targetSpeedMps = targetSpeedMps;
+            this.accelerationMps2 = accelerationMps2;
+        }
+
+        /** @return where even a train at rest, braking fully, would arrive at the target too fast, m */
+        public double positionM() {
+            return positionM;
+        }
+
+        /** @return where the speed must be met: a lower limit's start, the end of a fall, the stop, m */
+        public double targetM() {
+            return targetM;
+        }
+
+        /** @return the speed to have there at most, m/s (0 for a stop) */
+        public double targetSpeedMps() {
+            return targetSpeedMps;
+        }
+
+        /** @return the acceleration under full braking at rest just after {@link #positionM()}, m/s², positive */
+        public double accelerationMps2() {
+            return accelerationMps2;
+        }
+    }
+
+    /**
+     * The first braking curve of a lower limit, or of a stretch whose limit the brakes cannot hold, that no
+     * train starting at a position can keep to.
+     *
+     * @param fromM where the train starts, m
+     * @return the target, or null if every one can be met
+     */
+    public Unreachable unreachableLimit(double fromM) {
+        for (BrakingCurve c : limitTargets) {
+            Unreachable u = unreachable(c, fromM);
+            if (u != null) {
+                return u;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * Whether the stop point set last can be met by a train starting at a position.
+     *
+     * @param fromM where the train starts, m
+     * @return the stop as a target that cannot be met, or null if it can
+     */
+    public Unreachable unreachableStop(double fromM) {
+        return stopCurve == null ? null : unreachable(stopCurve, fromM);
+    }
+
+    private Unreachable unreachable(BrakingCurve c, double fromM) {
+        if (!(c instanceof BrakingCurve.Numeric)) {
+            return null;
+        }
+        double u = ((BrakingCurve.Numeric) c).unbrakeableBeforeM();
+        if (!(u > fromM)) {
+            return null;
+        }
+        double probe = Math.min(c.targetM(), u + 1e-6 * Math.max(1.0, Math.abs(u)));
+        return new Unreachable(u, c.targetM(), c.targetSpeedMps(),
+                brakingEquation.acceleration(DrivingMode.BRAKING, probe, 0.0));
     }
 
     /** @return where the train must stand, m (+∞ if nowhere) */
@@ -277,7 +453,7 @@ public final class Course {
      * @return the limit, m/s
      */
     public double limitAt(double positionM) {
-        limitCursor = limits.indexAt(positionM + EPS_M, limitCursor);
+        limitCursor = limits.indexAt(positionM + rounding(positionM), limitCursor);
         return limits.limitMps(limitCursor);
     }
 
@@ -316,6 +492,9 @@ public final class Course {
      * @return an opaque code
      */
     public int commitment() {
+        if (commitment == BRAKING_FOR_STOP && landing) {
+            return LANDING_CODE;
+        }
         if (commitment != BRAKING_FOR_LIMIT) {
             return commitment;
         }
@@ -326,6 +505,12 @@ public final class Course {
      * @param code a value returned by {@link #commitment()} on this course
      */
     public void restoreCommitment(int code) {
+        landing = code == LANDING_CODE;
+        if (landing) {
+            commitment = BRAKING_FOR_STOP;
+            committedLimit = null;
+            return;
+        }
         commitment = code >= BRAKING_FOR_LIMIT ? BRAKING_FOR_LIMIT : code;
         committedLimit = code >= BRAKING_FOR_LIMIT ? limitTargets[(code - BRAKING_FOR_LIMIT) / 4] : null;
     }
@@ -349,37 +534,59 @@ public final class Course {
      * @return the breakpoint, or the position itself
      */
     double snapToBreakpoint(double positionM) {
-        nextBreakpointAfter(positionM - 2 * EPS_M);
+        double eps = rounding(positionM);
+        nextBreakpointAfter(positionM - 2 * eps);
         int i = breakpointCursor;
-        if (i < breakpoints.length && Math.abs(breakpoints[i] - positionM) <= EPS_M) {
+        if (i < breakpoints.length && Math.abs(breakpoints[i] - positionM) <= eps) {
             return breakpoints[i];
         }
-        return Math.abs(stopM - positionM) <= EPS_M ? stopM : positionM;
+        return Math.abs(stopM - positionM) <= eps ? stopM : positionM;
     }
 
     /** The first place after a position where a step must end: a change of resistance or limit, or the stop. */
     double nextBreakpointAfter(double positionM) {
         int i = breakpointCursor;
-        while (i > 0 && breakpoints[i - 1] > positionM + EPS_M) {
+        double eps = rounding(positionM);
+        while (i > 0 && breakpoints[i - 1] > positionM + eps) {
             i--;
         }
-        while (i < breakpoints.length && breakpoints[i] <= positionM + EPS_M) {
+        while (i < breakpoints.length && breakpoints[i] <= positionM + eps) {
             i++;
         }
         breakpointCursor = i;
         double next = i < breakpoints.length ? breakpoints[i] : Double.POSITIVE_INFINITY;
-        return stopM > positionM + EPS_M ? Math.min(next, stopM) : next;
+        if (!(stopM > positionM + eps)) {
+            return next;
+        }
+        // A breakpoint within rounding before the stop (a rear point of interest one train length before it,
+        // say) is the stop: a step must not end an ulp short of it with a speed of 1e-13 m/s left.
+        return next < stopM - rounding(stopM) ? next : stopM;
+    }
+
+    /** The highest speed of the tractive-effort table below a speed, m/s (−∞ if none). */
+    double effortCornerBelow(double speedMps) {
+        int i = Arrays.binarySearch(effortCornersMps, speedMps);
+        i = i >= 0 ? i - 1 : -i - 2;
+        return i >= 0 ? effortCornersMps[i] : Double.NEGATIVE_INFINITY;
+    }
+
+    /** The lowest speed of the tractive-effort table above a speed, m/s (+∞ if none). */
+    double effortCornerAbove(double speedMps) {
+        int i = Arrays.binarySearch(effortCornersMps, speedMps);
+        i = i >= 0 ? i + 1 : -i - 1;
+        return i < effortCornersMps.length ? effortCornersMps[i] : Double.POSITIVE_INFINITY;
     }
 
     /** Moves the envelope of the lower limits to a position; call before {@link #envelopeAt} in a step. */
     void locate(double positionM) {
-        limitEnvelope.advanceTo(positionM + EPS_M);
+        limitEnvelope.advanceTo(positionM + rounding(positionM));
     }
 
     /**
-     * The lowest braking curve ahead (lower limits and the stop) at a position, m/s. Beyond its
-     * target a curve keeps its target speed (0 beyond the stop), so that the braking point's
-     * switching function stays continuous and monotonic over a whole step and no crossing is missed.
+     * The lowest braking curve ahead (lower limits and the stop) at a position, m/s. At and beyond the stop
+     * point it is the stop's speed, 0: a step that would carry the train past the stop point crosses the
+     * stop's braking curve, whether it ends beyond it or at it (a breakpoint). Beyond its
+     * target a limit's curve keeps its target speed, so that the switching function stays continuous.
      */
     double envelopeAt(double positionM) {
         double limit = limitEnvelope.speedAt(positionM);
@@ -392,7 +599,7 @@ public final class Course {
     }
 
     BrakingCurve governingLimitCurve(double positionM) {
-        return limitEnvelope.advanceTo(positionM + EPS_M);
+        return limitEnvelope.advanceTo(positionM + rounding(positionM));
     }
 
     BrakingCurve stopCurve() {
@@ -431,15 +638,29 @@ public final class Course {
     public void commitToStop() {
         commitment = BRAKING_FOR_STOP;
         committedLimit = null;
+        landing = false;
     }
 
     void commitToLimit(BrakingCurve curve) {
         commitment = BRAKING_FOR_LIMIT;
         committedLimit = curve;
+        landing = false;
+    }
+
+    /** The last piece to the stop has begun: it goes on at its constant deceleration until the halt. */
+    void startLanding() {
+        commitment = BRAKING_FOR_STOP;
+        committedLimit = null;
+        landing = true;
+    }
+
+    boolean isLanding() {
+        return landing && commitment == BRAKING_FOR_STOP;
     }
 
     void release() {
         commitment = NO_COMMITMENT;
         committedLimit = null;
+        landing = false;
     }
 }

@@ -13,9 +13,13 @@ import org.traindyn.physics.VehicleResistance;
 public final class Trajectory {
 
     private static final DrivingMode[] MODES = DrivingMode.values();
+    /** Flag in a mode byte: the interval runs at a constant acceleration. */
+    private static final int CONSTANT = 0x40;
 
     private final MotionEquation equation;
     private final VehicleResistance vehicleResistance;
+    /** False for a calculation whose outputs need no samples: nothing is stored, the work and memory stay bounded. */
+    private final boolean kept;
     private int size;
     private double[] timeS;
     private double[] positionM;
@@ -25,18 +29,28 @@ public final class Trajectory {
     /**
      * @param equation forces of the run, to compute accelerations and forces at samples when asked
      * @param expectedSamples room to reserve
+     * @param kept whether samples are stored at all
      */
-    Trajectory(MotionEquation equation, int expectedSamples) {
+    Trajectory(MotionEquation equation, int expectedSamples, boolean kept) {
         this.equation = equation;
         this.vehicleResistance = equation.train().vehicleResistance();
-        int n = Math.max(16, expectedSamples);
+        this.kept = kept;
+        int n = kept ? Math.max(16, expectedSamples) : 0;
         timeS = new double[n];
         positionM = new double[n];
         speedMps = new double[n];
         mode = new byte[n];
     }
 
+    /** @return whether the samples were kept (see {@link RunningTimeCalculator#withTrajectory}) */
+    boolean isKept() {
+        return kept;
+    }
+
     void add(double t, double s, double v, DrivingMode m) {
+        if (!kept) {
+            return;
+        }
         if (size == timeS.length) {
             grow();
         }
@@ -49,11 +63,23 @@ public final class Trajectory {
 
     /** The mode of the interval that starts at the last sample, once the next step has chosen it. */
     void relabelLast(DrivingMode m) {
-        mode[size - 1] = (byte) m.ordinal();
+        if (kept) {
+            mode[size - 1] = (byte) m.ordinal();
+        }
+    }
+
+    /**
+     * The mode of the interval that starts at the last sample, and whether the speed changes at a constant
+     * rate over it (a cruise, a crawl at the balancing speed, the last piece to a stop).
+     */
+    void relabelLast(DrivingMode m, boolean constantAcceleration) {
+        if (kept) {
+            mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0));
+        }
     }
 
     private void grow() {
-        int n = size * 2;
+        int n = Math.max(16, size * 2);
         timeS = Arrays.copyOf(timeS, n);
         positionM = Arrays.copyOf(positionM, n);
         speedMps = Arrays.copyOf(speedMps, n);
@@ -94,14 +120,30 @@ public final class Trajectory {
      * @return driving mode from this sample on
      */
     public DrivingMode mode(int i) {
-        return MODES[mode[i]];
+        return MODES[mode[i] & ~CONSTANT];
+    }
+
+    /**
+     * Whether the speed changes at a constant rate from this sample to the next: a cruise, a crawl at full
+     * traction at the balancing speed, or the last piece to a stop (at the constant deceleration that stands
+     * the train exactly there). Such an interval's distance is exactly its mean speed times its time.
+     *
+     * @param i sample index
+     * @return true for an interval of constant acceleration
+     */
+    public boolean isConstantAcceleration(int i) {
+        return (mode[i] & CONSTANT) != 0;
     }
 
     /**
      * @param i sample index
-     * @return acceleration in the sample's mode, m/s²
+     * @return acceleration from the sample on, m/s²: the forces' in the sample's mode, or the constant rate of
+     *         an interval of {@link #isConstantAcceleration constant acceleration}
      */
     public double accelerationMps2(int i) {
+        if (isConstantAcceleration(i) && i + 1 < size && timeS[i + 1] > timeS[i]) {
+            return (speedMps[i + 1] - speedMps[i]) / (timeS[i + 1] - timeS[i]);
+        }
         return equation.acceleration(mode(i), positionM[i], speedMps[i]);
     }
 
