@@ -11,9 +11,11 @@ import java.util.function.Consumer;
 
 /**
  * Which stretches of track the trains (any occupant objects) cover from head to tail, in one
- * simulation. Each track keeps a small list of occupied offset intervals; moving an occupant reuses
- * its interval objects, so steady-state updates and look-ahead queries do not allocate. Occupants
- * are compared by identity. Not thread-safe: one occupancy per simulation.
+ * simulation. Each track keeps its occupied offset intervals sorted by position, so that the
+ * occupant ahead of a place and the overlaps of a piece are found among its neighbours (binary
+ * search) rather than by looking at every occupant of the track; moving an occupant along its
+ * tracks moves its interval objects in place, so steady-state updates and look-ahead queries do not
+ * allocate. Occupants are compared by identity. Not thread-safe: one occupancy per simulation.
  */
 public final class NetworkOccupancy {
 
@@ -90,12 +92,12 @@ public final class NetworkOccupancy {
         if (occ == null) {
             occ = new Occupant(occupant);
             byOwner.put(occupant, occ);
-        } else {
-            occ.clear();
         }
         occ.route = route;
         occ.headM = head;
         occ.lengthM = lengthM;
+        // A train moving along its route mostly stays on the same tracks: its pieces move in place.
+        occ.begin();
         int last = route.legIndexAt(head);
         for (int i = route.legIndexAt(tail); i <= last; i++) {
             TrackRoute.Leg l = route.leg(i);
@@ -104,9 +106,10 @@ public final class NetworkOccupancy {
             if (b - a > 0.0) {
                 double oa = l.offsetAt(a);
                 double ob = l.offsetAt(b);
-                occ.add(slots(l.track()), Math.max(Math.min(oa, ob), 0.0), Math.min(Math.max(oa, ob), l.track().length()));
+                occ.put(this, l.track(), Math.max(Math.min(oa, ob), 0.0), Math.min(Math.max(oa, ob), l.track().length()));
             }
         }
+        occ.end();
         for (int i = 0; i < occ.count; i++) {
             reportOverlaps(occ.pieces[i]);
         }
@@ -200,25 +203,87 @@ public final class NetworkOccupancy {
                 break;
             }
             Slots s = byTrack.get(l.track());
-            if (s == null) {
+            if (s == null || s.list.size() == 0) {
                 continue;
             }
-            for (int j = 0; j < s.size; j++) {
-                Piece p = s.items[j];
-                if (p.occupant.owner == ignored) {
-                    continue;
-                }
-                double a = l.distanceAt(p.lo);
-                double b = l.distanceAt(p.hi);
-                double lo = Math.min(a, b);
-                double hi = Math.max(a, b);
-                if (hi > head && lo <= limit && Math.max(lo, head) - head < best) {
-                    best = Math.max(lo, head) - head;
-                    lastAhead = p.occupant.owner;
-                }
+            double found = l.direction() == Direction.FORWARD ? nearestAfter(s.list, l, head, limit, ignored)
+                    : nearestBefore(s.list, l, head, limit, ignored);
+            if (found < best) {
+                best = found;
             }
         }
         return best;
+    }
+
+
+    /**
+     * On a leg run towards the track's END: the least {@code max(lo, head) − head} over the pieces (of
+     * others) that reach beyond the head and begin within the limit, in route distances; sets
+     * {@link #lastAhead}. Pieces over the head are found among those that may reach it, the first
+     * one beyond it by binary search.
+     */
+    private double nearestAfter(SortedIntervals<Piece> list, TrackRoute.Leg l, double head, double limit,
+                                Object ignored) {
+        double h = l.offsetAt(head);
+        int beyond = list.firstWithLoAbove(h);
+        for (int j = list.firstThatMayReach(h); j < beyond; j++) {
+            Piece p = list.get(j);
+            if (p.occupant.owner != ignored && l.distanceAt(p.hi) > head && l.distanceAt(p.lo) <= limit) {
+                return found(p, Math.max(l.distanceAt(p.lo), head) - head);
+            }
+        }
+        for (int j = beyond; j < list.size(); j++) {
+            Piece p = list.get(j);
+            if (p.occupant.owner == ignored) {
+                continue;
+            }
+            double lo = l.distanceAt(p.lo);
+            if (lo > limit) {
+                break;
+            }
+            if (l.distanceAt(p.hi) > head) {
+                return found(p, Math.max(lo, head) - head);
+            }
+        }
+        return Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * On a leg run towards the track's START: route distance grows as the offset falls, so the nearest
+     * piece ahead is the one whose upper end is highest below the head (or that covers the head).
+     */
+    private double nearestBefore(SortedIntervals<Piece> list, TrackRoute.Leg l, double head, double limit,
+                                 Object ignored) {
+        double h = l.offsetAt(head);
+        double bestHi = Double.NEGATIVE_INFINITY;
+        Piece best = null;
+        // Candidates begin below the head; scanning down, none begins low enough to beat bestHi once
+        // lo + the longest length falls to it.
+        for (int j = list.firstWithLoAbove(h) - 1; j >= 0; j--) {
+            Piece p = list.get(j);
+            if (p.lo + list.maxLength() < bestHi) {
+                break;
+            }
+            if (p.occupant.owner == ignored) {
+                continue;
+            }
+            double lo = l.distanceAt(p.hi); // the piece's near end, in route distance
+            double hi = l.distanceAt(p.lo);
+            if (hi > head && lo <= limit) {
+                double at = Math.min(p.hi, h);
+                if (at > bestHi || (at == bestHi && best != null && p.index < best.index)) {
+                    bestHi = at;
+                    best = p;
+                }
+            }
+        }
+        return best == null ? Double.POSITIVE_INFINITY
+                : found(best, Math.max(l.distanceAt(best.hi), head) - head);
+    }
+
+    private double found(Piece p, double distanceM) {
+        lastAhead = p.occupant.owner;
+        return distanceM;
     }
 
     /**
@@ -247,8 +312,9 @@ public final class NetworkOccupancy {
         }
         double lo = Math.min(fromOffsetM, toOffsetM);
         double hi = Math.max(fromOffsetM, toOffsetM);
-        for (int j = 0; j < s.size; j++) {
-            Piece p = s.items[j];
+        SortedIntervals<Piece> list = s.list;
+        for (int j = list.firstThatMayReach(lo); j < list.size() && list.get(j).lo < hi; j++) {
+            Piece p = list.get(j);
             if (p.occupant.owner != ignored && Math.min(hi, p.hi) - Math.max(lo, p.lo) > OVERLAP_TOLERANCE_M) {
                 return false;
             }
@@ -265,8 +331,8 @@ public final class NetworkOccupancy {
     public List<Object> occupantsOn(RailwayTrack track) {
         List<Object> list = new ArrayList<>();
         Slots s = byTrack.get(track);
-        for (int j = 0; s != null && j < s.size; j++) {
-            Object o = s.items[j].occupant.owner;
+        for (int j = 0; s != null && j < s.list.size(); j++) {
+            Object o = s.list.get(j).occupant.owner;
             if (!containsIdentity(list, o)) {
                 list.add(o);
             }
@@ -283,9 +349,11 @@ public final class NetworkOccupancy {
         List<Collision> list = new ArrayList<>();
         for (RailwayTrack t : network.tracks()) {
             Slots s = byTrack.get(t);
-            for (int i = 0; s != null && i < s.size; i++) {
-                for (int j = i + 1; j < s.size; j++) {
-                    Collision c = overlap(s.items[i], s.items[j]);
+            for (int i = 0; s != null && i < s.list.size(); i++) {
+                // Sorted by lower end: only the pieces that begin before this one ends can overlap it.
+                Piece a = s.list.get(i);
+                for (int j = i + 1; j < s.list.size() && s.list.get(j).lo < a.hi; j++) {
+                    Collision c = overlap(a, s.list.get(j));
                     if (c != null) {
                         list.add(c);
                     }
@@ -296,9 +364,9 @@ public final class NetworkOccupancy {
     }
 
     private void reportOverlaps(Piece mine) {
-        Slots s = mine.slots;
-        for (int j = 0; j < s.size; j++) {
-            Collision c = overlap(mine, s.items[j]);
+        SortedIntervals<Piece> list = mine.slots.list;
+        for (int j = list.firstThatMayReach(mine.lo); j < list.size() && list.get(j).lo < mine.hi; j++) {
+            Collision c = overlap(mine, list.get(j));
             if (c != null) {
                 collisionHandler.accept(c);
             }
@@ -348,12 +416,26 @@ public final class NetworkOccupancy {
         double lengthM;
         Piece[] pieces = new Piece[2];
         int count;
+        /** Pieces set so far by the update under way ({@link #begin} … {@link #end}). */
+        private int cursor;
 
         Occupant(Object owner) {
             this.owner = owner;
         }
 
-        void add(Slots slots, double lo, double hi) {
+        /** Starts an update: the pieces are set again in order, those on the same track as before in place. */
+        void begin() {
+            cursor = 0;
+        }
+
+        void put(NetworkOccupancy occupancy, RailwayTrack track, double lo, double hi) {
+            if (cursor < count && pieces[cursor].slots.track == track) {
+                Piece p = pieces[cursor++];
+                p.slots.list.move(p, lo, hi);
+                return;
+            }
+            // The train has come onto another track (or left one): the rest is laid anew.
+            truncate(cursor);
             if (count == pieces.length) {
                 pieces = Arrays.copyOf(pieces, count * 2);
             }
@@ -363,58 +445,48 @@ public final class NetworkOccupancy {
                 pieces[count] = p;
             }
             count++;
+            cursor = count;
             p.lo = lo;
             p.hi = hi;
-            slots.add(p);
+            p.slots = occupancy.slots(track);
+            p.slots.list.add(p);
+        }
+
+        /** Ends an update: pieces not set again (tracks left behind) are removed. */
+        void end() {
+            truncate(cursor);
+        }
+
+        private void truncate(int keep) {
+            for (int i = keep; i < count; i++) {
+                pieces[i].slots.list.remove(pieces[i]);
+                pieces[i].slots = null;
+            }
+            count = Math.min(count, keep);
         }
 
         void clear() {
-            for (int i = 0; i < count; i++) {
-                pieces[i].slots.remove(pieces[i]);
-            }
-            count = 0;
+            truncate(0);
         }
     }
 
     /** The interval [lo, hi] of track offsets, in metres, that one occupant covers on one track. */
-    private static final class Piece {
+    private static final class Piece extends SortedIntervals.Interval {
         final Occupant occupant;
         Slots slots;
-        int slot;
-        double lo;
-        double hi;
 
         Piece(Occupant occupant) {
             this.occupant = occupant;
         }
     }
 
-    /** The pieces on one track; unordered, removal by swapping in the last one. */
+    /** The pieces on one track, sorted by their lower ends. */
     private static final class Slots {
         final RailwayTrack track;
-        Piece[] items = new Piece[4];
-        int size;
+        final SortedIntervals<Piece> list = new SortedIntervals<>();
 
         Slots(RailwayTrack track) {
             this.track = track;
-        }
-
-        void add(Piece p) {
-            if (size == items.length) {
-                items = Arrays.copyOf(items, size * 2);
-            }
-            p.slots = this;
-            p.slot = size;
-            items[size++] = p;
-        }
-
-        void remove(Piece p) {
-            int i = p.slot;
-            Piece last = items[--size];
-            items[i] = last;
-            last.slot = i;
-            items[size] = null;
-            p.slots = null;
         }
     }
 }

@@ -1,0 +1,163 @@
+package org.traindyn.network;
+
+import java.util.Arrays;
+
+/**
+ * The intervals of track offsets on one track (occupied or reserved stretches), kept sorted by their
+ * lower end, so that the neighbours of a place are found by binary search rather than by looking at
+ * every interval on the track. An interval that moves along the track keeps its place in the order
+ * by swapping with a neighbour it passes (trains on one track do not pass each other, so this costs
+ * nothing in steady state). Stretches that overlap are found through the longest interval held so
+ * far: nothing that begins more than that before a place can reach it.
+ *
+ * <p>Insertion and removal shift the array (fast for the few hundred intervals a track holds, and
+ * done only when a train comes onto or leaves a track); moving, querying and iterating allocate nothing.
+ *
+ * @param <T> the kind of interval
+ */
+final class SortedIntervals<T extends SortedIntervals.Interval> {
+
+    /** An interval [lo, hi] of track offsets, metres, with its slot in the sorted array. */
+    abstract static class Interval {
+        double lo;
+        double hi;
+        /** Index in {@link #items} of the list holding it, -1 when in none. */
+        int index = -1;
+    }
+
+    private Interval[] items = new Interval[4];
+    private int size;
+    /** No interval held since the list was last empty was longer than this, m. */
+    private double maxLength;
+
+    /** @return the number of intervals */
+    int size() {
+        return size;
+    }
+
+    /**
+     * @param i position in the order, 0 … size − 1
+     * @return the interval there
+     */
+    @SuppressWarnings("unchecked")
+    T get(int i) {
+        return (T) items[i];
+    }
+
+    /** @return no interval since the list was last empty was longer, m */
+    double maxLength() {
+        return maxLength;
+    }
+
+    /**
+     * Inserts an interval in its place.
+     *
+     * @param x an interval in no list, its lo and hi set
+     */
+    void add(T x) {
+        if (size == items.length) {
+            items = Arrays.copyOf(items, size * 2);
+        }
+        int at = firstWithLoAbove(x.lo);
+        System.arraycopy(items, at, items, at + 1, size - at);
+        items[at] = x;
+        size++;
+        for (int i = at; i < size; i++) {
+            items[i].index = i;
+        }
+        grown(x);
+    }
+
+    /**
+     * Removes an interval.
+     *
+     * @param x an interval of this list
+     */
+    void remove(T x) {
+        int at = x.index;
+        System.arraycopy(items, at + 1, items, at, size - at - 1);
+        size--;
+        items[size] = null;
+        for (int i = at; i < size; i++) {
+            items[i].index = i;
+        }
+        x.index = -1;
+        if (size == 0) {
+            maxLength = 0.0;
+        }
+    }
+
+    /**
+     * Sets new ends of an interval of this list and moves it to its place in the order.
+     *
+     * @param x an interval of this list
+     * @param lo its new lower end, m
+     * @param hi its new upper end, m
+     */
+    void move(T x, double lo, double hi) {
+        x.lo = lo;
+        x.hi = hi;
+        grown(x);
+        int i = x.index;
+        while (i > 0 && items[i - 1].lo > lo) {
+            Interval y = items[i - 1];
+            items[i] = y;
+            y.index = i;
+            i--;
+        }
+        while (i + 1 < size && items[i + 1].lo < lo) {
+            Interval y = items[i + 1];
+            items[i] = y;
+            y.index = i;
+            i++;
+        }
+        items[i] = x;
+        x.index = i;
+    }
+
+    private void grown(Interval x) {
+        maxLength = Math.max(maxLength, x.hi - x.lo);
+    }
+
+    /**
+     * The first position whose interval begins above an offset (binary search).
+     *
+     * @param offsetM track offset, m
+     * @return 0 … size
+     */
+    int firstWithLoAbove(double offsetM) {
+        int a = 0;
+        int b = size;
+        while (a < b) {
+            int m = (a + b) >>> 1;
+            if (items[m].lo > offsetM) {
+                b = m;
+            } else {
+                a = m + 1;
+            }
+        }
+        return a;
+    }
+
+    /**
+     * The first position from which on intervals may reach above an offset: every interval before it
+     * ends at or below the offset (those that begin more than the longest length before it).
+     *
+     * @param offsetM track offset, m
+     * @return 0 … size
+     */
+    int firstThatMayReach(double offsetM) {
+        int a = 0;
+        int b = size;
+        double from = offsetM - maxLength;
+        while (a < b) {
+            int m = (a + b) >>> 1;
+            if (items[m].lo >= from) {
+                b = m;
+            } else {
+                a = m + 1;
+            }
+        }
+        return a;
+    }
+}
