@@ -24,8 +24,10 @@ public final class Interlocking {
 
     private final RailwayNetwork network;
     private final Map<Object, Holder> holders = new IdentityHashMap<>();
-    private final Map<RailwayTrack, List<Piece>> byTrack = new IdentityHashMap<>();
+    private final Map<RailwayTrack, TrackReservations> byTrack = new IdentityHashMap<>();
     private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
+    /** Notes what {@link #isFree} meets, reused (it holds nothing). */
+    private final Holder probe = new Holder(this);
 
     /**
      * @param network the network whose tracks are reserved
@@ -40,29 +42,68 @@ public final class Interlocking {
         final List<Piece> pieces = new ArrayList<>();
         final List<Lock> locks = new ArrayList<>();
         final List<Object> blockers = new ArrayList<>();
-        String refusal = "";
+        /** What the last refused request met first, kept as parts and put into words only when asked. */
+        RailwayTrack refusedTrack;
+        RailwaySwitch refusedSwitch;
+        double refusedLo;
+        double refusedHi;
+        Object refusedBy;
 
         Holder(Object owner) {
             this.owner = owner;
         }
+
+        void clearRefusal() {
+            blockers.clear();
+            refusedTrack = null;
+            refusedSwitch = null;
+            refusedBy = null;
+        }
+
+        String refusal() {
+            if (refusedBy == null) {
+                return "";
+            }
+            String what = refusedSwitch != null ? "switch " + refusedSwitch.id()
+                    : String.format(Locale.ROOT, "%s %.1f-%.1f m", refusedTrack.id(), refusedLo, refusedHi);
+            return what + " (" + refusedBy + ")";
+        }
+    }
+
+    /**
+     * The reservations of one track, sorted by position, in three lists: blocks, and moving-block
+     * stretches of each direction. Within each list and between lists nothing conflicting overlaps
+     * (moving-block stretches of one direction may overlap one another), so a request of a
+     * moving-block stretch with no block and nothing of the other direction on the track meets no
+     * conflict there at all, and otherwise only the reservations near it are looked at.
+     */
+    private static final class TrackReservations {
+        final SortedIntervals<Piece> blocks = new SortedIntervals<>();
+        final SortedIntervals<Piece> forward = new SortedIntervals<>();
+        final SortedIntervals<Piece> backward = new SortedIntervals<>();
+
+        SortedIntervals<Piece> listOf(boolean exclusive, Direction direction) {
+            return exclusive ? blocks : direction == Direction.FORWARD ? forward : backward;
+        }
     }
 
     /** A reserved interval of track offsets, for one direction of travel. */
-    private static final class Piece {
+    private static final class Piece extends SortedIntervals.Interval {
         final Holder holder;
         final RailwayTrack track;
-        double lo;
-        double hi;
         final Direction direction;
         final boolean exclusive;
+        final SortedIntervals<Piece> list;
 
-        Piece(Holder holder, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive) {
+        Piece(Holder holder, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive,
+              SortedIntervals<Piece> list) {
             this.holder = holder;
             this.track = track;
             this.lo = lo;
             this.hi = hi;
             this.direction = direction;
             this.exclusive = exclusive;
+            this.list = list;
         }
     }
 
@@ -105,8 +146,7 @@ public final class Interlocking {
      */
     public boolean reserveBlock(Object owner, TrackRoute route, double fromM, double toM) {
         Holder h = holder(owner);
-        h.blockers.clear();
-        h.refusal = "";
+        h.clearRefusal();
         double reach = firstConflict(h, route, fromM, toM, true);
         if (reach < toM - TOLERANCE_M) {
             return false;
@@ -127,8 +167,7 @@ public final class Interlocking {
      */
     public double reserveAsFarAsFree(Object owner, TrackRoute route, double fromM, double toM) {
         Holder h = holder(owner);
-        h.blockers.clear();
-        h.refusal = "";
+        h.clearRefusal();
         double reach = Math.max(fromM, Math.min(toM, firstConflict(h, route, fromM, toM, false)));
         if (reach > fromM + TOLERANCE_M) {
             add(h, route, fromM, reach, false);
@@ -148,14 +187,9 @@ public final class Interlocking {
      */
     public boolean isFree(Object owner, TrackRoute route, double fromM, double toM, boolean exclusive) {
         Holder h = holders.get(owner);
-        Holder probe = h != null ? h : new Holder(owner);
-        List<Object> saved = new ArrayList<>(probe.blockers);
-        String savedRefusal = probe.refusal;
-        boolean free = firstConflict(probe, route, fromM, toM, exclusive) >= toM - TOLERANCE_M;
-        probe.blockers.clear();
-        probe.blockers.addAll(saved);
-        probe.refusal = savedRefusal;
-        return free;
+        // Findings go to a probe, so that asking changes nothing of what the owner's last request met.
+        probe.clearRefusal();
+        return firstConflict(probe, route, fromM, toM, exclusive, h == null ? probe : h) >= toM - TOLERANCE_M;
     }
 
     /**
@@ -163,6 +197,11 @@ public final class Interlocking {
      * owners in the way; +∞ if none.
      */
     private double firstConflict(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
+        return firstConflict(h, route, fromM, toM, exclusive, h);
+    }
+
+    /** As above, with the reservations of {@code self} counted as the requester's own and its findings noted in {@code h}. */
+    private double firstConflict(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive, Holder self) {
         double first = Double.POSITIVE_INFINITY;
         int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
         for (int i = firstLeg; i < route.legCount(); i++) {
@@ -172,22 +211,19 @@ public final class Interlocking {
             }
             double a = Math.max(fromM, leg.startM());
             double b = Math.min(toM, leg.endM());
-            if (b - a > TOLERANCE_M) {
+            TrackReservations on = byTrack.get(leg.track());
+            if (b - a > TOLERANCE_M && on != null) {
                 double lo = Math.min(leg.offsetAt(a), leg.offsetAt(b));
                 double hi = Math.max(leg.offsetAt(a), leg.offsetAt(b));
-                List<Piece> on = byTrack.get(leg.track());
-                for (int k = 0; on != null && k < on.size(); k++) {
-                    Piece p = on.get(k);
-                    if (p.holder == h || Math.min(hi, p.hi) - Math.max(lo, p.lo) <= TOLERANCE_M) {
-                        continue;
-                    }
-                    if (exclusive || p.exclusive || p.direction != leg.direction()) {
-                        double at = leg.distanceAt(leg.direction() == Direction.FORWARD ? Math.max(lo, p.lo)
-                                : Math.min(hi, p.hi));
-                        first = Math.min(first, Math.max(at, fromM));
-                        note(h, p.holder.owner, String.format(Locale.ROOT, "%s %.1f-%.1f m", leg.track().id(),
-                                Math.max(lo, p.lo), Math.min(hi, p.hi)));
-                    }
+                // A block conflicts with every other reservation; a moving-block stretch with blocks and
+                // with stretches of the other direction only.
+                first = conflictIn(on.blocks, h, self, leg, lo, hi, fromM, first);
+                boolean forward = leg.direction() == Direction.FORWARD;
+                if (exclusive || !forward) {
+                    first = conflictIn(on.forward, h, self, leg, lo, hi, fromM, first);
+                }
+                if (exclusive || forward) {
+                    first = conflictIn(on.backward, h, self, leg, lo, hi, fromM, first);
                 }
             }
             // The switch at this leg's far end, if the stretch runs on through it.
@@ -199,9 +235,9 @@ public final class Interlocking {
                 List<Lock> held = sw == null ? null : locks.get(sw);
                 for (int k = 0; held != null && k < held.size(); k++) {
                     Lock l = held.get(k);
-                    if (l.holder != h && !l.sharableWith(exclusive, out, in)) {
+                    if (l.holder != self && !l.sharableWith(exclusive, out, in)) {
                         first = Math.min(first, Math.max(leg.endM(), fromM));
-                        note(h, l.holder.owner, "switch " + sw.id());
+                        noteSwitch(h, l.holder.owner, sw);
                     }
                 }
             }
@@ -209,13 +245,48 @@ public final class Interlocking {
         return first;
     }
 
-    private static void note(Holder h, Object blocker, String what) {
+    /** The conflicts of [lo, hi] on a leg with the reservations of one list: only those near it are looked at. */
+    private static double conflictIn(SortedIntervals<Piece> list, Holder h, Holder self, TrackRoute.Leg leg, double lo,
+                                     double hi, double fromM, double first) {
+        for (int k = list.firstThatMayReach(lo); k < list.size(); k++) {
+            Piece p = list.get(k);
+            if (p.lo >= hi) {
+                break;
+            }
+            if (p.holder == self || Math.min(hi, p.hi) - Math.max(lo, p.lo) <= TOLERANCE_M) {
+                continue;
+            }
+            double at = leg.distanceAt(leg.direction() == Direction.FORWARD ? Math.max(lo, p.lo) : Math.min(hi, p.hi));
+            first = Math.min(first, Math.max(at, fromM));
+            noteTrack(h, p.holder.owner, leg.track(), Math.max(lo, p.lo), Math.min(hi, p.hi));
+        }
+        return first;
+    }
+
+    private static void noteTrack(Holder h, Object blocker, RailwayTrack track, double lo, double hi) {
+        if (note(h, blocker)) {
+            h.refusedTrack = track;
+            h.refusedLo = lo;
+            h.refusedHi = hi;
+        }
+    }
+
+    private static void noteSwitch(Holder h, Object blocker, RailwaySwitch sw) {
+        if (note(h, blocker)) {
+            h.refusedSwitch = sw;
+        }
+    }
+
+    /** Notes a blocker; true if it is the first thing the request met (the one its refusal names). */
+    private static boolean note(Holder h, Object blocker) {
         if (!containsIdentity(h.blockers, blocker)) {
             h.blockers.add(blocker);
         }
-        if (h.refusal.isEmpty()) {
-            h.refusal = what + " (" + blocker + ")";
+        if (h.refusedBy == null) {
+            h.refusedBy = blocker;
+            return true;
         }
+        return false;
     }
 
     private void add(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
@@ -230,9 +301,7 @@ public final class Interlocking {
             if (b - a > TOLERANCE_M) {
                 double lo = Math.max(0.0, Math.min(leg.offsetAt(a), leg.offsetAt(b)));
                 double hi = Math.min(leg.length(), Math.max(leg.offsetAt(a), leg.offsetAt(b)));
-                Piece p = new Piece(h, leg.track(), lo, hi, leg.direction(), exclusive);
-                h.pieces.add(p);
-                byTrack.computeIfAbsent(leg.track(), t -> new ArrayList<>()).add(p);
+                addPiece(h, leg.track(), lo, hi, leg.direction(), exclusive);
             }
             if (i + 1 < route.legCount() && leg.endM() >= fromM - TOLERANCE_M && leg.endM() < toM - TOLERANCE_M) {
                 TrackEndpoint out = leg.track().endpoint(leg.direction().exitEnd());
@@ -245,6 +314,27 @@ public final class Interlocking {
                 }
             }
         }
+    }
+
+    /**
+     * Adds a stretch to an owner's reservations: it extends the owner's reservation that it touches
+     * on the track (same direction and kind), so that a train reserving a little more every second
+     * holds one stretch per track, not one per request.
+     */
+    private void addPiece(Holder h, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive) {
+        for (int k = 0; k < h.pieces.size(); k++) {
+            Piece p = h.pieces.get(k);
+            if (p.track == track && p.direction == direction && p.exclusive == exclusive
+                    && p.lo <= hi + TOLERANCE_M && p.hi >= lo - TOLERANCE_M) {
+                p.list.move(p, Math.min(p.lo, lo), Math.max(p.hi, hi));
+                return;
+            }
+        }
+        TrackReservations on = byTrack.computeIfAbsent(track, t -> new TrackReservations());
+        SortedIntervals<Piece> list = on.listOf(exclusive, direction);
+        Piece p = new Piece(h, track, lo, hi, direction, exclusive, list);
+        h.pieces.add(p);
+        list.add(p);
     }
 
     private static double clampToRoute(TrackRoute route, double d) {
@@ -287,8 +377,7 @@ public final class Interlocking {
                 remove(h, k);
                 released = true;
             } else if (keepLo > p.lo + TOLERANCE_M || keepHi < p.hi - TOLERANCE_M) {
-                p.lo = keepLo;
-                p.hi = keepHi;
+                p.list.move(p, keepLo, keepHi);
                 released = true;
             }
         }
@@ -316,13 +405,7 @@ public final class Interlocking {
 
     private void remove(Holder h, int k) {
         Piece p = h.pieces.remove(k);
-        List<Piece> on = byTrack.get(p.track);
-        for (int i = 0; i < on.size(); i++) {
-            if (on.get(i) == p) {
-                on.remove(i);
-                break;
-            }
-        }
+        p.list.remove(p);
     }
 
     /**
@@ -412,7 +495,7 @@ public final class Interlocking {
      */
     public String refusalOf(Object owner) {
         Holder h = holders.get(owner);
-        return h == null ? "" : h.refusal;
+        return h == null ? "" : h.refusal();
     }
 
     /**
@@ -435,10 +518,14 @@ public final class Interlocking {
      */
     public List<double[]> reservationsOn(RailwayTrack track, List<Object> owners) {
         List<double[]> out = new ArrayList<>();
-        List<Piece> on = byTrack.get(track);
-        for (int i = 0; on != null && i < on.size(); i++) {
-            out.add(new double[] {on.get(i).lo, on.get(i).hi});
-            owners.add(on.get(i).holder.owner);
+        TrackReservations on = byTrack.get(track);
+        if (on != null) {
+            for (SortedIntervals<Piece> list : List.of(on.blocks, on.forward, on.backward)) {
+                for (int i = 0; i < list.size(); i++) {
+                    out.add(new double[] {list.get(i).lo, list.get(i).hi});
+                    owners.add(list.get(i).holder.owner);
+                }
+            }
         }
         return out;
     }
