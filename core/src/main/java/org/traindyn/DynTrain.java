@@ -2,7 +2,6 @@ package org.traindyn;
 
 import java.util.Locale;
 import java.util.Objects;
-import org.traindyn.kernel.Simulation;
 import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.ShapePolyLine;
 import org.traindyn.physics.DrivingMode;
@@ -19,7 +18,8 @@ import org.traindyn.units.Speed;
 public class DynTrain extends Train implements DynamicTrain {
 
     private TrainCharacteristics characteristics;
-    private TimeoutEvent recalculation;
+    /** The re-plan the dynamics asked for: one event, scheduled again for each request. */
+    private final TimeoutEvent recalculation;
     private double accelerationSetS = Double.NaN;
     private double pendingAccelerationMps2;
 
@@ -33,6 +33,7 @@ public class DynTrain extends Train implements DynamicTrain {
     public DynTrain(RailModel model, String name, TrainCharacteristics characteristics) {
         super(model, name, Objects.requireNonNull(characteristics, "characteristics").lengthM());
         this.characteristics = characteristics;
+        this.recalculation = new TimeoutEvent(model.simulation(), this::recalculateNow);
     }
 
     /** @return the characteristics the dynamics moves the train with */
@@ -155,20 +156,18 @@ public class DynTrain extends Train implements DynamicTrain {
      */
     @Override
     public boolean requestRecalculation(double delayS) {
-        cancelRecalculation();
-        Simulation sim = getModel().simulation();
-        recalculation = sim.schedule(delayS, () -> {
-            recalculation = null;
-            sim.runAsCurrent(() -> TrainDynamics.getInstance().recalculate(this, sim.time()));
-        });
+        recalculation.cancel();
+        recalculation.schedule(delayS);
         return true;
     }
 
+    /** The event's action: it runs inside this train's simulation's main loop, so its dynamics is the current one. */
+    private void recalculateNow() {
+        dynamics().recalculate(this, getModel().simulation().time());
+    }
+
     private void cancelRecalculation() {
-        if (recalculation != null) {
-            recalculation.cancel();
-            recalculation = null;
-        }
+        recalculation.cancel();
     }
 
     @Override
