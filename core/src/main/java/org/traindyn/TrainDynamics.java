@@ -59,6 +59,8 @@ public final class TrainDynamics {
     /** The trains of the calculation under way, copied so that a train leaving in its callback skips nobody. */
     private TrainState[] scan = new TrainState[16];
     private final double[] y = new double[MotionIntegrator.STATE_SIZE];
+    /** The state a hold's cruise is driven from, apart from {@link #y}. */
+    private final double[] hold = new double[MotionIntegrator.STATE_SIZE];
     private double periodS = DEFAULT_PERIOD_S;
     private double lastCalculationS = Double.NaN;
     /** True once the period has been set or measured between two calculations. */
@@ -308,6 +310,9 @@ public final class TrainDynamics {
      */
     public void removeTrain(TrainHost train) {
         TrainState st = states.remove(train);
+        if (st != null) {
+            st.registered = false;
+        }
         if (st == null) {
             throw new IllegalArgumentException("removeTrain: " + train + " is not moved by this TrainDynamics"
                     + " (never added, or removed already)");
@@ -345,6 +350,7 @@ public final class TrainDynamics {
         }
         TrainState st = state(train, "accelerate");
         st.requiredMps = speedMps;
+        st.holding = false;
         // A host that can be planned again starts at once rather than at the next calculation.
         replan(st, 0.0);
     }
@@ -357,6 +363,7 @@ public final class TrainDynamics {
     public void stop(TrainHost train) {
         TrainState st = state(train, "stop");
         st.requiredMps = 0.0;
+        st.holding = false;
         replan(st, 0.0);
     }
 
@@ -444,7 +451,7 @@ public final class TrainDynamics {
         for (int i = 0; i < n; i++) {
             TrainState st = scan[i];
             scan[i] = null;
-            if (states.get(st.train) == st) {
+            if (st.registered && !stillHolds(st, time, periodS)) {
                 calculate(st, time, periodS, periodKnown);
             }
         }
@@ -478,6 +485,7 @@ public final class TrainDynamics {
      */
     private void calculate(TrainState st, double time, double horizonS, boolean periodKnown) {
         TrainHost train = st.train;
+        st.holding = false;
         double v0 = Math.max(0.0, train.speedMps());
         if (st.handedOver && v0 > 0.0) {
             // The host brakes to its target by itself: no command until it stands.
@@ -589,7 +597,93 @@ public final class TrainDynamics {
             command(st, v0, 0.0, haltS, haltM - s0);
         } else {
             command(st, v0, y[MotionIntegrator.SPEED], horizonS, y[MotionIntegrator.POSITION] - s0);
+            if (periodKnown && firstMode == DrivingMode.CRUISING && holds && firstS >= horizonS - 1e-9
+                    && firstEndSpeed == v0 && v0 > 0.0) {
+                startHold(st, c, d, time, s0, v0, toStop, toTarget, onRoute);
+            }
         }
+    }
+
+    /**
+     * A train told to hold its speed for the whole period, at a speed it holds exactly (a balanced
+     * cruise): finds how long the cruise lasts before anything of its course (a breakpoint, the
+     * braking curve of a lower limit or of the stop point) could end it, so that the calculations
+     * until then can leave it alone.
+     */
+    private void startHold(TrainState st, Course c, Driver d, double time, double s0, double v0, double toStop,
+                           double toTarget, boolean onRoute) {
+        int commitment = c.commitment();
+        hold[MotionIntegrator.POSITION] = s0;
+        hold[MotionIntegrator.SPEED] = v0;
+        hold[MotionIntegrator.WORK] = 0.0;
+        Piece p = d.drive(c, hold, st.requiredMps, Double.POSITIVE_INFINITY, maxStepS);
+        c.restoreCommitment(commitment);
+        if (p.mode() != DrivingMode.CRUISING || !p.isConstantAcceleration() || p.endSpeedMps() != v0
+                || !(p.durationS() > 0.0)) {
+            return;
+        }
+        st.holding = true;
+        st.holdSinceS = time;
+        st.holdUntilS = time + p.durationS();
+        st.holdSpeedMps = v0;
+        st.holdFromM = onRoute ? s0 : Double.NaN;
+        st.holdStopM = toStop;
+        st.holdTargetM = toTarget;
+        st.holdCourseVersion = featuresVersion;
+    }
+
+    /**
+     * Whether a train holding its speed may be left alone for the period that starts now: it still
+     * holds exactly that speed on the same course with the same required speed, the period ends before
+     * the cruise could end, and its stop point and stop target have come no nearer (they only move
+     * away, as a train ahead runs on or an authority grows; what moves them nearer ends the hold). Its
+     * plan would then be the same cruise again, so it keeps the motion it has. The state of the last
+     * calculation is brought up to now, as a calculation would leave it.
+     */
+    private boolean stillHolds(TrainState st, double time, double horizonS) {
+        if (!st.holding) {
+            return false;
+        }
+        TrainHost train = st.train;
+        if (time + horizonS > st.holdUntilS - 1e-9 || st.holdCourseVersion != featuresVersion
+                || train.trainCharacteristics() != st.courseCharacteristics || st.handedOver) {
+            return false;
+        }
+        double v = train.speedMps();
+        if (v != st.holdSpeedMps) {
+            return false;
+        }
+        double travelled;
+        double s;
+        if (Double.isNaN(st.holdFromM)) {
+            if (train.wayRoute() != null || train.trackKey() != st.courseKey
+                    || train.headsTowardsTrackEnd() != st.courseForward) {
+                return false;
+            }
+            travelled = v * (time - st.holdSinceS);
+            s = 0.0;
+        } else {
+            if (train.wayRoute() != st.courseKey) {
+                return false;
+            }
+            s = train.wayDistanceM();
+            travelled = s - st.holdFromM;
+            if (!(travelled >= 0.0)) {
+                return false;
+            }
+        }
+        double toStop = train.stopDistanceM();
+        double toTarget = train.stopTargetDistanceM();
+        double slack = 1e-9 * Math.max(1.0, Math.abs(s));
+        if (!(toStop + travelled >= st.holdStopM - slack) || !(toTarget + travelled >= st.holdTargetM - slack)
+                || (toStop < toTarget - 1e-6) != (st.holdStopM < st.holdTargetM - 1e-6)) {
+            return false;
+        }
+        st.mode = DrivingMode.CRUISING;
+        st.lastTimeS = time;
+        st.positionAtCalculation = s;
+        st.speedAtCalculation = v;
+        return true;
     }
 
     /**
@@ -775,6 +869,21 @@ public final class TrainDynamics {
         boolean courseForward;
         long courseVersion = -1;
         TrainCharacteristics courseCharacteristics;
+        /** True while the train holds its speed on a cruise that nothing can end before {@link #holdUntilS}. */
+        boolean holding;
+        /** False once removed, so that a calculation under way skips it without looking it up. */
+        boolean registered = true;
+        /** When the hold began and when its cruise could end at the earliest, s. */
+        double holdSinceS;
+        double holdUntilS;
+        /** The speed held, m/s. */
+        double holdSpeedMps;
+        /** Where the hold began on the route, m (NaN for a host without a route). */
+        double holdFromM;
+        /** Distances to the stop point and the stop target when the hold began, m. */
+        double holdStopM;
+        double holdTargetM;
+        long holdCourseVersion;
 
         TrainState(TrainHost train) {
             this.train = train;
