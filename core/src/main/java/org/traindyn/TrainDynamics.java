@@ -42,6 +42,8 @@ public final class TrainDynamics {
 
     /** More pieces than any calculation period needs: each piece is an event or one step. */
     private static final int MAX_PIECES_PER_PLAN = 100_000;
+    /** More pieces of no time in a row than a change of mode takes: the plan has reached its end. */
+    private static final int MAX_IDLE_PIECES = 8;
 
     private static final ThreadLocal<TrainDynamics> OUTSIDE_SIMULATION = ThreadLocal.withInitial(TrainDynamics::new);
 
@@ -523,6 +525,7 @@ public final class TrainDynamics {
         boolean holds = true;
         double haltS = Double.NaN;
         boolean haltedAtStop = false;
+        int idle = 0;
         for (int guard = 0; tau < horizonS - 1e-12 && guard < MAX_PIECES_PER_PLAN; guard++) {
             double allowed = Double.isNaN(firstS) ? Math.min(horizonS, maxStepS) - tau : horizonS - tau;
             Piece p = d.drive(c, y, st.requiredMps, allowed, maxStepS);
@@ -531,8 +534,14 @@ public final class TrainDynamics {
             }
             double dt = p.durationS();
             if (!(dt > 0.0)) {
+                // A piece of no time changes the driver's mode; many in a row change nothing: far along a route
+                // a rest of the period too short to move the position by one ulp gives nothing but these.
+                if (++idle > MAX_IDLE_PIECES) {
+                    break;
+                }
                 continue;
             }
+            idle = 0;
             if (Double.isNaN(firstS)) {
                 firstS = dt;
                 firstEndSpeed = p.endSpeedMps();
