@@ -3,21 +3,32 @@ package org.traindyn;
 /**
  * One closed-form piece of a train's motion: from time {@code t0} at route distance {@code s0} and
  * speed {@code v0}, constant acceleration {@code a} until the speed {@code vEnd}, then that speed
- * held. Speeds are never negative, so a piece ending at 0 m/s stands still from then on.
+ * held. Speeds are never negative, so a piece ending at 0 m/s stands still from then on. Mutable only
+ * through {@link #set}, by the one train that owns the object.
  */
 final class Motion {
 
-    final double t0;
-    final double s0;
-    final double v0;
-    final double a;
-    final double vEnd;
+    double t0;
+    double s0;
+    double v0;
+    double a;
+    double vEnd;
     /** Time from t0 to reaching vEnd, s (0 if the speed is set at once). */
-    final double reachS;
+    double reachS;
     /** Absolute time vEnd is reached, s: compared as such so that an event scheduled there sees it reached. */
-    final double endS;
+    double endS;
 
     Motion(double t0, double s0, double v0, double a, double vEnd) {
+        set(t0, s0, v0, a, vEnd);
+    }
+
+    /**
+     * Makes this piece another one (a train's commands reuse one object, so that steady state does
+     * not allocate); nobody else may hold it.
+     *
+     * @return this
+     */
+    Motion set(double t0, double s0, double v0, double a, double vEnd) {
         double target = Math.max(0.0, vEnd);
         double reach = a == 0.0 ? 0.0 : (target - v0) / a;
         this.t0 = t0;
@@ -34,6 +45,7 @@ final class Motion {
             this.reachS = reach;
         }
         this.endS = t0 + reachS;
+        return this;
     }
 
     static Motion standing(double t, double s) {

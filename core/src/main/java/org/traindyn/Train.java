@@ -40,6 +40,8 @@ public class Train {
 
     private TrackRoute route;
     private Motion motion;
+    /** The piece the dynamics last commanded, reused for every command. */
+    private final Motion hostMotion = Motion.standing(0.0, 0.0);
     private boolean onNetwork;
     private double stopTargetM = Double.POSITIVE_INFINITY;
     private double targetM = Double.NaN;
@@ -434,7 +436,10 @@ public class Train {
     /** Sets a new motion piece from now (the host side of the dynamics). */
     void setMotion(double accelerationMps2, double speedMps) {
         double now = model.time();
-        motion = new Motion(now, headAt(now), motion.speedAt(now), accelerationMps2, speedMps);
+        double s = headAt(now);
+        double v = motion.speedAt(now);
+        // The host's pieces reuse one object of this train's own (the constant-rate driver's are new ones).
+        motion = hostMotion.set(now, s, v, accelerationMps2, speedMps);
         updateOccupancy();
         scheduleMilestone(Double.POSITIVE_INFINITY);
         scheduleRelease();
