@@ -37,6 +37,8 @@ public final class RailModel {
     private boolean retrying;
     private boolean retryAgain;
     private final List<Train> trains = new ArrayList<>();
+    /** The trains of the supervision under way. */
+    private Train[] round = new Train[16];
     private final List<Runnable> supervisionHooks = new ArrayList<>();
     private final CyclicEvent supervision;
     private double safetyMarginM = DEFAULT_SAFETY_MARGIN_M;
@@ -190,7 +192,15 @@ public final class RailModel {
         for (int i = 0; i < trains.size(); i++) {
             trains.get(i).updateOccupancy();
         }
-        for (Train t : new ArrayList<>(trains)) {
+        // A copy, so that a train leaving in its supervision skips nobody; kept, so that this allocates nothing.
+        int n = trains.size();
+        if (round.length < n) {
+            round = new Train[Math.max(n, 2 * round.length)];
+        }
+        trains.toArray(round);
+        for (int i = 0; i < n; i++) {
+            Train t = round[i];
+            round[i] = null;
             if (t.isOnNetwork()) {
                 t.supervise();
             }
@@ -206,6 +216,14 @@ public final class RailModel {
      * them can ever move again by itself.
      */
     private void findDeadlock() {
+        boolean anyStanding = false;
+        for (int i = 0; i < trains.size() && !anyStanding; i++) {
+            Train t = trains.get(i);
+            anyStanding = t.isWaitingForRoute() && t.getSpeed() == 0.0;
+        }
+        if (!anyStanding) {
+            return; // nobody stands waiting: no deadlock, and nothing to allocate
+        }
         Map<Train, Set<Object>> waitsFor = new IdentityHashMap<>();
         for (Train t : trains) {
             if (t.isWaitingForRoute() && t.getSpeed() == 0.0) {

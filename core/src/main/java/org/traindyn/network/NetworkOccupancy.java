@@ -26,6 +26,8 @@ public final class NetworkOccupancy {
     private final Map<Object, Occupant> byOwner = new IdentityHashMap<>();
     private final Map<RailwayTrack, Slots> byTrack = new IdentityHashMap<>();
     private Object lastAhead;
+    private Object cachedOwner;
+    private Occupant cachedOccupant;
     private Consumer<Collision> collisionHandler = c -> {
         throw new CollisionException(c);
     };
@@ -56,7 +58,8 @@ public final class NetworkOccupancy {
 
     /**
      * Records (or moves) an occupant: it covers the route from {@code headDistanceM − lengthM} to
-     * {@code headDistanceM}. The whole occupant must lie on the route's tracks.
+     * {@code headDistanceM}. The whole occupant must lie on the route's tracks. Recording it where it is
+     * recorded already changes nothing and reports nothing.
      *
      * @param occupant the train or other object, compared by identity
      * @param route the route it is on
@@ -77,7 +80,7 @@ public final class NetworkOccupancy {
                             + " the route must include every track under the train",
                     occupant, lengthM, headDistanceM, route.trackNames(), route.length(), tail, headDistanceM));
         }
-        Occupant occ = byOwner.get(occupant);
+        Occupant occ = lookUp(occupant);
         if (occ == null || occ.route != route) { // a train moving along its route is checked once
             for (int i = 0; i < route.legCount(); i++) {
                 RailwayTrack t = route.leg(i).track();
@@ -89,6 +92,10 @@ public final class NetworkOccupancy {
         }
         double head = Math.min(headDistanceM, route.length());
         tail = Math.max(tail, 0.0);
+        if (occ != null && occ.route == route && occ.headM == head && occ.lengthM == lengthM) {
+            // Where it was recorded already: nothing changes (an overlap with it was reported when it arose).
+            return;
+        }
         if (occ == null) {
             occ = new Occupant(occupant);
             byOwner.put(occupant, occ);
@@ -125,6 +132,10 @@ public final class NetworkOccupancy {
         Occupant occ = byOwner.remove(occupant);
         if (occ == null) {
             throw new IllegalArgumentException(occupant + " does not occupy the network; nothing to release");
+        }
+        if (cachedOwner == occupant) {
+            cachedOwner = null;
+            cachedOccupant = null;
         }
         occ.clear();
     }
@@ -391,8 +402,24 @@ public final class NetworkOccupancy {
         return false;
     }
 
-    private Occupant get(Object occupant) {
+    /**
+     * The record of an occupant, or null: the last one asked for is kept at hand, since a train asks for
+     * itself several times in a row (move, then look ahead).
+     */
+    private Occupant lookUp(Object occupant) {
+        if (occupant == cachedOwner) {
+            return cachedOccupant;
+        }
         Occupant occ = byOwner.get(occupant);
+        if (occ != null) {
+            cachedOwner = occupant;
+            cachedOccupant = occ;
+        }
+        return occ;
+    }
+
+    private Occupant get(Object occupant) {
+        Occupant occ = lookUp(occupant);
         if (occ == null) {
             throw new IllegalArgumentException(occupant + " does not occupy the network");
         }
