@@ -216,11 +216,7 @@ class SimulationAgreesWithRunningTimeTest {
                 double allowed = Math.max(-brakes.acceleration(DrivingMode.BRAKING, s, in.v),
                         -brakes.acceleration(DrivingMode.BRAKING, s1 - 1e-6, Math.max(0.0, v1)));
                 worstBrake = Math.max(worstBrake, -in.a - allowed);
-                // The last piece to a stop brakes at the braking curve's mean deceleration over its last
-                // second, so that the train stands exactly at the stop: with a braking force that is more than
-                // the brakes give at the lowest speeds by the fall of the resistance with speed, here up to
-                // 1.5e-4 of it (Driver's LANDING_SLACK).
-                assertTrue(-in.a <= allowed * (1.0 + 5e-4) + 1e-9, String.format(Locale.ROOT,
+                assertTrue(-in.a <= allowed + 1e-9, String.format(Locale.ROOT,
                         "at %.3f s, %.3f m, %.6f m/s: deceleration %.12f m/s2 where the brakes give %.12f",
                         in.t, s, in.v, -in.a, allowed));
             }
