@@ -255,6 +255,28 @@ class SimulationAgreesWithRunningTimeTest {
         return Math.sqrt(Math.max(0.0, 2.0 * (e0 + u * (e1 - e0))));
     }
 
+    /**
+     * The README's claim: with a braking force the stop time no longer depends on the step, since the
+     * halt is put exactly at the stop (landing or braking along the curve), not where a step ends: 327.7155 s
+     * at steps from 4 s to 0.02 s, within 33 us of one another.
+     */
+    @org.junit.jupiter.api.Test
+    void theStopTimeWithABrakingForceDoesNotDependOnTheStep() {
+        TrainCharacteristics tc = train(true);
+        Route route = route(List.of());
+        double[] steps = {4.0, 2.0, 1.0, 0.5, 0.1, 0.02};
+        double[] times = new double[steps.length];
+        for (int k = 0; k < steps.length; k++) {
+            RunningTimeResult r = RunningTimeCalculator.withDefaults().withStepS(steps[k]).calculate(tc, route);
+            times[k] = r.points().stream().filter(p -> p.name().equals("stop")).findFirst().orElseThrow().timeS();
+        }
+        System.out.printf(Locale.ROOT, "stop time, braking force, steps %s s: %s s%n", java.util.Arrays.toString(steps),
+                java.util.Arrays.toString(times));
+        for (int k = 0; k < steps.length; k++) {
+            assertEquals(times[steps.length - 1], times[k], 5e-5, "stop time at a step of " + steps[k] + " s");
+        }
+    }
+
     private static Route route(List<RailwayTrack> tracks) {
         Route.Builder b = Route.builder("agreement line");
         double start = 0.0;
