@@ -529,6 +529,8 @@ public final class TrainDynamics {
         double brakingFromM = Double.NaN;
         double brakingFromMps = Double.NaN;
         int idle = 0;
+        boolean askedReplan = false;
+        boolean willReplan = false;
         for (int guard = 0; tau < horizonS - 1e-12 && guard < MAX_PIECES_PER_PLAN; guard++) {
             double allowed = Double.isNaN(firstS) ? Math.min(horizonS, maxStepS) - tau : horizonS - tau;
             Piece p = d.drive(c, y, st.requiredMps, allowed, maxStepS);
@@ -566,6 +568,16 @@ public final class TrainDynamics {
             }
             haltedAtStop |= p.ending() == Piece.Ending.STOPPED_AT_STOP;
             tau += dt;
+            if (!holds && !coarse && !askedReplan && firstEndSpeed > 0.0 && firstS > 1e-6
+                    && (firstS < horizonS - 1e-9 || !periodKnown)) {
+                // The outcome is settled: the host runs the first piece and is planned again at its end. The
+                // rest of the plan would change nothing (it only matters to a host that holds or refuses).
+                askedReplan = true;
+                willReplan = replan(st, firstS);
+                if (willReplan) {
+                    break;
+                }
+            }
         }
         st.course = c;
         st.mode = firstMode != null ? firstMode : DrivingMode.STOPPED;
@@ -610,7 +622,7 @@ public final class TrainDynamics {
             return;
         }
         if (partial && ((holds && periodKnown)
-                || (firstEndSpeed > 0.0 && replan(st, firstS)))) {
+                || (firstEndSpeed > 0.0 && (askedReplan ? willReplan : replan(st, firstS))))) {
             // Exact: the host runs the first piece, then holds its speed or is planned again.
             c.restoreCommitment(commitmentAfterFirst);
             command(st, v0, firstEndSpeed, firstS, firstEndM - s0);

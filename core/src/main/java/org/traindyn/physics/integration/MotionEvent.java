@@ -87,15 +87,22 @@ public final class MotionEvent {
     private final String name;
     private final SwitchingFunction function;
     private final Rate rate;
+    private final Rate locatingRate;
     private final Handler handler;
 
     private MotionEvent(Kind kind, double value, String name, SwitchingFunction function, Rate rate,
                         Handler handler) {
+        this(kind, value, name, function, rate, null, handler);
+    }
+
+    private MotionEvent(Kind kind, double value, String name, SwitchingFunction function, Rate rate,
+                        Rate locatingRate, Handler handler) {
         this.kind = kind;
         this.value = value;
         this.name = name;
         this.function = function;
         this.rate = rate;
+        this.locatingRate = locatingRate;
         this.handler = Checks.notNull("event handler", handler);
     }
 
@@ -167,7 +174,25 @@ public final class MotionEvent {
      * @return the event
      */
     public MotionEvent withHandler(Handler newHandler) {
-        return new MotionEvent(kind, value, name, function, rate, newHandler);
+        return new MotionEvent(kind, value, name, function, rate, locatingRate, newHandler);
+    }
+
+    /**
+     * The same detector, its crossing located by Newton's method with an approximate rate (a finite
+     * difference, say) where it has no exact one. Unlike {@link #rate()}, this rate only speeds up the
+     * root finding once a change of sign has been seen; it is not used to look for crossings hidden by a
+     * turn of the switching function, so the events found are those of the detector without it.
+     *
+     * @param approximateRate dg/dt, good enough for Newton's iteration (a bracket keeps it safe)
+     * @return the event
+     */
+    public MotionEvent locatedWith(Rate approximateRate) {
+        return new MotionEvent(kind, value, name, function, rate, Checks.notNull("rate", approximateRate), handler);
+    }
+
+    /** @return the rate used only to locate a crossing (see {@link #locatedWith}), or null */
+    public Rate locatingRate() {
+        return locatingRate;
     }
 
     /** @return what the event watches */

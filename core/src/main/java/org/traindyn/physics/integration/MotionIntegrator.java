@@ -32,6 +32,24 @@ public interface MotionIntegrator {
     void step(MotionEquation equation, DrivingMode mode, double[] y, double stepS);
 
     /**
+     * Advances the state over one step, given the acceleration and the tractive effort at the start state,
+     * which the caller already knows (several steps of different lengths from one state, as in locating an
+     * event): the same result as {@link #step}, to the bit, with one evaluation of the forces fewer for a
+     * method that needs them there. The default ignores them.
+     *
+     * @param equation the forces
+     * @param mode what the driver does during the step
+     * @param y state {s (m), v (m/s), W (J)}, advanced in place
+     * @param stepS step length, s, &gt; 0
+     * @param startAccelerationMps2 {@code equation.acceleration(mode, s, v)} at the start state
+     * @param startTractionN {@code equation.lastTractionN()} right after that evaluation
+     */
+    default void stepFrom(MotionEquation equation, DrivingMode mode, double[] y, double stepS,
+                          double startAccelerationMps2, double startTractionN) {
+        step(equation, mode, y, stepS);
+    }
+
+    /**
      * The longest step this method should take from a state, given how fast the speed responds there. A
      * method that evaluates the forces at intermediate states (Runge–Kutta) needs them near the path: no
      * longer than the time constant and than the time in which the speed would change a lot. The default.

@@ -35,8 +35,12 @@ public final class MotionPropagator {
     // The step being taken, for the helpers.
     private MotionEquation equation;
     private DrivingMode mode;
-    private boolean startAccelerationKnown;
     private double startAccelerationMps2;
+    private double startTractionN;
+    /** The length of the partial step whose state {@link PartialStep#probe} holds (NaN: none yet this step). */
+    private double probeS;
+    /** The length of the partial step whose state the caller's array holds (NaN: other, or changed by a handler). */
+    private double heldS;
     private boolean endAccelerationKnown;
     private double endAccelerationMps2;
 
@@ -81,10 +85,15 @@ public final class MotionPropagator {
             throw new IllegalArgumentException("at most " + MAX_EVENTS + " events, got " + events.length);
         }
         System.arraycopy(y, 0, start, 0, MotionIntegrator.STATE_SIZE);
-        integrator.step(equation, mode, y, stepS);
+        // Every partial step below starts from this state: the forces there are evaluated once.
+        startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
+                start[MotionIntegrator.SPEED]);
+        startTractionN = equation.lastTractionN();
+        probeS = Double.NaN;
+        integrator.stepFrom(equation, mode, y, stepS, startAccelerationMps2, startTractionN);
+        heldS = stepS;
         this.equation = equation;
         this.mode = mode;
-        startAccelerationKnown = false;
         double end = stepS;
         int n = 0;
         Arrays.fill(found, 0, events.length + 1, false);
@@ -124,6 +133,7 @@ public final class MotionPropagator {
         for (int i = 0; i < n; i++) {
             replay(equation, mode, y, crossingS[i]);
             MotionEvent e = crossed[i];
+            heldS = Double.NaN;
             MotionEvent.Action action = e.handler().eventOccurred(e, y);
             if (e == MotionEvent.HALT) {
                 y[MotionIntegrator.SPEED] = 0.0;
@@ -255,11 +265,6 @@ public final class MotionPropagator {
     }
 
     private double startAcceleration() {
-        if (!startAccelerationKnown) {
-            startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
-                    start[MotionIntegrator.SPEED]);
-            startAccelerationKnown = true;
-        }
         return startAccelerationMps2;
     }
 
@@ -274,8 +279,9 @@ public final class MotionPropagator {
     /** Where the event's function crosses zero in [0, end], its sign differing at the two ends. */
     private double locate(MotionEvent event, double end) {
         partial.set(equation, mode, event, false);
-        if (event.rate() != null) {
-            double t = newton(event, end);
+        MotionEvent.Rate rate = event.rate() != null ? event.rate() : event.locatingRate();
+        if (rate != null) {
+            double t = newton(event, rate, end);
             if (!Double.isNaN(t)) {
                 return t;
             }
@@ -287,13 +293,13 @@ public final class MotionPropagator {
      * Newton's method on the partial-step length, kept inside the bracket [0, end] where g changes
      * sign; NaN if it does not converge quickly, and Brent takes over.
      */
-    private double newton(MotionEvent event, double end) {
+    private double newton(MotionEvent event, MotionEvent.Rate rate, double end) {
         double lo = 0.0;
         double hi = end;
         double gLo = event.g(start);
         double[] p = partial.probe;
         // First guess from the start state's own rate: exact for a linear switching function.
-        double rate0 = event.rate().dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED],
+        double rate0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED],
                 startAcceleration());
         double t = rate0 != 0.0 ? -gLo / rate0 : 0.5 * end;
         for (int k = 0; k < 8; k++) {
@@ -309,7 +315,7 @@ public final class MotionPropagator {
             } else {
                 hi = t;
             }
-            double r = event.rate().dgdt(p[MotionIntegrator.POSITION], p[MotionIntegrator.SPEED],
+            double r = rate.dgdt(p[MotionIntegrator.POSITION], p[MotionIntegrator.SPEED],
                     equation.acceleration(mode, p[MotionIntegrator.POSITION], p[MotionIntegrator.SPEED]));
             double next = r != 0.0 ? t - g / r : Double.NaN;
             if (Math.abs(next - t) <= TIME_ACCURACY_S || hi - lo <= TIME_ACCURACY_S) {
@@ -320,11 +326,23 @@ public final class MotionPropagator {
         return Double.NaN;
     }
 
+    /**
+     * The state after a partial step of the given length from the start: computed, or copied where the
+     * caller's array or the last probe of a root finder already holds it (the same computation, to the bit).
+     */
     private void replay(MotionEquation equation, DrivingMode mode, double[] y, double duration) {
-        System.arraycopy(start, 0, y, 0, MotionIntegrator.STATE_SIZE);
-        if (duration > 0.0) {
-            integrator.step(equation, mode, y, duration);
+        if (duration == heldS) {
+            return;
         }
+        if (duration == probeS) {
+            System.arraycopy(partial.probe, 0, y, 0, MotionIntegrator.STATE_SIZE);
+        } else {
+            System.arraycopy(start, 0, y, 0, MotionIntegrator.STATE_SIZE);
+            if (duration > 0.0) {
+                integrator.stepFrom(equation, mode, y, duration, startAccelerationMps2, startTractionN);
+            }
+        }
+        heldS = duration;
     }
 
     /**
@@ -349,8 +367,9 @@ public final class MotionPropagator {
         public double value(double tau) {
             System.arraycopy(start, 0, probe, 0, MotionIntegrator.STATE_SIZE);
             if (tau > 0.0) {
-                integrator.step(equation, mode, probe, tau);
+                integrator.stepFrom(equation, mode, probe, tau, startAccelerationMps2, startTractionN);
             }
+            probeS = tau;
             if (!ofRate) {
                 return event.g(probe);
             }

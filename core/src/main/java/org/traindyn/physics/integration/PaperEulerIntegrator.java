@@ -22,6 +22,19 @@ public final class PaperEulerIntegrator implements MotionIntegrator {
         y[POSITION] = s1;
     }
 
+    /** {@inheritDoc} Euler's only evaluation is the one given. */
+    @Override
+    public void stepFrom(MotionEquation equation, DrivingMode mode, double[] y, double stepS,
+                         double startAccelerationMps2, double startTractionN) {
+        double s0 = y[POSITION];
+        double v0 = y[SPEED];
+        double v1 = v0 + stepS * startAccelerationMps2;
+        double s1 = s0 + (v0 + v1) / 2.0 * stepS;
+        y[WORK] += startTractionN * (s1 - s0);
+        y[SPEED] = v1;
+        y[POSITION] = s1;
+    }
+
     /**
      * Only the time constant: the scheme evaluates the forces at the start of the step alone, and beyond
      * the time constant it overshoots (unstable beyond twice it). Below it, the steps are the paper's.

@@ -11,11 +11,16 @@ public final class RungeKutta4Integrator implements MotionIntegrator {
 
     @Override
     public void step(MotionEquation eq, DrivingMode mode, double[] y, double h) {
+        double a1 = eq.acceleration(mode, y[POSITION], y[SPEED]);
+        stepFrom(eq, mode, y, h, a1, eq.lastTractionN());
+    }
+
+    /** {@inheritDoc} The first of the four evaluations is the one given. */
+    @Override
+    public void stepFrom(MotionEquation eq, DrivingMode mode, double[] y, double h, double a1, double traction1) {
         double s = y[POSITION];
         double v = y[SPEED];
-
-        double a1 = eq.acceleration(mode, s, v);
-        double p1 = eq.lastTractionN() * v;
+        double p1 = traction1 * v;
 
         double s2 = s + 0.5 * h * v;
         double v2 = v + 0.5 * h * a1;
