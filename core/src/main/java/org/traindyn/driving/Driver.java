@@ -90,7 +90,7 @@ public final class Driver {
                 (e, y) -> {
                     piece.ending = Piece.Ending.BRAKING_POINT;
                     return MotionEvent.Action.STOP;
-                });
+                }).locatedWith((s, v, a) -> a - envelopeSlope(s) * v);
         // The tractive effort is linear between the points of its table: its slope jumps at each, and a
         // Runge–Kutta step across one loses its order (an error of h³ times the jump, up to centimetres a
         // step). Steps under traction end at the table's speeds, as they end at changes of the track.
@@ -177,6 +177,15 @@ public final class Driver {
             return hold(y, limit, maxDurationS, h);
         }
         return accelerate(y, limit, maxDurationS, h);
+    }
+
+    /**
+     * The slope of the braking envelope at a position, per second per metre, by a central difference
+     * (for locating a braking point by Newton's method; a kink of the envelope only slows it down).
+     */
+    private double envelopeSlope(double s) {
+        double ds = 1e-3 + 1e-9 * Math.abs(s);
+        return (course.envelopeAt(s + ds) - course.envelopeAt(s - ds)) / (2.0 * ds);
     }
 
     /** At a braking point: brakes for the stop or for the lower limit whose curve governs here. */
