@@ -156,8 +156,7 @@ public class DynTrain extends Train implements DynamicTrain {
      */
     @Override
     public boolean requestRecalculation(double delayS) {
-        recalculation.cancel();
-        recalculation.schedule(delayS);
+        recalculation.reschedule(delayS);
         return true;
     }
 

@@ -555,7 +555,6 @@ public class Train {
      * the block or the switch behind it can be released for the next train.
      */
     private void scheduleRelease() {
-        release.cancel();
         double rear = headAt(model.time()) - lengthM;
         double point = Double.POSITIVE_INFINITY;
         for (double x : signalsM) {
@@ -571,9 +570,11 @@ public class Train {
         if (Double.isFinite(point)) {
             double t = motion.timeAtPosition(point + lengthM + EPS_M);
             if (Double.isFinite(t)) {
-                release.scheduleAt(Math.max(t, model.time()));
+                release.rescheduleAt(Math.max(t, model.time()));
+                return;
             }
         }
+        release.cancel();
     }
 
     private void rearPassedReleasePoint() {
@@ -710,9 +711,10 @@ public class Train {
                 next = Math.min(next, reach);
             }
         }
-        milestone.cancel();
         if (Double.isFinite(next)) {
-            milestone.scheduleAt(next);
+            milestone.rescheduleAt(next);
+        } else {
+            milestone.cancel();
         }
     }
 

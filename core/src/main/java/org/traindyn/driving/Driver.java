@@ -279,6 +279,7 @@ public final class Driver {
         MotionEquation eq = course.equation();
         course.limitTrackTo(nextM);
         double a = eq.acceleration(DrivingMode.ACCELERATING, s, v);
+        double traction = eq.lastTractionN();
         double rate = speedRate(eq, DrivingMode.ACCELERATING, s, v, a);
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
@@ -289,7 +290,9 @@ public final class Driver {
         }
         cornerBelowMps = course.effortCornerBelow(v);
         cornerAboveMps = course.effortCornerAbove(v);
-        double dt = integrate(DrivingMode.ACCELERATING, y, h, toLimit);
+        // The step cap from the acceleration and its rate just found at this very state (as integrate would).
+        double dt = integrate(DrivingMode.ACCELERATING, y, Math.min(h, capFrom(propagator.integrator(), a, rate, v)),
+                toLimit, a, traction);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
         }
@@ -472,13 +475,14 @@ public final class Driver {
         // What the brakes give on the way to the halt, at its ends: here at this speed, and at rest here and
         // at the stop (the resistance is convex in speed, so the most is at one end of the speeds; at rest
         // where a fit's negative linear term makes it fall with speed; the strip's gradient changes along).
-        double full = Math.max(Math.max(-course.brakingAccelerationMps2(s, v), -course.brakingAccelerationMps2(s, 0.0)),
-                -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0));
         // A train on or below the stop's braking curve can stand exactly at the stop: v²/(2·d) is then the
-        // curve's mean deceleration over what is left.
+        // curve's mean deceleration over what is left (asked first: it needs no evaluation of the forces).
         BrakingCurve curve = course.stopCurve();
-        boolean canLand = landing <= full * (1.0 + LANDING_SLACK)
-                || (curve != null && v <= curve.speedAt(s) * (1.0 + 1e-9));
+        boolean canLand = (curve != null && v <= curve.speedAt(s) * (1.0 + 1e-9))
+                || landing <= Math.max(Math.max(-course.brakingAccelerationMps2(s, v),
+                        -course.brakingAccelerationMps2(s, 0.0)),
+                        -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0))
+                        * (1.0 + LANDING_SLACK);
         if (course.stopKind() != Course.StopKind.EXACT) {
             if (canLand) {
                 return land(y, landing, maxDurationS);
@@ -598,13 +602,24 @@ public final class Driver {
      * (below zero, or on the far side of several points of a tractive-effort table).
      */
     private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events) {
+        return integrate(mode, y, h, events, Double.NaN, Double.NaN);
+    }
+
+    /**
+     * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known (the
+     * acceleration, NaN if not, and the tractive effort): the step is then already capped.
+     */
+    private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events, double a, double traction) {
+        boolean cap = Double.isNaN(a);
         course.limitTrackTo(nextM);
         try {
             MotionEquation eq = course.equation();
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
-            h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v));
-            return propagator.advance(eq, mode, y, h, events);
+            if (cap) {
+                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v));
+            }
+            return propagator.advance(eq, mode, y, h, a, traction, events);
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
         }
@@ -625,7 +640,11 @@ public final class Driver {
     public static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
                                   double speedMps) {
         double a = eq.acceleration(mode, positionM, speedMps);
-        double rate = speedRate(eq, mode, positionM, speedMps, a);
+        return capFrom(integrator, a, speedRate(eq, mode, positionM, speedMps, a), speedMps);
+    }
+
+    /** The step cap from the acceleration and its rate ∂a/∂v at a state (see {@link #stepCapS}). */
+    private static double capFrom(MotionIntegrator integrator, double a, double rate, double speedMps) {
         double tau = rate != 0.0 ? 1.0 / Math.abs(rate) : Double.POSITIVE_INFINITY;
         double change = a != 0.0 ? Math.max(MIN_SPEED_CHANGE_MPS, 0.5 * speedMps) / Math.abs(a)
                 : Double.POSITIVE_INFINITY;

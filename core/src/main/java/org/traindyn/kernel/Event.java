@@ -96,8 +96,23 @@ public abstract class Event {
      * @param delayS the delay in seconds, finite and not negative
      */
     public final void reschedule(double delayS) {
-        cancel();
-        schedule(delayS);
+        if (!(delayS >= 0.0) || Double.isInfinite(delayS)) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "cannot schedule %s: the delay must be a finite number of seconds >= 0, was %s", this, delayS));
+        }
+        simulation.requeue(this, simulation.time() + delayS);
+    }
+
+    /**
+     * Schedules this event at an absolute model time, moving it there if it is pending: the same as
+     * {@link #cancel()} then {@link #scheduleAt(double)} (it fires after the events already due then), in
+     * one move within the event list.
+     *
+     * @param timeS the time in seconds, finite and not before the current time
+     * @throws IllegalArgumentException if the time is NaN, infinite or in the past
+     */
+    public final void rescheduleAt(double timeS) {
+        simulation.requeue(this, timeS);
     }
 
     /**

@@ -32,6 +32,20 @@ final class EventList {
         siftUp(size - 1);
     }
 
+    /**
+     * Moves a pending event to a new time, as removing and adding it again would (it also goes behind the
+     * events already at that time), without taking it out of the heap.
+     */
+    void update(Event e, double timeS) {
+        e.timeS = timeS;
+        e.order = insertions++;
+        int i = e.heapIndex;
+        siftDown(i);
+        if (heap[i] == e) {
+            siftUp(i);
+        }
+    }
+
     Event poll() {
         if (size == 0) {
             return null;

@@ -354,6 +354,23 @@ public final class Simulation {
         events.add(e, atS);
     }
 
+    /** Schedules an event at a time whether it is pending or not (a pending one is moved). */
+    void requeue(Event e, double atS) {
+        if (!e.isScheduled()) {
+            enqueue(e, atS);
+            return;
+        }
+        if (e.simulation() != this) {
+            throw new IllegalArgumentException(e + " belongs to another simulation");
+        }
+        if (!Double.isFinite(atS) || atS < timeS) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "cannot schedule %s at t=%s s: the time must be finite and not before the clock (%s s)",
+                    e, atS, timeS));
+        }
+        events.update(e, atS);
+    }
+
     void dequeue(Event e) {
         events.remove(e);
     }

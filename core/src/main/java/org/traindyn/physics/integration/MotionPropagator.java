@@ -76,6 +76,24 @@ public final class MotionPropagator {
      * @return the time advanced, s: {@code stepS}, or less if an event ended the step
      */
     public double advance(MotionEquation equation, DrivingMode mode, double[] y, double stepS, MotionEvent... events) {
+        return advance(equation, mode, y, stepS, Double.NaN, Double.NaN, events);
+    }
+
+    /**
+     * As {@link #advance(MotionEquation, DrivingMode, double[], double, MotionEvent...)}, given the forces at
+     * the start state that the caller has just evaluated (the same result, one evaluation fewer).
+     *
+     * @param equation the forces
+     * @param mode what the driver does, held during the step
+     * @param y state {s (m), v (m/s), W (J)}, advanced in place
+     * @param stepS step length, s, &gt; 0
+     * @param startAccelerationMps2 {@code equation.acceleration(mode, s, v)} at the state, or NaN if not known
+     * @param startTractionN {@code equation.lastTractionN()} right after that evaluation
+     * @param events events to watch besides the halt (at most 16)
+     * @return the time advanced, s
+     */
+    public double advance(MotionEquation equation, DrivingMode mode, double[] y, double stepS,
+                          double startAccelerationMps2, double startTractionN, MotionEvent... events) {
         lastEvent = null;
         if (mode == DrivingMode.STOPPED) {
             y[MotionIntegrator.SPEED] = 0.0;
@@ -86,11 +104,16 @@ public final class MotionPropagator {
         }
         System.arraycopy(y, 0, start, 0, MotionIntegrator.STATE_SIZE);
         // Every partial step below starts from this state: the forces there are evaluated once.
-        startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
-                start[MotionIntegrator.SPEED]);
-        startTractionN = equation.lastTractionN();
+        if (Double.isNaN(startAccelerationMps2)) {
+            this.startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
+                    start[MotionIntegrator.SPEED]);
+            this.startTractionN = equation.lastTractionN();
+        } else {
+            this.startAccelerationMps2 = startAccelerationMps2;
+            this.startTractionN = startTractionN;
+        }
         probeS = Double.NaN;
-        integrator.stepFrom(equation, mode, y, stepS, startAccelerationMps2, startTractionN);
+        integrator.stepFrom(equation, mode, y, stepS, this.startAccelerationMps2, this.startTractionN);
         heldS = stepS;
         this.equation = equation;
         this.mode = mode;
