@@ -462,8 +462,9 @@ public class Train {
         if (ahead instanceof Train && ahead != this && ((Train) ahead).isOnNetwork()) {
             // Its recorded place may be up to a supervision old: where it is now lets this train
             // follow closer, and on moving block reserve up to its rear as it is now.
-            ((Train) ahead).updateOccupancy();
-            free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+            if (((Train) ahead).updateOccupancy()) {
+                free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+            }
             if (!authorityFixed && signalsM.length == 0) {
                 updateAuthority();
             }
@@ -629,10 +630,9 @@ public class Train {
         return authorityM - s - (authorityFixed ? 0.0 : model.safetyMarginM());
     }
 
-    void updateOccupancy() {
-        if (onNetwork) {
-            model.occupancy().occupy(this, route, headAt(model.time()), lengthM);
-        }
+    /** Records where the train is now; returns true if that changed the record. */
+    boolean updateOccupancy() {
+        return onNetwork && model.occupancy().occupy(this, route, headAt(model.time()), lengthM);
     }
 
     /** The cyclic supervision: re-plan a plain train, look for the arrival of a dynamic one. */

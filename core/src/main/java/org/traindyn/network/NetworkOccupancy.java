@@ -65,9 +65,10 @@ public final class NetworkOccupancy {
      * @param route the route it is on
      * @param headDistanceM the head position, metres along the route
      * @param lengthM the occupant's length in metres, &gt; 0
+     * @return true if this changed the record (false: recorded there already)
      * @throws IllegalArgumentException if the occupant does not fit on the route
      */
-    public void occupy(Object occupant, TrackRoute route, double headDistanceM, double lengthM) {
+    public boolean occupy(Object occupant, TrackRoute route, double headDistanceM, double lengthM) {
         Objects.requireNonNull(occupant, "occupant");
         Objects.requireNonNull(route, "route");
         if (!(lengthM > 0.0) || Double.isInfinite(lengthM)) {
@@ -94,7 +95,7 @@ public final class NetworkOccupancy {
         tail = Math.max(tail, 0.0);
         if (occ != null && occ.route == route && occ.headM == head && occ.lengthM == lengthM) {
             // Where it was recorded already: nothing changes (an overlap with it was reported when it arose).
-            return;
+            return false;
         }
         if (occ == null) {
             occ = new Occupant(occupant);
@@ -120,6 +121,7 @@ public final class NetworkOccupancy {
         for (int i = 0; i < occ.count; i++) {
             reportOverlaps(occ.pieces[i]);
         }
+        return true;
     }
 
     /**

@@ -26,6 +26,8 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     }
 
     private Interval[] items = new Interval[4];
+    /** The lower ends of {@link #items}, in the same order: binary searches read them without chasing objects. */
+    private double[] los = new double[4];
     private int size;
     /** No interval held since the list was last empty was longer than this, m. */
     private double maxLength;
@@ -57,10 +59,13 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     void add(T x) {
         if (size == items.length) {
             items = Arrays.copyOf(items, size * 2);
+            los = Arrays.copyOf(los, size * 2);
         }
         int at = firstWithLoAbove(x.lo);
         System.arraycopy(items, at, items, at + 1, size - at);
+        System.arraycopy(los, at, los, at + 1, size - at);
         items[at] = x;
+        los[at] = x.lo;
         size++;
         for (int i = at; i < size; i++) {
             items[i].index = i;
@@ -76,6 +81,7 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     void remove(T x) {
         int at = x.index;
         System.arraycopy(items, at + 1, items, at, size - at - 1);
+        System.arraycopy(los, at + 1, los, at, size - at - 1);
         size--;
         items[size] = null;
         for (int i = at; i < size; i++) {
@@ -99,19 +105,22 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
         x.hi = hi;
         grown(x);
         int i = x.index;
-        while (i > 0 && items[i - 1].lo > lo) {
+        while (i > 0 && los[i - 1] > lo) {
             Interval y = items[i - 1];
             items[i] = y;
+            los[i] = los[i - 1];
             y.index = i;
             i--;
         }
-        while (i + 1 < size && items[i + 1].lo < lo) {
+        while (i + 1 < size && los[i + 1] < lo) {
             Interval y = items[i + 1];
             items[i] = y;
+            los[i] = los[i + 1];
             y.index = i;
             i++;
         }
         items[i] = x;
+        los[i] = lo;
         x.index = i;
     }
 
@@ -130,7 +139,7 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
         int b = size;
         while (a < b) {
             int m = (a + b) >>> 1;
-            if (items[m].lo > offsetM) {
+            if (los[m] > offsetM) {
                 b = m;
             } else {
                 a = m + 1;
@@ -152,7 +161,7 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
         double from = offsetM - maxLength;
         while (a < b) {
             int m = (a + b) >>> 1;
-            if (items[m].lo >= from) {
+            if (los[m] >= from) {
                 b = m;
             } else {
                 a = m + 1;
