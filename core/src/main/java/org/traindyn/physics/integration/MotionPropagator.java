@@ -31,6 +31,11 @@ public final class MotionPropagator {
     private final double[] crossingS = new double[MAX_EVENTS + 1];
     private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
     private final boolean[] found = new boolean[MAX_EVENTS + 1];
+    /** Each event's switching function and its rate at the step's start, NaN until needed (the start is fixed). */
+    private final double[] startG = new double[MAX_EVENTS + 1];
+    private final double[] startRate = new double[MAX_EVENTS + 1];
+    /** The index of the event being looked at, into {@link #startG} and {@link #startRate}. */
+    private int current;
     private MotionEvent lastEvent;
     // The step being taken, for the helpers.
     private MotionEquation equation;
@@ -120,6 +125,8 @@ public final class MotionPropagator {
         double end = stepS;
         int n = 0;
         Arrays.fill(found, 0, events.length + 1, false);
+        Arrays.fill(startG, 0, events.length + 1, Double.NaN);
+        Arrays.fill(startRate, 0, events.length + 1, Double.NaN);
         while (true) {
             endAccelerationKnown = false;
             int before = n;
@@ -128,6 +135,7 @@ public final class MotionPropagator {
                     continue;
                 }
                 MotionEvent e = k < events.length ? events[k] : MotionEvent.HALT;
+                current = k;
                 double t = k < events.length ? crossing(e, end, y) : haltCrossing(end, y);
                 if (t <= end) {
                     crossingS[n] = t;
@@ -215,7 +223,7 @@ public final class MotionPropagator {
 
     /** Time of the event's first crossing within [0, end], or +∞ if it does not cross there. */
     private double crossing(MotionEvent event, double end, double[] y) {
-        double g0 = event.g(start);
+        double g0 = startG(event);
         double g1 = event.g(y);
         if (g0 == 0.0) {
             // At its threshold already: the event happened when the state got there. Unless the function
@@ -242,8 +250,8 @@ public final class MotionPropagator {
         if (rate == null) {
             return Double.POSITIVE_INFINITY;
         }
-        double g0 = event.g(start);
-        double r0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+        double g0 = startG(event);
+        double r0 = startRate(rate);
         if (r0 == 0.0 || (r0 > 0.0) == (g0 > 0.0)) {
             return Double.POSITIVE_INFINITY;
         }
@@ -266,7 +274,7 @@ public final class MotionPropagator {
         if (rate == null || g1 == 0.0) {
             return Double.POSITIVE_INFINITY;
         }
-        double r0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+        double r0 = startRate(rate);
         if (r0 == 0.0 || (r0 > 0.0) == (g1 > 0.0)) {
             return Double.POSITIVE_INFINITY;
         }
@@ -289,6 +297,26 @@ public final class MotionPropagator {
 
     private double startAcceleration() {
         return startAccelerationMps2;
+    }
+
+    /** The switching function of the event being looked at, at the start of the step (computed once a step). */
+    private double startG(MotionEvent event) {
+        double g = startG[current];
+        if (Double.isNaN(g)) {
+            g = event.g(start);
+            startG[current] = g;
+        }
+        return g;
+    }
+
+    /** The rate of the event being looked at (its own) at the start of the step (computed once a step). */
+    private double startRate(MotionEvent.Rate rate) {
+        double r = startRate[current];
+        if (Double.isNaN(r)) {
+            r = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+            startRate[current] = r;
+        }
+        return r;
     }
 
     private double endAcceleration(double[] y) {
@@ -319,7 +347,7 @@ public final class MotionPropagator {
     private double newton(MotionEvent event, MotionEvent.Rate rate, double end) {
         double lo = 0.0;
         double hi = end;
-        double gLo = event.g(start);
+        double gLo = startG(event);
         double[] p = partial.probe;
         // First guess from the start state's own rate: exact for a linear switching function.
         double rate0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED],
