@@ -29,6 +29,8 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     /** The lower ends of {@link #items}, in the same order: binary searches read them without chasing objects. */
     private double[] los = new double[4];
     private int size;
+    /** The last answer of {@link #search}, where the next search starts. */
+    private int hint;
     /** No interval held since the list was last empty was longer than this, m. */
     private double maxLength;
 
@@ -135,17 +137,7 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
      * @return 0 … size
      */
     int firstWithLoAbove(double offsetM) {
-        int a = 0;
-        int b = size;
-        while (a < b) {
-            int m = (a + b) >>> 1;
-            if (los[m] > offsetM) {
-                b = m;
-            } else {
-                a = m + 1;
-            }
-        }
-        return a;
+        return search(offsetM, true);
     }
 
     /**
@@ -156,17 +148,53 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
      * @return 0 … size
      */
     int firstThatMayReach(double offsetM) {
-        int a = 0;
-        int b = size;
-        double from = offsetM - maxLength;
+        return search(offsetM - maxLength, false);
+    }
+
+    /**
+     * The first position whose lower end is above {@code x} ({@code strict}) or at or above it: the
+     * searches come in runs about one train (its own place, then the train ahead, then its reservation), so
+     * the search gallops out from the last answer and then bisects, O(1) near it and O(log n) at worst.
+     * The answer is the one of a plain binary search: the lower ends are sorted.
+     */
+    private int search(double x, boolean strict) {
+        int h = Math.min(hint, size);
+        int a;
+        int b;
+        if (h == 0 || !(strict ? los[h - 1] > x : los[h - 1] >= x)) {
+            // The answer is at h or after it.
+            a = h;
+            int step = 1;
+            b = h;
+            while (b < size && !(strict ? los[b] > x : los[b] >= x)) {
+                a = b + 1;
+                b = Math.min(size, b + step);
+                step <<= 1;
+            }
+            if (b < a) {
+                b = a;
+            }
+        } else {
+            // The answer is before h.
+            b = h;
+            int step = 1;
+            a = h;
+            while (a > 0 && (strict ? los[a - 1] > x : los[a - 1] >= x)) {
+                b = a - 1;
+                a = Math.max(0, a - 1 - step);
+                step <<= 1;
+            }
+        }
+        // Now the answer lies in [a, b]: los[a-1] fails (or a = 0), los[b] passes (or b = size).
         while (a < b) {
             int m = (a + b) >>> 1;
-            if (los[m] >= from) {
+            if (strict ? los[m] > x : los[m] >= x) {
                 b = m;
             } else {
                 a = m + 1;
             }
         }
+        hint = a;
         return a;
     }
 }
