@@ -462,8 +462,9 @@ public class Train {
         if (ahead instanceof Train && ahead != this && ((Train) ahead).isOnNetwork()) {
             // Its recorded place may be up to a supervision old: where it is now lets this train
             // follow closer, and on moving block reserve up to its rear as it is now.
-            ((Train) ahead).updateOccupancy();
-            free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+            if (((Train) ahead).updateOccupancy()) {
+                free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
+            }
             if (!authorityFixed && signalsM.length == 0) {
                 updateAuthority();
             }
@@ -555,7 +556,6 @@ public class Train {
      * the block or the switch behind it can be released for the next train.
      */
     private void scheduleRelease() {
-        release.cancel();
         double rear = headAt(model.time()) - lengthM;
         double point = Double.POSITIVE_INFINITY;
         for (double x : signalsM) {
@@ -571,9 +571,11 @@ public class Train {
         if (Double.isFinite(point)) {
             double t = motion.timeAtPosition(point + lengthM + EPS_M);
             if (Double.isFinite(t)) {
-                release.scheduleAt(Math.max(t, model.time()));
+                release.rescheduleAt(Math.max(t, model.time()));
+                return;
             }
         }
+        release.cancel();
     }
 
     private void rearPassedReleasePoint() {
@@ -628,10 +630,9 @@ public class Train {
         return authorityM - s - (authorityFixed ? 0.0 : model.safetyMarginM());
     }
 
-    void updateOccupancy() {
-        if (onNetwork) {
-            model.occupancy().occupy(this, route, headAt(model.time()), lengthM);
-        }
+    /** Records where the train is now; returns true if that changed the record. */
+    boolean updateOccupancy() {
+        return onNetwork && model.occupancy().occupy(this, route, headAt(model.time()), lengthM);
     }
 
     /** The cyclic supervision: re-plan a plain train, look for the arrival of a dynamic one. */
@@ -710,9 +711,10 @@ public class Train {
                 next = Math.min(next, reach);
             }
         }
-        milestone.cancel();
         if (Double.isFinite(next)) {
-            milestone.scheduleAt(next);
+            milestone.rescheduleAt(next);
+        } else {
+            milestone.cancel();
         }
     }
 

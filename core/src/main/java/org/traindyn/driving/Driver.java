@@ -88,7 +88,7 @@ public final class Driver {
                 (e, y) -> {
                     piece.ending = Piece.Ending.BRAKING_POINT;
                     return MotionEvent.Action.STOP;
-                });
+                }).locatedWith((s, v, a) -> a - envelopeSlope(s) * v);
         // The tractive effort is linear between the points of its table: its slope jumps at each, and a
         // Runge–Kutta step across one loses its order (an error of h³ times the jump, up to centimetres a
         // step). Steps under traction end at the table's speeds, as they end at changes of the track.
@@ -175,6 +175,15 @@ public final class Driver {
             return hold(y, limit, maxDurationS, h);
         }
         return accelerate(y, limit, maxDurationS, h);
+    }
+
+    /**
+     * The slope of the braking envelope at a position, per second per metre, by a central difference
+     * (for locating a braking point by Newton's method; a kink of the envelope only slows it down).
+     */
+    private double envelopeSlope(double s) {
+        double ds = 1e-3 + 1e-9 * Math.abs(s);
+        return (course.envelopeAt(s + ds) - course.envelopeAt(s - ds)) / (2.0 * ds);
     }
 
     /** At a braking point: brakes for the stop or for the lower limit whose curve governs here. */
@@ -268,6 +277,7 @@ public final class Driver {
         MotionEquation eq = course.equation();
         course.limitTrackTo(nextM);
         double a = eq.acceleration(DrivingMode.ACCELERATING, s, v);
+        double traction = eq.lastTractionN();
         double rate = speedRate(eq, DrivingMode.ACCELERATING, s, v, a);
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
@@ -278,7 +288,9 @@ public final class Driver {
         }
         cornerBelowMps = course.effortCornerBelow(v);
         cornerAboveMps = course.effortCornerAbove(v);
-        double dt = integrate(DrivingMode.ACCELERATING, y, h, toLimit);
+        // The step cap from the acceleration and its rate just found at this very state (as integrate would).
+        double dt = integrate(DrivingMode.ACCELERATING, y, Math.min(h, capFrom(propagator.integrator(), a, rate, v)),
+                toLimit, a, traction);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
         }
@@ -463,8 +475,6 @@ public final class Driver {
         // strip's gradient changes along). A constant deceleration above it would brake harder than the brakes.
         double full = Math.min(Math.min(-course.brakingAccelerationMps2(s, v), -course.brakingAccelerationMps2(s, 0.0)),
                 -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0));
-        // A train on or below the stop's braking curve can stand exactly at the stop: v²/(2·d) is then the
-        // curve's mean deceleration over what is left.
         BrakingCurve curve = course.stopCurve();
         boolean canLand = landing <= full * (1.0 + LANDING_SLACK);
         if (course.stopKind() != Course.StopKind.EXACT) {
@@ -586,13 +596,24 @@ public final class Driver {
      * (below zero, or on the far side of several points of a tractive-effort table).
      */
     private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events) {
+        return integrate(mode, y, h, events, Double.NaN, Double.NaN);
+    }
+
+    /**
+     * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known (the
+     * acceleration, NaN if not, and the tractive effort): the step is then already capped.
+     */
+    private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events, double a, double traction) {
+        boolean cap = Double.isNaN(a);
         course.limitTrackTo(nextM);
         try {
             MotionEquation eq = course.equation();
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
-            h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v));
-            return propagator.advance(eq, mode, y, h, events);
+            if (cap) {
+                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v));
+            }
+            return propagator.advance(eq, mode, y, h, a, traction, events);
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
         }
@@ -613,7 +634,11 @@ public final class Driver {
     public static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
                                   double speedMps) {
         double a = eq.acceleration(mode, positionM, speedMps);
-        double rate = speedRate(eq, mode, positionM, speedMps, a);
+        return capFrom(integrator, a, speedRate(eq, mode, positionM, speedMps, a), speedMps);
+    }
+
+    /** The step cap from the acceleration and its rate ∂a/∂v at a state (see {@link #stepCapS}). */
+    private static double capFrom(MotionIntegrator integrator, double a, double rate, double speedMps) {
         double tau = rate != 0.0 ? 1.0 / Math.abs(rate) : Double.POSITIVE_INFINITY;
         double change = a != 0.0 ? Math.max(MIN_SPEED_CHANGE_MPS, 0.5 * speedMps) / Math.abs(a)
                 : Double.POSITIVE_INFINITY;

@@ -26,7 +26,11 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     }
 
     private Interval[] items = new Interval[4];
+    /** The lower ends of {@link #items}, in the same order: binary searches read them without chasing objects. */
+    private double[] los = new double[4];
     private int size;
+    /** The last answer of {@link #search}, where the next search starts. */
+    private int hint;
     /** No interval held since the list was last empty was longer than this, m. */
     private double maxLength;
 
@@ -57,10 +61,13 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     void add(T x) {
         if (size == items.length) {
             items = Arrays.copyOf(items, size * 2);
+            los = Arrays.copyOf(los, size * 2);
         }
         int at = firstWithLoAbove(x.lo);
         System.arraycopy(items, at, items, at + 1, size - at);
+        System.arraycopy(los, at, los, at + 1, size - at);
         items[at] = x;
+        los[at] = x.lo;
         size++;
         for (int i = at; i < size; i++) {
             items[i].index = i;
@@ -76,6 +83,7 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
     void remove(T x) {
         int at = x.index;
         System.arraycopy(items, at + 1, items, at, size - at - 1);
+        System.arraycopy(los, at + 1, los, at, size - at - 1);
         size--;
         items[size] = null;
         for (int i = at; i < size; i++) {
@@ -99,19 +107,22 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
         x.hi = hi;
         grown(x);
         int i = x.index;
-        while (i > 0 && items[i - 1].lo > lo) {
+        while (i > 0 && los[i - 1] > lo) {
             Interval y = items[i - 1];
             items[i] = y;
+            los[i] = los[i - 1];
             y.index = i;
             i--;
         }
-        while (i + 1 < size && items[i + 1].lo < lo) {
+        while (i + 1 < size && los[i + 1] < lo) {
             Interval y = items[i + 1];
             items[i] = y;
+            los[i] = los[i + 1];
             y.index = i;
             i++;
         }
         items[i] = x;
+        los[i] = lo;
         x.index = i;
     }
 
@@ -126,17 +137,7 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
      * @return 0 … size
      */
     int firstWithLoAbove(double offsetM) {
-        int a = 0;
-        int b = size;
-        while (a < b) {
-            int m = (a + b) >>> 1;
-            if (items[m].lo > offsetM) {
-                b = m;
-            } else {
-                a = m + 1;
-            }
-        }
-        return a;
+        return search(offsetM, true);
     }
 
     /**
@@ -147,17 +148,53 @@ final class SortedIntervals<T extends SortedIntervals.Interval> {
      * @return 0 … size
      */
     int firstThatMayReach(double offsetM) {
-        int a = 0;
-        int b = size;
-        double from = offsetM - maxLength;
+        return search(offsetM - maxLength, false);
+    }
+
+    /**
+     * The first position whose lower end is above {@code x} ({@code strict}) or at or above it: the
+     * searches come in runs about one train (its own place, then the train ahead, then its reservation), so
+     * the search gallops out from the last answer and then bisects, O(1) near it and O(log n) at worst.
+     * The answer is the one of a plain binary search: the lower ends are sorted.
+     */
+    private int search(double x, boolean strict) {
+        int h = Math.min(hint, size);
+        int a;
+        int b;
+        if (h == 0 || !(strict ? los[h - 1] > x : los[h - 1] >= x)) {
+            // The answer is at h or after it.
+            a = h;
+            int step = 1;
+            b = h;
+            while (b < size && !(strict ? los[b] > x : los[b] >= x)) {
+                a = b + 1;
+                b = Math.min(size, b + step);
+                step <<= 1;
+            }
+            if (b < a) {
+                b = a;
+            }
+        } else {
+            // The answer is before h.
+            b = h;
+            int step = 1;
+            a = h;
+            while (a > 0 && (strict ? los[a - 1] > x : los[a - 1] >= x)) {
+                b = a - 1;
+                a = Math.max(0, a - 1 - step);
+                step <<= 1;
+            }
+        }
+        // Now the answer lies in [a, b]: los[a-1] fails (or a = 0), los[b] passes (or b = size).
         while (a < b) {
             int m = (a + b) >>> 1;
-            if (items[m].lo >= from) {
+            if (strict ? los[m] > x : los[m] >= x) {
                 b = m;
             } else {
                 a = m + 1;
             }
         }
+        hint = a;
         return a;
     }
 }

@@ -31,12 +31,21 @@ public final class MotionPropagator {
     private final double[] crossingS = new double[MAX_EVENTS + 1];
     private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
     private final boolean[] found = new boolean[MAX_EVENTS + 1];
+    /** Each event's switching function and its rate at the step's start, NaN until needed (the start is fixed). */
+    private final double[] startG = new double[MAX_EVENTS + 1];
+    private final double[] startRate = new double[MAX_EVENTS + 1];
+    /** The index of the event being looked at, into {@link #startG} and {@link #startRate}. */
+    private int current;
     private MotionEvent lastEvent;
     // The step being taken, for the helpers.
     private MotionEquation equation;
     private DrivingMode mode;
-    private boolean startAccelerationKnown;
     private double startAccelerationMps2;
+    private double startTractionN;
+    /** The length of the partial step whose state {@link PartialStep#probe} holds (NaN: none yet this step). */
+    private double probeS;
+    /** The length of the partial step whose state the caller's array holds (NaN: other, or changed by a handler). */
+    private double heldS;
     private boolean endAccelerationKnown;
     private double endAccelerationMps2;
 
@@ -72,6 +81,24 @@ public final class MotionPropagator {
      * @return the time advanced, s: {@code stepS}, or less if an event ended the step
      */
     public double advance(MotionEquation equation, DrivingMode mode, double[] y, double stepS, MotionEvent... events) {
+        return advance(equation, mode, y, stepS, Double.NaN, Double.NaN, events);
+    }
+
+    /**
+     * As {@link #advance(MotionEquation, DrivingMode, double[], double, MotionEvent...)}, given the forces at
+     * the start state that the caller has just evaluated (the same result, one evaluation fewer).
+     *
+     * @param equation the forces
+     * @param mode what the driver does, held during the step
+     * @param y state {s (m), v (m/s), W (J)}, advanced in place
+     * @param stepS step length, s, &gt; 0
+     * @param startAccelerationMps2 {@code equation.acceleration(mode, s, v)} at the state, or NaN if not known
+     * @param startTractionN {@code equation.lastTractionN()} right after that evaluation
+     * @param events events to watch besides the halt (at most 16)
+     * @return the time advanced, s
+     */
+    public double advance(MotionEquation equation, DrivingMode mode, double[] y, double stepS,
+                          double startAccelerationMps2, double startTractionN, MotionEvent... events) {
         lastEvent = null;
         if (mode == DrivingMode.STOPPED) {
             y[MotionIntegrator.SPEED] = 0.0;
@@ -81,13 +108,25 @@ public final class MotionPropagator {
             throw new IllegalArgumentException("at most " + MAX_EVENTS + " events, got " + events.length);
         }
         System.arraycopy(y, 0, start, 0, MotionIntegrator.STATE_SIZE);
-        integrator.step(equation, mode, y, stepS);
+        // Every partial step below starts from this state: the forces there are evaluated once.
+        if (Double.isNaN(startAccelerationMps2)) {
+            this.startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
+                    start[MotionIntegrator.SPEED]);
+            this.startTractionN = equation.lastTractionN();
+        } else {
+            this.startAccelerationMps2 = startAccelerationMps2;
+            this.startTractionN = startTractionN;
+        }
+        probeS = Double.NaN;
+        integrator.stepFrom(equation, mode, y, stepS, this.startAccelerationMps2, this.startTractionN);
+        heldS = stepS;
         this.equation = equation;
         this.mode = mode;
-        startAccelerationKnown = false;
         double end = stepS;
         int n = 0;
         Arrays.fill(found, 0, events.length + 1, false);
+        Arrays.fill(startG, 0, events.length + 1, Double.NaN);
+        Arrays.fill(startRate, 0, events.length + 1, Double.NaN);
         while (true) {
             endAccelerationKnown = false;
             int before = n;
@@ -96,6 +135,7 @@ public final class MotionPropagator {
                     continue;
                 }
                 MotionEvent e = k < events.length ? events[k] : MotionEvent.HALT;
+                current = k;
                 double t = k < events.length ? crossing(e, end, y) : haltCrossing(end, y);
                 if (t <= end) {
                     crossingS[n] = t;
@@ -124,6 +164,7 @@ public final class MotionPropagator {
         for (int i = 0; i < n; i++) {
             replay(equation, mode, y, crossingS[i]);
             MotionEvent e = crossed[i];
+            heldS = Double.NaN;
             MotionEvent.Action action = e.handler().eventOccurred(e, y);
             if (e == MotionEvent.HALT) {
                 y[MotionIntegrator.SPEED] = 0.0;
@@ -182,7 +223,7 @@ public final class MotionPropagator {
 
     /** Time of the event's first crossing within [0, end], or +∞ if it does not cross there. */
     private double crossing(MotionEvent event, double end, double[] y) {
-        double g0 = event.g(start);
+        double g0 = startG(event);
         double g1 = event.g(y);
         if (g0 == 0.0) {
             // At its threshold already: the event happened when the state got there. Unless the function
@@ -209,8 +250,8 @@ public final class MotionPropagator {
         if (rate == null) {
             return Double.POSITIVE_INFINITY;
         }
-        double g0 = event.g(start);
-        double r0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+        double g0 = startG(event);
+        double r0 = startRate(rate);
         if (r0 == 0.0 || (r0 > 0.0) == (g0 > 0.0)) {
             return Double.POSITIVE_INFINITY;
         }
@@ -233,7 +274,7 @@ public final class MotionPropagator {
         if (rate == null || g1 == 0.0) {
             return Double.POSITIVE_INFINITY;
         }
-        double r0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+        double r0 = startRate(rate);
         if (r0 == 0.0 || (r0 > 0.0) == (g1 > 0.0)) {
             return Double.POSITIVE_INFINITY;
         }
@@ -255,12 +296,27 @@ public final class MotionPropagator {
     }
 
     private double startAcceleration() {
-        if (!startAccelerationKnown) {
-            startAccelerationMps2 = equation.acceleration(mode, start[MotionIntegrator.POSITION],
-                    start[MotionIntegrator.SPEED]);
-            startAccelerationKnown = true;
-        }
         return startAccelerationMps2;
+    }
+
+    /** The switching function of the event being looked at, at the start of the step (computed once a step). */
+    private double startG(MotionEvent event) {
+        double g = startG[current];
+        if (Double.isNaN(g)) {
+            g = event.g(start);
+            startG[current] = g;
+        }
+        return g;
+    }
+
+    /** The rate of the event being looked at (its own) at the start of the step (computed once a step). */
+    private double startRate(MotionEvent.Rate rate) {
+        double r = startRate[current];
+        if (Double.isNaN(r)) {
+            r = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED], startAcceleration());
+            startRate[current] = r;
+        }
+        return r;
     }
 
     private double endAcceleration(double[] y) {
@@ -274,8 +330,9 @@ public final class MotionPropagator {
     /** Where the event's function crosses zero in [0, end], its sign differing at the two ends. */
     private double locate(MotionEvent event, double end) {
         partial.set(equation, mode, event, false);
-        if (event.rate() != null) {
-            double t = newton(event, end);
+        MotionEvent.Rate rate = event.rate() != null ? event.rate() : event.locatingRate();
+        if (rate != null) {
+            double t = newton(event, rate, end);
             if (!Double.isNaN(t)) {
                 return t;
             }
@@ -287,13 +344,13 @@ public final class MotionPropagator {
      * Newton's method on the partial-step length, kept inside the bracket [0, end] where g changes
      * sign; NaN if it does not converge quickly, and Brent takes over.
      */
-    private double newton(MotionEvent event, double end) {
+    private double newton(MotionEvent event, MotionEvent.Rate rate, double end) {
         double lo = 0.0;
         double hi = end;
-        double gLo = event.g(start);
+        double gLo = startG(event);
         double[] p = partial.probe;
         // First guess from the start state's own rate: exact for a linear switching function.
-        double rate0 = event.rate().dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED],
+        double rate0 = rate.dgdt(start[MotionIntegrator.POSITION], start[MotionIntegrator.SPEED],
                 startAcceleration());
         double t = rate0 != 0.0 ? -gLo / rate0 : 0.5 * end;
         for (int k = 0; k < 8; k++) {
@@ -309,7 +366,7 @@ public final class MotionPropagator {
             } else {
                 hi = t;
             }
-            double r = event.rate().dgdt(p[MotionIntegrator.POSITION], p[MotionIntegrator.SPEED],
+            double r = rate.dgdt(p[MotionIntegrator.POSITION], p[MotionIntegrator.SPEED],
                     equation.acceleration(mode, p[MotionIntegrator.POSITION], p[MotionIntegrator.SPEED]));
             double next = r != 0.0 ? t - g / r : Double.NaN;
             if (Math.abs(next - t) <= TIME_ACCURACY_S || hi - lo <= TIME_ACCURACY_S) {
@@ -320,11 +377,23 @@ public final class MotionPropagator {
         return Double.NaN;
     }
 
+    /**
+     * The state after a partial step of the given length from the start: computed, or copied where the
+     * caller's array or the last probe of a root finder already holds it (the same computation, to the bit).
+     */
     private void replay(MotionEquation equation, DrivingMode mode, double[] y, double duration) {
-        System.arraycopy(start, 0, y, 0, MotionIntegrator.STATE_SIZE);
-        if (duration > 0.0) {
-            integrator.step(equation, mode, y, duration);
+        if (duration == heldS) {
+            return;
         }
+        if (duration == probeS) {
+            System.arraycopy(partial.probe, 0, y, 0, MotionIntegrator.STATE_SIZE);
+        } else {
+            System.arraycopy(start, 0, y, 0, MotionIntegrator.STATE_SIZE);
+            if (duration > 0.0) {
+                integrator.stepFrom(equation, mode, y, duration, startAccelerationMps2, startTractionN);
+            }
+        }
+        heldS = duration;
     }
 
     /**
@@ -349,8 +418,9 @@ public final class MotionPropagator {
         public double value(double tau) {
             System.arraycopy(start, 0, probe, 0, MotionIntegrator.STATE_SIZE);
             if (tau > 0.0) {
-                integrator.step(equation, mode, probe, tau);
+                integrator.stepFrom(equation, mode, probe, tau, startAccelerationMps2, startTractionN);
             }
+            probeS = tau;
             if (!ofRate) {
                 return event.g(probe);
             }
