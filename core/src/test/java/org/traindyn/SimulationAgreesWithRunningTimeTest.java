@@ -216,7 +216,12 @@ class SimulationAgreesWithRunningTimeTest {
                 double allowed = Math.max(-brakes.acceleration(DrivingMode.BRAKING, s, in.v),
                         -brakes.acceleration(DrivingMode.BRAKING, s1 - 1e-6, Math.max(0.0, v1)));
                 worstBrake = Math.max(worstBrake, -in.a - allowed);
-                assertTrue(-in.a <= allowed + 1e-9, String.format(Locale.ROOT,
+                // The last piece to a stop brakes at the braking curve's mean deceleration over its last
+                // second, so that the train stands exactly at the stop: with a braking force that is more than
+                // the brakes give at the lowest speeds by the fall of the resistance with speed, here up to
+                // 1.5e-4 of it (Driver's LANDING_SLACK). Braking along the curve to the halt instead left halts
+                // 1e-8 m off the stop in the random suite (issue 13); see the closing note of 16 December 2026.
+                assertTrue(-in.a <= allowed * (1.0 + 5e-4) + 1e-9, String.format(Locale.ROOT,
                         "at %.3f s, %.3f m, %.6f m/s: deceleration %.12f m/s2 where the brakes give %.12f",
                         in.t, s, in.v, -in.a, allowed));
             }
@@ -257,8 +262,8 @@ class SimulationAgreesWithRunningTimeTest {
 
     /**
      * The README's claim: with a braking force the stop time no longer depends on the step, since the
-     * halt is put exactly at the stop (landing or braking along the curve), not where a step ends: 327.7155 s
-     * at steps from 4 s to 0.02 s, within 33 us of one another.
+     * halt is put exactly at the stop by the last piece, not where a step ends: 327.71543 s
+     * at steps from 4 s to 0.02 s, within 0.5 us of one another.
      */
     @org.junit.jupiter.api.Test
     void theStopTimeWithABrakingForceDoesNotDependOnTheStep() {
@@ -273,7 +278,7 @@ class SimulationAgreesWithRunningTimeTest {
         System.out.printf(Locale.ROOT, "stop time, braking force, steps %s s: %s s%n", java.util.Arrays.toString(steps),
                 java.util.Arrays.toString(times));
         for (int k = 0; k < steps.length; k++) {
-            assertEquals(times[steps.length - 1], times[k], 5e-5, "stop time at a step of " + steps[k] + " s");
+            assertEquals(times[steps.length - 1], times[k], 1e-6, "stop time at a step of " + steps[k] + " s");
         }
     }
 

@@ -38,12 +38,14 @@ public final class Driver {
     /** The last piece to a stop begins when the brakes need this long to halt the train, s. */
     private static final double LANDING_S = 1.0;
     /**
-     * The last piece to a stop (one constant deceleration) may ask this much more of the brakes than the least
-     * they give along it, relative: rounding only. A train on its braking curve whose mean deceleration to the
-     * stop exceeds what the brakes give at the lowest speeds (a braking force against a resistance that falls
-     * with speed) does not land: it brakes along the curve to the halt, which is put at the stop.
+     * The last piece to a stop may ask this much more of the brakes than full braking at its ends, relative
+     * (the curve's accuracy near a halt: a few parts in 10^6, E(s) having a √d term from the resistance's
+     * linear term). A train on or below its braking curve lands whatever this says: it brakes at the curve's
+     * mean deceleration over the last second, which exceeds the brakes' at the lowest speeds by the change of
+     * the resistance over that second relative to the braking force (parts in 10^4 for real trains), and
+     * stands exactly at the stop.
      */
-    private static final double LANDING_SLACK = 1e-9;
+    private static final double LANDING_SLACK = 1e-4;
     /**
      * At full traction a train within this share of its balancing speed (its acceleration times the time
      * constant) runs on at constant speed.
@@ -470,13 +472,17 @@ public final class Driver {
         double v = y[MotionIntegrator.SPEED];
         double d = course.stopM() - s;
         double landing = v * v / (2.0 * d);
-        // The least the brakes give on the way to the halt, at its ends: here at this speed, and at rest here and
-        // at the stop (the resistance is convex in speed, so the extremes are at the ends of the speeds; the
-        // strip's gradient changes along). A constant deceleration above it would brake harder than the brakes.
-        double full = Math.min(Math.min(-course.brakingAccelerationMps2(s, v), -course.brakingAccelerationMps2(s, 0.0)),
-                -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0));
+        // What the brakes give on the way to the halt, at its ends: here at this speed, and at rest here and
+        // at the stop (the resistance is convex in speed, so the most is at one end of the speeds; at rest
+        // where a fit's negative linear term makes it fall with speed; the strip's gradient changes along).
+        // A train on or below the stop's braking curve can stand exactly at the stop: v²/(2·d) is then the
+        // curve's mean deceleration over what is left (asked first: it needs no evaluation of the forces).
         BrakingCurve curve = course.stopCurve();
-        boolean canLand = landing <= full * (1.0 + LANDING_SLACK);
+        boolean canLand = (curve != null && v <= curve.speedAt(s) * (1.0 + 1e-9))
+                || landing <= Math.max(Math.max(-course.brakingAccelerationMps2(s, v),
+                        -course.brakingAccelerationMps2(s, 0.0)),
+                        -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0))
+                        * (1.0 + LANDING_SLACK);
         if (course.stopKind() != Course.StopKind.EXACT) {
             if (canLand) {
                 return land(y, landing, maxDurationS);
