@@ -51,6 +51,16 @@ public final class Driver {
      * constant) runs on at constant speed.
      */
     private static final double BALANCE = 1e-9;
+    /**
+     * The slowest a train runs under full traction, m/s (1 cm/s, 36 m/h): a train below it that at full power
+     * cannot exceed it where it is (it slows there at this speed), or could not reach it within
+     * {@link #CRAWL_TIME_S}, has stalled. Its balancing speed on the climb is a creep no railway runs at, and
+     * integrating it would take work without bound (a balancing speed of 1e-9 m/s: 10^8 steps for less than a
+     * millimetre).
+     */
+    public static final double CRAWL_MPS = 0.01;
+    /** See {@link #CRAWL_MPS}: the time full traction is given to reach that speed from where the train is, s. */
+    public static final double CRAWL_TIME_S = 3600.0;
     /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
     private static final double MIN_SPEED_CHANGE_MPS = 0.05;
 
@@ -258,6 +268,25 @@ public final class Driver {
     }
 
     /**
+     * Whether a train at full traction below {@link #CRAWL_MPS} has stalled: at that speed it slows where it
+     * is, or its acceleration (the larger of its present one and the one at that speed) would not bring it
+     * there within {@link #CRAWL_TIME_S}.
+     *
+     * @param eq the forces, the track read on the side the train runs on
+     * @param positionM head position, m
+     * @param speedMps speed, m/s
+     * @param accelerationMps2 the acceleration at full traction at that speed, m/s²
+     * @return whether it crawls slower than any railway runs
+     */
+    public static boolean crawls(MotionEquation eq, double positionM, double speedMps, double accelerationMps2) {
+        if (!(speedMps < CRAWL_MPS)) {
+            return false;
+        }
+        double atCrawl = eq.acceleration(DrivingMode.ACCELERATING, positionM, CRAWL_MPS);
+        return !(atCrawl > 0.0) || Math.max(accelerationMps2, atCrawl) * CRAWL_TIME_S < CRAWL_MPS - speedMps;
+    }
+
+    /**
      * Full traction until the limit, a braking curve, a breakpoint or a corner of the tractive effort.
      * A train that has reached its balancing speed on a climb (within a billionth) runs on at it to the
      * next breakpoint as a cruise does, exactly and in one piece, so that the work of a crawl does not
@@ -271,7 +300,11 @@ public final class Driver {
         course.limitTrackTo(nextM);
         double a = eq.acceleration(DrivingMode.ACCELERATING, s, v);
         double rate = speedRate(eq, DrivingMode.ACCELERATING, s, v, a);
+        boolean crawl = crawls(eq, s, v, a);
         course.limitTrackTo(Double.POSITIVE_INFINITY);
+        if (crawl) {
+            return finish(y, DrivingMode.ACCELERATING, 0.0, Piece.Ending.STALL);
+        }
         if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
             Piece p = fullPowerCruise(y, v, maxDurationS, rate, h);
             if (p != null) {

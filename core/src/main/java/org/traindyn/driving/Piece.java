@@ -26,7 +26,10 @@ public final class Piece {
         HALT,
         /** The train stood still for the whole piece. */
         STANDING,
-        /** Full traction cannot move the train on, or start it: it stands on a climb. */
+        /**
+         * Full traction cannot move the train on, or start it: it stands on a climb, or creeps there slower than
+         * {@link Driver#CRAWL_MPS}.
+         */
         STALL,
         /** The brakes cannot hold the limit on a fall: the speed would rise above it. */
         LIMIT_NOT_HELD,

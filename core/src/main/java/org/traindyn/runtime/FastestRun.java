@@ -80,7 +80,8 @@ final class FastestRun {
                 points.add(new TimedPoint(stop.name(), TimedPoint.Kind.STOP, stop.positionM(), time, 0.0,
                         time + stop.dwellS()));
                 time += stop.dwellS();
-                trajectory.add(time, stop.positionM(), 0.0, DrivingMode.STOPPED);
+                // Where the train stands: at the stop, or at the one before if it is within rounding of it.
+                trajectory.add(time, y[MotionIntegrator.POSITION], 0.0, DrivingMode.STOPPED);
             }
         }
         runLeg(route.endM());
@@ -128,9 +129,11 @@ final class FastestRun {
                 case STALL:
                     throw new RunningTimeException(RunningTimeException.Reason.STALL, p.endPositionM(),
                             p.endSpeedMps(), String.format(Locale.ROOT, "the train stalls at %.1f m on route '%s':"
-                                    + " its full tractive effort cannot move it on against the resistance there; it"
+                                    + " its full tractive effort cannot move it on%s against the resistance there; it"
                                     + " needs more tractive effort or a gentler climb", p.endPositionM(),
-                                    route.name()));
+                                    route.name(), p.endSpeedMps() > 0.0 ? String.format(Locale.ROOT,
+                                            " faster than %s m/s (it creeps at %.3g m/s)", Driver.CRAWL_MPS,
+                                            p.endSpeedMps()) : ""));
                 case LIMIT_NOT_HELD:
                     throw new RunningTimeException(RunningTimeException.Reason.BRAKES_TOO_WEAK, p.startPositionM(),
                             p.startSpeedMps(), String.format(Locale.ROOT, "the train's brakes cannot hold %.1f km/h at"

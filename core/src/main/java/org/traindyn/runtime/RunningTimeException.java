@@ -10,7 +10,10 @@ public final class RunningTimeException extends RuntimeException {
 
     /** Why the run cannot be computed. */
     public enum Reason {
-        /** Full traction cannot move the train on (or start it) on a climb: it stands there. */
+        /**
+         * Full traction cannot move the train on (or start it) on a climb: it stands there, or creeps slower than
+         * {@link org.traindyn.driving.Driver#CRAWL_MPS} (1 cm/s) at full power.
+         */
         STALL,
         /**
          * The brakes are weaker than a fall: even a train at rest there, braking fully, would exceed a lower

@@ -15,7 +15,11 @@ import java.util.concurrent.atomic.AtomicLong;
  */
 public final class RandomRuns {
 
-    /** A case that takes longer than this has unbounded work, s. */
+    /**
+     * A calculation that takes longer than this has unbounded work, s: the case's drawing and its first
+     * calculation (with its trajectory) are timed, not the checks. The slowest cases in range (a train at 1 km/h
+     * for 136 km, 0.5 s steps of the paper's Euler, a week of running time) take about 2 s.
+     */
     static final double SLOW_CASE_S = 10.0;
 
     private RandomRuns() {
@@ -72,12 +76,18 @@ public final class RandomRuns {
         String outcome;
         int samples = 0;
         RunInvariants inv = new RunInvariants(sc.train, sc.route, sc.massModel, sc.integrator, sc.stepS);
+        double calcSeconds = Double.NaN;
         try {
-            RunningTimeResult first = calc.calculate(sc.train, sc.route);
-            RunningTimeResult second = calc.calculate(sc.train, sc.route);
+            RunningTimeResult first;
+            try {
+                first = calc.calculate(sc.train, sc.route);
+            } finally {
+                calcSeconds = (System.nanoTime() - startNanos) * 1e-9;
+            }
+            RunningTimeResult second = calc.withTrajectory(false).calculate(sc.train, sc.route);
             inv.check(first);
             violations.addAll(inv.violations());
-            String diff = RunInvariants.sameResult(first, second, true);
+            String diff = RunInvariants.sameResult(first, second, false);
             if (diff != null) {
                 violations.add(diff);
             }
@@ -87,7 +97,7 @@ public final class RandomRuns {
             outcome = "refused " + e.reason();
             inv.checkRefusal(e);
             violations.addAll(inv.violations());
-            String again = refusal(calc, sc);
+            String again = refusal(calc.withTrajectory(false), sc);
             if (!e.getMessage().equals(again)) {
                 violations.add("not deterministic: refused with '" + e.getMessage() + "', then '" + again + "'");
             }
@@ -97,8 +107,8 @@ public final class RandomRuns {
             violations.add(e + (st.length > 0 ? " at " + st[0] : ""));
         }
         double seconds = (System.nanoTime() - startNanos) * 1e-9;
-        if (seconds > SLOW_CASE_S) {
-            violations.add(String.format(Locale.ROOT, "took %.1f s", seconds));
+        if (calcSeconds > SLOW_CASE_S) {
+            violations.add(String.format(Locale.ROOT, "took %.1f s", calcSeconds));
         }
         String settings = sc.integrator + " " + sc.massModel + " " + sc.stepS + " s";
         return new Report(sc.seed, outcome, settings, violations, seconds, samples, inv.worstPositionM,

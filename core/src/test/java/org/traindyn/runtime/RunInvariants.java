@@ -150,15 +150,29 @@ final class RunInvariants {
      */
     void checkRefusal(RunningTimeException e) {
         double x = e.positionM();
-        double eps = 1e-6 * Math.max(1.0, Math.abs(x));
+        // Just beyond the position (a micrometre, or a few ulps at huge chainages): the side the train runs on.
+        double eps = Math.max(1e-6, 16 * Math.ulp(x));
         switch (e.reason()) {
             case STALL: {
                 track.clampAt(Double.POSITIVE_INFINITY);
-                double a = Math.max(equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
-                        equation.acceleration(DrivingMode.ACCELERATING, x + eps, 0.0));
-                if (a > 1e-9) {
-                    fail("refused as a stall at %s m, but full traction there at rest gives %s m/s^2: %s", x, a,
-                            e.getMessage());
+                // Stalled: full traction at rest there does not start it, or it creeps below the crawl speed: at
+                // that speed it slows, or it could not reach it within the crawl time (Driver.CRAWL_MPS).
+                boolean justified = false;
+                for (double at : new double[] {x, x + eps}) {
+                    double a0 = equation.acceleration(DrivingMode.ACCELERATING, at, 0.0);
+                    double ac = equation.acceleration(DrivingMode.ACCELERATING, at, org.traindyn.driving.Driver.CRAWL_MPS);
+                    justified |= a0 <= 1e-9 || ac <= 0.0 || Math.max(a0, ac) * org.traindyn.driving.Driver.CRAWL_TIME_S
+                            < org.traindyn.driving.Driver.CRAWL_MPS;
+                    if (e.speedMps() > 0.0 && e.speedMps() < org.traindyn.driving.Driver.CRAWL_MPS) {
+                        double av = equation.acceleration(DrivingMode.ACCELERATING, at, e.speedMps());
+                        justified |= org.traindyn.driving.Driver.crawls(equation, at, e.speedMps(), av);
+                    }
+                }
+                if (!justified) {
+                    fail("refused as a stall at %s m, %s m/s, but full traction there gives %s m/s^2 at rest and %s at"
+                            + " %s m/s: %s", x, e.speedMps(), equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
+                            equation.acceleration(DrivingMode.ACCELERATING, x, org.traindyn.driving.Driver.CRAWL_MPS),
+                            org.traindyn.driving.Driver.CRAWL_MPS, e.getMessage());
                 }
                 break;
             }
@@ -300,7 +314,10 @@ final class RunInvariants {
                         || tr.timeS(k) != p.departureS()) {
                     fail("no departure sample at %s m at %s s", x, p.departureS());
                 }
-                k++;
+                // A next stop within rounding of this one is reached without moving: this sample is its arrival.
+                if (timed.get(j + 1).timeS() != p.departureS()) {
+                    k++;
+                }
             }
         }
     }

@@ -1,0 +1,66 @@
+package org.traindyn.runtime;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The random-scenario suite in {@code mvn test} (issue 13): the first {@value #CASES} seeds of
+ * {@link RandomScenario}, each computed with its trajectory and again without, checked by
+ * {@link RunInvariants}. No case may break an invariant, fail with anything but a
+ * {@link RunningTimeException}, give a refusal that is not physically justified (checked by
+ * {@link RunInvariants#checkRefusal}), differ between its two calculations, or take longer than
+ * {@link RandomRuns#SLOW_CASE_S}. The long run is {@code tools/random-runs.sh}.
+ */
+class RandomRunsTest {
+
+    /** Seeds 1 to this: 8 s on one core of the development machine, about 30 s when the other core is busy too. */
+    static final int CASES = 2000;
+
+    @Test
+    void randomCasesBreakNoInvariantAndRefuseOnlyWhatIsPhysicallyImpossible() {
+        Map<String, Integer> outcomes = new TreeMap<>();
+        List<String> failures = new ArrayList<>();
+        double slowest = 0.0;
+        long slowestSeed = 0;
+        int mostSamples = 0;
+        double worstPositionM = 0.0;
+        double worstSpeedMps = 0.0;
+        long t0 = System.nanoTime();
+        for (long seed = 1; seed <= CASES; seed++) {
+            RandomRuns.Report r = RandomRuns.runCase(seed);
+            outcomes.merge(r.outcome, 1, Integer::sum);
+            if (!r.violations.isEmpty()) {
+                failures.add("seed " + seed + " [" + r.settings + "] " + r.outcome + ": "
+                        + String.join("; ", r.violations));
+            }
+            if (r.seconds > slowest) {
+                slowest = r.seconds;
+                slowestSeed = seed;
+            }
+            mostSamples = Math.max(mostSamples, r.samples);
+            worstPositionM = Math.max(worstPositionM, r.worstPositionM);
+            worstSpeedMps = Math.max(worstSpeedMps, r.worstSpeedMps);
+        }
+        double seconds = (System.nanoTime() - t0) * 1e-9;
+        System.out.printf(Locale.ROOT, "RandomRunsTest: %d cases in %.1f s, outcomes %s, %d with violations; slowest"
+                        + " seed %d (%.3f s), most samples %d, largest step difference against 8 RK4 sub-steps %.3g m,"
+                        + " %.3g m/s%n", CASES, seconds, outcomes, failures.size(), slowestSeed, slowest, mostSamples,
+                worstPositionM, worstSpeedMps);
+        assertTrue(failures.isEmpty(), failures.size() + " cases with violations, the first: "
+                + String.join("\n", failures.subList(0, Math.min(5, failures.size()))));
+        assertEquals(null, outcomes.get("error"), "cases failing with an exception other than a refusal");
+        assertEquals(null, outcomes.get("generator"), "cases the generator drew out of range");
+        // The suite exercises the refusals too, not only the runs that succeed.
+        int ok = outcomes.getOrDefault("ok", 0);
+        assertTrue(ok > CASES * 8 / 10, "only " + ok + " runs computed");
+        assertTrue(outcomes.getOrDefault("refused STALL", 0) > 0, "no stall among " + CASES + " cases");
+        assertTrue(outcomes.getOrDefault("refused BRAKES_TOO_WEAK", 0) > 0, "no weak brakes among " + CASES + " cases");
+    }
+}
