@@ -30,6 +30,8 @@ public final class MotionPropagator {
     private final double[] start = new double[MotionIntegrator.STATE_SIZE];
     private final double[] crossingS = new double[MAX_EVENTS + 1];
     private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
+    /** Which of the watched events (the halt last) each crossing is of. */
+    private final int[] crossedIndex = new int[MAX_EVENTS + 1];
     private final boolean[] found = new boolean[MAX_EVENTS + 1];
     private MotionEvent lastEvent;
     // The step being taken, for the helpers.
@@ -88,7 +90,8 @@ public final class MotionPropagator {
         double end = stepS;
         int n = 0;
         Arrays.fill(found, 0, events.length + 1, false);
-        while (true) {
+        // Each round ends the interval at a strictly earlier crossing; a few rounds are the most real steps take.
+        for (int round = 0; round < 8 * (MAX_EVENTS + 1); round++) {
             endAccelerationKnown = false;
             int before = n;
             for (int k = 0; k <= events.length; k++) {
@@ -99,6 +102,7 @@ public final class MotionPropagator {
                 double t = k < events.length ? crossing(e, end, y) : haltCrossing(end, y);
                 if (t <= end) {
                     crossingS[n] = t;
+                    crossedIndex[n] = k;
                     crossed[n++] = e;
                     found[k] = true;
                 }
@@ -113,8 +117,24 @@ public final class MotionPropagator {
             if (!(earliest < end)) {
                 break;
             }
-            // The step ends at the earliest crossing unless its handler says otherwise: look again there.
+            // The step ends at the earliest crossing unless its handler says otherwise: look again there. A
+            // crossing found beyond it is forgotten and its function searched again on the shorter interval:
+            // one that crosses more than once over the whole step (a braking point before a restriction, and
+            // another before the stop at the end of the route) may have been located at a later crossing, and
+            // its sign at the new end shows the first.
             end = earliest;
+            int kept = 0;
+            for (int i = 0; i < n; i++) {
+                if (crossingS[i] <= end) {
+                    crossingS[kept] = crossingS[i];
+                    crossedIndex[kept] = crossedIndex[i];
+                    crossed[kept++] = crossed[i];
+                } else {
+                    found[crossedIndex[i]] = false;
+                }
+            }
+            Arrays.fill(crossed, kept, n, null);
+            n = kept;
             replay(equation, mode, y, end);
         }
         if (n == 0) {

@@ -1,0 +1,286 @@
+package org.traindyn.runtime;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.traindyn.TrainCharacteristics;
+import org.traindyn.Vehicle;
+import org.traindyn.physics.BrakingModel;
+import org.traindyn.physics.DavisResistance;
+import org.traindyn.physics.MassModel;
+import org.traindyn.physics.TabulatedTractiveEffort;
+import org.traindyn.physics.integration.DormandPrinceIntegrator;
+import org.traindyn.physics.integration.PaperEulerIntegrator;
+import org.traindyn.units.Speed;
+
+/**
+ * The running-time reproducers of issue 13, each with the figures the issue gives, now asserting the right
+ * behaviour: every result also passes all of {@link RunInvariants} (limits inside steps included), and every
+ * refusal is physically justified ({@link RunInvariants#checkRefusal}). The command-line forms of the weak
+ * brakes and of the two stops at one position are in the examples' {@code Issue13CommandLineTest}.
+ */
+class Issue13ReproducersTest {
+
+    private static final RunningTimeCalculator CALC = RunningTimeCalculator.withDefaults();
+
+    /**
+     * The train of the issue's braking-point reproducer, figures as the issue gives them: one vehicle of
+     * 506,717 kg, 117.556 m, ρ 1.06325, 155 km/h; Davis 8583.68 N, 3247.92 N·s/m, 12.2189 N·s²/m²; constant
+     * braking 1.09639 m/s².
+     */
+    static TrainCharacteristics brakingPointTrain() {
+        return TrainCharacteristics.builder("issue 13 braking point")
+                .vehicle(Vehicle.tractionUnit("unit").massKg(506_717).rotatingMassFactor(1.06325).lengthM(117.556)
+                        .maxSpeed(Speed.ofKmh(155)).build())
+                .tractiveEffort(TabulatedTractiveEffort.ofKmhNewtons(
+                        new double[] {0, 8.96239, 24.8851, 48.2195, 68.7717, 85.5867, 88.3671, 101.335, 115.287,
+                            119.194, 129.289},
+                        new double[] {314836, 314836, 195771, 101033, 70839.8, 56922.1, 55131.1, 48076.1, 42257.9,
+                            40872.6, 37681.3}))
+                .resistance(new DavisResistance(8583.68, 3247.92, 12.2189))
+                .brakingDecelerationMps2(1.09639)
+                .build();
+    }
+
+    /** The issue's braking-point route: a 2 m restriction to 95 km/h at 1879 m after a fall of −36.2 ‰. */
+    static Route brakingPointRoute() {
+        return Route.builder("issue 13 braking point")
+                .section(0, 708, Speed.ofKmh(105), 18.7)
+                .section(708, 1800, Speed.ofKmh(180), -36.2)
+                .section(1800, 1879, Speed.ofKmh(175), 27.1)
+                .section(1879, 1881, Speed.ofKmh(95), 0)
+                .section(1881, 3240, Speed.ofKmh(145), 0)
+                .build();
+    }
+
+    private static void assertInvariants(TrainCharacteristics train, Route route, RunningTimeCalculator calc,
+                                         String integrator, RunningTimeResult r) {
+        RunInvariants inv = new RunInvariants(train, route, calc.massModel(), integrator, calc.stepS());
+        inv.check(r);
+        assertTrue(inv.violations().isEmpty(), String.join("\n", inv.violations()));
+    }
+
+    /** The highest speed of the trajectory with the head in [fromM, toM], m/s. */
+    private static double maxSpeedBetween(Trajectory tr, double fromM, double toM) {
+        double max = 0.0;
+        for (int i = 0; i < tr.size(); i++) {
+            if (tr.positionM(i) >= fromM && tr.positionM(i) <= toM) {
+                max = Math.max(max, tr.speedMps(i));
+            }
+        }
+        return max;
+    }
+
+    @Test
+    void theBrakingPointBeforeTheRestrictionAt1879mIsNotMissed() {
+        // Issue 13: 26.767 m/s at 1879.0 m where the limit is 26.389 m/s (95 km/h), on default settings. The limit
+        // must hold there and over the whole 2 m restriction plus the train's length (rear clearing), to 1e-6 m/s.
+        TrainCharacteristics train = brakingPointTrain();
+        Route route = brakingPointRoute();
+        double limit = 95 / 3.6;
+        for (MassModel model : MassModel.values()) {
+            for (double step : new double[] {2, 0.5, 5, 10, 60}) {
+                RunningTimeCalculator calc = CALC.withMassModel(model).withStepS(step);
+                RunningTimeResult r = calc.calculate(train, route);
+                double v = maxSpeedBetween(r.trajectory(), 1879, 1881 + train.lengthM());
+                assertTrue(v <= limit + 1e-6, model + ", step " + step + " s: " + v + " m/s in the restriction");
+                assertInvariants(train, route, calc, "rk4", r);
+            }
+        }
+        RunningTimeResult r = CALC.calculate(train, route);
+        // The train comes down the fall at full power and brakes onto the restriction: at 1879 m it is at the
+        // limit to 1e-9 (not below it by more than the braking curve's accuracy).
+        assertEquals(limit, maxSpeedBetween(r.trajectory(), 1879, 1879), 1e-6);
+    }
+
+    @Test
+    void otherIntegratorsMeetTheBrakingPointToo() {
+        TrainCharacteristics train = brakingPointTrain();
+        Route route = brakingPointRoute();
+        RunningTimeCalculator euler = CALC.withIntegrator(PaperEulerIntegrator::new);
+        RunningTimeCalculator dp = CALC.withIntegrator(DormandPrinceIntegrator::new);
+        assertInvariants(train, route, euler, "euler", euler.calculate(train, route));
+        assertInvariants(train, route, dp, "dp", dp.calculate(train, route));
+    }
+
+    @Test
+    void aLongStepOnAClimbNeitherExceedsTheLimitNorOvershootsTheEnd() {
+        // Issue 13: "--step 5 on a 3186 m, +22.7 ‰ line lets a train that starts at its limit run 32.46 m/s for the
+        // whole route (26.39 at --step 2); a stop overshoot to 1739.83 m on a 1709 m route is silently snapped back".
+        // The issue gives neither train; the braking-point train at 95 km/h (26.389 m/s) stands in, at every step.
+        TrainCharacteristics train = brakingPointTrain();
+        double limit = 95 / 3.6;
+        for (double lengthM : new double[] {3186, 1709}) {
+            Route route = Route.builder("climb " + lengthM).section(0, lengthM, Speed.ofKmh(95), 22.7).build();
+            for (double step : new double[] {2, 5, 10, 60}) {
+                RunningTimeCalculator calc = CALC.withStepS(step);
+                RunningTimeResult r = calc.calculate(train, route);
+                assertTrue(r.maxSpeedMps() <= limit + 1e-6, lengthM + " m, step " + step + ": " + r.maxSpeedMps());
+                Trajectory tr = r.trajectory();
+                for (int i = 0; i < tr.size(); i++) {
+                    assertTrue(tr.positionM(i) <= lengthM, "step " + step + ": " + tr.positionM(i) + " m beyond the end");
+                }
+                assertEquals(lengthM, tr.positionM(tr.size() - 1));
+                assertEquals(0.0, tr.speedMps(tr.size() - 1));
+                assertInvariants(train, route, calc, "rk4", r);
+            }
+        }
+    }
+
+    @Test
+    void stopsAFractionOfANanometreApartAreTwoDwellsWithoutMovingInBetween() {
+        // Issue 13: two stops at 6000 m (dwell 10 and 20 s): the train left the first, ran to 6010.7 m and was
+        // STOPPED at 6000.0 m 9.7 s later. Stops at exactly one position are refused by Route (InputRangesTest);
+        // stops a rounding apart are two dwells one after the other, the train at rest at 6000 m throughout.
+        TrainCharacteristics train = TestTrains.osrdStandard();
+        Route route = Route.builder("two stops at 6000 m").section(0, 10_000, Speed.ofKmh(120), 0)
+                .stop("A", 6000, 10).stop("B", Math.nextUp(6000.0), 20).build();
+        RunningTimeResult r = CALC.calculate(train, route);
+        assertInvariants(train, route, CALC, "rk4", r);
+        List<TimedPoint> stops = r.points();
+        TimedPoint a = stops.get(0);
+        TimedPoint b = stops.get(1);
+        assertEquals("A", a.name());
+        assertEquals("B", b.name());
+        assertEquals(a.departureS(), b.timeS(), "B is reached when A is left");
+        assertEquals(a.timeS() + 30.0, b.departureS(), 1e-9);
+        Trajectory tr = r.trajectory();
+        for (int i = 0; i < tr.size(); i++) {
+            if (tr.timeS(i) >= a.timeS() && tr.timeS(i) <= b.departureS()) {
+                assertEquals(6000.0, tr.positionM(i), 1e-9, "moved while dwelling, at " + tr.timeS(i) + " s");
+                assertEquals(0.0, tr.speedMps(i));
+            }
+        }
+        assertThrows(IllegalArgumentException.class, () -> Route.builder("same").section(0, 10_000, Speed.ofKmh(120), 0)
+                .stop("A", 6000, 10).stop("B", 6000, 20).build());
+    }
+
+    @Test
+    void brakesTooWeakForTheFallAreRefusedBeforeTheRun() {
+        // Issue 13: examples/data/train.json with "brakingForceN": 1000 on 0-5000 m, 100 km/h, -40 permille gave
+        // maxSpeed 51.41 m/s against 27.78 and exit 0. 1000 N is out of range for that train (0.0039 m/s^2, the
+        // command-line test); 0.02 m/s^2, in range, is refused: braking fully at rest the train gains 0.37 m/s^2.
+        TrainCharacteristics probe = TestTrains.osrdStandard();
+        TrainCharacteristics train = probe.withBraking(BrakingModel.constantForce(0.02 * probe.equivalentMassKg()));
+        Route route = Route.builder("fall").section(0, 5000, Speed.ofKmh(100), -40).build();
+        for (MassModel model : MassModel.values()) {
+            RunningTimeCalculator calc = CALC.withMassModel(model);
+            RunningTimeException e = assertThrows(RunningTimeException.class, () -> calc.calculate(train, route));
+            assertEquals(RunningTimeException.Reason.BRAKES_TOO_WEAK, e.reason());
+            assertTrue(e.getMessage().contains("brakes are too weak"), e.getMessage());
+            RunInvariants inv = new RunInvariants(train, route, model, "rk4", calc.stepS());
+            inv.checkRefusal(e);
+            assertTrue(inv.violations().isEmpty(), String.join("\n", inv.violations()));
+        }
+        // Brakes that can hold the fall (0.5 m/s^2 against 0.37 of the fall) hold the limit all the way.
+        TrainCharacteristics strong = probe.withBraking(BrakingModel.constantForce(0.5 * probe.equivalentMassKg()));
+        RunningTimeResult r = CALC.calculate(strong, route);
+        assertTrue(r.maxSpeedMps() <= 100 / 3.6 + 1e-6, r.maxSpeedMps() + " m/s");
+        assertInvariants(strong, route, CALC, "rk4", r);
+    }
+
+    @Test
+    void aTrainThatCannotStartOnAClimbIsReportedAtOnceWithEveryIntegrator() {
+        // Issue 13: --integrator dp took 21-47 s (or never ended) to report a train that cannot start on a climb;
+        // rk4 1.7 s. The OSRD standard train (450 kN, 850 t: 54 permille at rest) on 60 permille.
+        TrainCharacteristics train = TestTrains.osrdStandard();
+        Route route = Route.builder("climb").section(0, 1000, Speed.ofKmh(100), 0)
+                .section(1000, 5000, Speed.ofKmh(100), 60).build();
+        for (String name : new String[] {"rk4", "euler", "dp"}) {
+            RunningTimeCalculator calc = CALC.withIntegrator(RandomScenario.integratorFactory(name));
+            long t0 = System.nanoTime();
+            RunningTimeException e = assertThrows(RunningTimeException.class, () -> calc.calculate(train, route));
+            double s = (System.nanoTime() - t0) * 1e-9;
+            assertEquals(RunningTimeException.Reason.STALL, e.reason(), name);
+            assertTrue(s < 2.0, name + " took " + s + " s");
+            RunInvariants inv = new RunInvariants(train, route, MassModel.POINT_MASS, name, calc.stepS());
+            inv.checkRefusal(e);
+            assertTrue(inv.violations().isEmpty(), name + ": " + String.join("\n", inv.violations()));
+        }
+    }
+
+    @Test
+    void seed866ATrainCreepingAtABillionthOfAMetrePerSecondIsAStallNotAnEndlessRun() {
+        // Found by the random suite (RandomScenario seed 866, the paper's Euler, strip, 1 s): full traction balanced
+        // the resistance at 8e-10 m/s; the leg ran its 10^8 steps (173 s) before being refused for its work.
+        RandomRuns.Report r = RandomRuns.runCase(866);
+        assertEquals("refused STALL", r.outcome);
+        assertTrue(r.violations.isEmpty(), String.join("\n", r.violations));
+        assertTrue(r.seconds < 2.0, r.seconds + " s");
+    }
+
+    @Test
+    void seed1911AStallAtAHugeChainageIsJudgedWhereTheTrainIs() {
+        // Found by the random suite (seed 1911, chainage -6067106.7 m): the check of the refusal looked 6 m on
+        // (1e-6 relative), in the next section's fall, where traction would have moved the train.
+        RandomRuns.Report r = RandomRuns.runCase(1911);
+        assertEquals("refused STALL", r.outcome);
+        assertTrue(r.violations.isEmpty(), String.join("\n", r.violations));
+    }
+
+    @Test
+    void aHundredThousandPointsOfInterestAreTimedInBoundedWork() {
+        // Issue 13 asks that the work be bounded by what the route needs: 100,000 points of interest (the most a
+        // route may have) on 100 km, half at the rear, with and without the trajectory.
+        TrainCharacteristics train = TestTrains.osrdStandard();
+        Route.Builder b = Route.builder("100k points").section(0, 50_000, Speed.ofKmh(160), 2)
+                .section(50_000, 100_000, Speed.ofKmh(200), -2);
+        for (int i = 0; i < 100_000; i++) {
+            double x = i * 0.99;
+            b.pointOfInterest("p" + i, x, i % 2 == 0 ? Route.Measure.FRONT : Route.Measure.REAR);
+        }
+        Route route = b.build();
+        for (boolean keep : new boolean[] {true, false}) {
+            long t0 = System.nanoTime();
+            RunningTimeResult r = CALC.withTrajectory(keep).calculate(train, route);
+            double s = (System.nanoTime() - t0) * 1e-9;
+            assertEquals(100_001, r.points().size());
+            assertTrue(s < 5.0, "took " + s + " s");
+            if (keep) {
+                assertInvariantsOnPoints(r);
+                // Every point ends a step: the samples are the points plus what the run needs, not more.
+                assertTrue(r.trajectory().size() < 100_000 + 2000, r.trajectory().size() + " samples");
+            }
+        }
+    }
+
+    private static void assertInvariantsOnPoints(RunningTimeResult r) {
+        double previous = Double.NEGATIVE_INFINITY;
+        for (TimedPoint p : r.points()) {
+            assertTrue(p.timeS() >= previous, p.name() + " timed before the point before it");
+            previous = p.timeS();
+            assertTrue(Double.isFinite(p.speedMps()) && p.speedMps() >= 0.0, p.name());
+        }
+    }
+
+    @Test
+    void aRearPointOfInterestBeyondWhereTheRearEverGetsIsRefusedWithAMessage() {
+        // Issue 13 (Build): a point of interest measured at the rear that the rear never reaches (within the
+        // train's length of the end) cannot be timed.
+        TrainCharacteristics train = TestTrains.osrdStandard(); // 400 m
+        Route route = Route.builder("rear point").section(0, 10_000, Speed.ofKmh(160), 0)
+                .pointOfInterest("late", 9_700, Route.Measure.REAR).build();
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> CALC.calculate(train, route));
+        assertEquals("route 'rear point': point of interest 'late' at 9700.0 m is measured at the rear, which this"
+                + " train (400.0 m long) never gets past: the run ends with its rear at 9600.000 m", e.getMessage());
+        // At exactly end - length it is timed, at the arrival.
+        Route edge = Route.builder("rear point").section(0, 10_000, Speed.ofKmh(160), 0)
+                .pointOfInterest("last", 9_600, Route.Measure.REAR).build();
+        RunningTimeResult r = CALC.calculate(train, edge);
+        assertEquals(r.runningTimeS(), r.points().stream().filter(p -> p.name().equals("last")).findFirst()
+                .orElseThrow(AssertionError::new).timeS(), 1e-9);
+    }
+
+    @Test
+    void theSlowCaseGuardCoversRunsThatNeverFinish() {
+        // Issue 13: runs that never finished (its own generator's seeds 1546, 1618, 7135). Here every case is timed
+        // and one over RandomRuns.SLOW_CASE_S is a violation; the calculation itself caps its pieces per leg.
+        RandomScenario sc = RandomScenario.generate(866);
+        RandomRuns.Report r = RandomRuns.runCase(sc, System.nanoTime() - (long) ((RandomRuns.SLOW_CASE_S + 1) * 1e9));
+        assertTrue(r.violations.stream().anyMatch(v -> v.startsWith("took ")), r.violations.toString());
+        assertTrue(RandomRuns.SLOW_CASE_S <= 10.0);
+    }
+}
