@@ -61,6 +61,8 @@ public final class Driver {
     public static final double CRAWL_MPS = 0.01;
     /** See {@link #CRAWL_MPS}: the time full traction is given to reach that speed from where the train is, s. */
     public static final double CRAWL_TIME_S = 3600.0;
+    /** A step under traction whose end contradicts the forces is taken again a quarter as long at most this often. */
+    private static final int MAX_RETRIES = 12;
     /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
     private static final double MIN_SPEED_CHANGE_MPS = 0.05;
 
@@ -68,6 +70,7 @@ public final class Driver {
     private final BrentSolver solver = new BrentSolver(1e-10);
     private final Piece piece = new Piece();
     private final double[] saved = new double[MotionIntegrator.STATE_SIZE];
+    private final double[] retry = new double[MotionIntegrator.STATE_SIZE];
     private final MotionEvent[] toLimit;
     private final MotionEvent[] brakingToLimit;
     private final MotionEvent[] watchCurves;
@@ -313,11 +316,49 @@ public final class Driver {
         }
         cornerBelowMps = course.effortCornerBelow(v);
         cornerAboveMps = course.effortCornerAbove(v);
-        double dt = integrate(DrivingMode.ACCELERATING, y, h, toLimit);
+        double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
         }
         return finish(y, DrivingMode.ACCELERATING, dt, piece.ending);
+    }
+
+    /**
+     * A step under traction (full power, or holding the limit), taken again shorter, a quarter each time, while
+     * its end contradicts the forces: above the limit with no crossing of it found (the speed fell, then rose
+     * again past it within the step: a tractive effort that grows steeply as the speed falls), or at rest where
+     * full traction would start the train (a long step from a speed whose acceleration is zero at its start,
+     * as a cruise entering a climb under the strip's averaging, overshot below zero). Such steps came from the
+     * random suite (seeds 201735, 208779, 213797, 219594: 2.45 m/s at a limit of 1.87, a halt mid-leg).
+     */
+    private double integrateUnderTraction(DrivingMode mode, double[] y, double h, MotionEvent[] events,
+                                          double limit) {
+        System.arraycopy(y, 0, retry, 0, retry.length);
+        Piece.Ending ending = piece.ending;
+        double step = h;
+        for (int attempt = 0; ; attempt++) {
+            double dt = integrate(mode, y, step, events);
+            boolean over = y[MotionIntegrator.SPEED] > limit + EPS_SPEED;
+            boolean falseHalt = propagator.lastEvent() == MotionEvent.HALT && !stalledAt(y[MotionIntegrator.POSITION]);
+            if (!(over || falseHalt) || attempt >= MAX_RETRIES) {
+                return dt;
+            }
+            System.arraycopy(retry, 0, y, 0, retry.length);
+            piece.ending = ending;
+            step *= 0.25;
+        }
+    }
+
+    /** Whether full traction at rest at a position leaves the train standing, or creeping (see {@link #crawls}). */
+    private boolean stalledAt(double positionM) {
+        course.limitTrackTo(nextM);
+        try {
+            MotionEquation eq = course.equation();
+            double a0 = eq.acceleration(DrivingMode.ACCELERATING, positionM, 0.0);
+            return !(a0 > 0.0) || crawls(eq, positionM, 0.0, a0);
+        } finally {
+            course.limitTrackTo(Double.POSITIVE_INFINITY);
+        }
     }
 
     /** Holds the limit: exactly where the forces balance over the whole stretch, else by integration. */
@@ -338,9 +379,12 @@ public final class Driver {
         boolean balanced = eq.acceleration(DrivingMode.CRUISING, endCheck, limit) == 0.0;
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (!balanced) {
-            double dt = integrate(DrivingMode.CRUISING, y, h, watchCurves);
+            double dt = integrateUnderTraction(DrivingMode.CRUISING, y, h, watchCurves, limit);
             if (y[MotionIntegrator.SPEED] > limit + EPS_SPEED) {
                 piece.ending = Piece.Ending.LIMIT_NOT_HELD;
+            } else if (propagator.lastEvent() == MotionEvent.HALT) {
+                // Full power could not hold the speed on the climb, and the train has come to a stand there.
+                piece.ending = Piece.Ending.STALL;
             }
             return finish(y, DrivingMode.CRUISING, dt, piece.ending);
         }

@@ -222,6 +222,21 @@ class Issue13ReproducersTest {
     }
 
     @Test
+    void stepsUnderTractionWhoseEndContradictsTheForcesAreTakenAgainShorter() {
+        // Found by the random suite's long run (seeds 200001-220000): a train at its limit slowing at full power
+        // ended a 10 s step at 2.449 m/s against 1.870 (seed 213797) and a 60 s step at 1.404 against 0.278
+        // (208779), its tractive effort growing steeply as the speed fell; a cruise at 1 km/h entering a climb
+        // (strip, 60 s) overshot to rest mid-leg (201735); a halt where full traction at rest still starts the
+        // train was refused as a stall (219594). Seed 102464 (Dormand-Prince) was the checker's tolerance.
+        for (long seed : new long[] {201735, 208779, 213797, 219594, 102464}) {
+            RandomRuns.Report r = RandomRuns.runCase(seed);
+            assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
+        }
+        assertEquals("ok", RandomRuns.runCase(213797).outcome);
+        assertEquals("ok", RandomRuns.runCase(201735).outcome);
+    }
+
+    @Test
     void aHundredThousandPointsOfInterestAreTimedInBoundedWork() {
         // Issue 13 asks that the work be bounded by what the route needs: 100,000 points of interest (the most a
         // route may have) on 100 km, half at the rear, with and without the trajectory.

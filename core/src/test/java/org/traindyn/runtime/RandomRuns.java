@@ -22,6 +22,9 @@ public final class RandomRuns {
      */
     static final double SLOW_CASE_S = 10.0;
 
+    /** The long run prints its progress this often, ns (a minute). */
+    private static final long PROGRESS_NANOS = 60_000_000_000L;
+
     private RandomRuns() {
     }
 
@@ -127,7 +130,8 @@ public final class RandomRuns {
     /**
      * Runs many cases and prints what they gave.
      *
-     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors)
+     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors);
+     *             progress every minute, the summary at the end, exit status 1 if any case had a violation
      * @throws InterruptedException if interrupted while waiting for the threads
      */
     public static void main(String[] args) throws InterruptedException {
@@ -141,6 +145,7 @@ public final class RandomRuns {
         double[] worst = new double[4]; // slowest s, its seed, worst position m, worst speed m/s
         long[] totals = new long[2]; // cases done, samples
         long t0 = System.nanoTime();
+        long[] lastReport = {t0};
         Thread[] pool = new Thread[threads];
         for (int k = 0; k < threads; k++) {
             pool[k] = new Thread(() -> {
@@ -160,9 +165,11 @@ public final class RandomRuns {
                             failures.add(r);
                             System.out.println("seed " + r.seed + " [" + r.settings + "]: " + String.join("; ", r.violations));
                         }
-                        if (totals[0] % 100_000 == 0) {
-                            System.out.printf(Locale.ROOT, "%d cases, %d with violations, %.0f cases/s%n", totals[0],
-                                    failures.size(), totals[0] / ((System.nanoTime() - t0) * 1e-9));
+                        long now = System.nanoTime();
+                        if (now - lastReport[0] >= PROGRESS_NANOS || totals[0] == cases) {
+                            lastReport[0] = now;
+                            System.out.printf(Locale.ROOT, "%d of %d cases, %d with violations, %.0f cases/s, %s%n",
+                                    totals[0], cases, failures.size(), totals[0] / ((now - t0) * 1e-9), outcomes);
                         }
                     }
                 }

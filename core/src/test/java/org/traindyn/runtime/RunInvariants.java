@@ -429,6 +429,13 @@ final class RunInvariants {
         boolean halt = v1 == 0.0 && one[MotionIntegrator.SPEED] <= 0.0;
         double tolS = roundM + 1e-9 * Math.abs(v0 + v1);
         double tolV = 1e-9 * Math.max(1.0, v1) + 1e-9 * Math.abs(v1 - v0);
+        if (integrator.equals("dp")) {
+            // Dormand-Prince controls its own sub-steps: its result is not continuous in the length of the step,
+            // it jumps by up to its tolerances (1e-9 absolute, 1e-10 relative) where the sub-steps change, and an
+            // event located on it is then off by that much (seed 102464: 2e-9 m/s at a tractive-effort corner).
+            tolS += 4 * (1e-9 + 1e-10 * Math.abs(s1));
+            tolV += 4 * (1e-9 + 1e-10 * Math.abs(v1));
+        }
         if (mode == DrivingMode.BRAKING) {
             // A train braking along a braking curve is put back on it where integration has drifted above it:
             // by at most the integration's own error, which the sub-steps measure.
