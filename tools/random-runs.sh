@@ -7,7 +7,8 @@
 # and compared bit for bit; a refusal must be physically justified; a calculation over 10 s is a
 # violation. Progress every minute, a summary at the end.
 #
-# Usage: tools/random-runs.sh [CASES [FIRST_SEED [THREADS]]]   (defaults: 1000000, 1, 1)
+# Usage: tools/random-runs.sh [CASES [FIRST_SEED [THREADS [MINUTES]]]]   (defaults: 1000000, 1, 1, none)
+# MINUTES is a time budget: no case is begun after it, and the summary says how many cases were run.
 # Exit status: 0 if no case broke an invariant, failed with an error or was slow; 1 otherwise (the
 # first cases are printed as Java builder calls, for a regression test); 2 if the build failed.
 set -euo pipefail
@@ -15,6 +16,7 @@ cd "$(dirname "$0")/.."
 cases=${1:-1000000}
 first=${2:-1}
 threads=${3:-1}
+minutes=${4:-Infinity}
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 echo "random-runs: building the core's test classes ..." >&2
@@ -32,7 +34,7 @@ if [ "$threads" = 1 ]; then
 fi
 echo "random-runs: $cases cases from seed $first on $threads thread(s), $(date -u '+%Y-%m-%d %H:%M:%S UTC')" >&2
 status=0
-java "${gc[@]}" -cp "$W/main:$W/test:$(cat "$W/cp.txt")" org.traindyn.runtime.RandomRuns "$cases" "$first" "$threads" \
+java "${gc[@]}" -cp "$W/main:$W/test:$(cat "$W/cp.txt")" org.traindyn.runtime.RandomRuns "$cases" "$first" "$threads" "$minutes" \
   || status=$?
 echo "random-runs: finished $(date -u '+%Y-%m-%d %H:%M:%S UTC'), exit status $status" >&2
 exit "$status"

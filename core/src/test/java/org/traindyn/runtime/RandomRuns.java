@@ -130,14 +130,19 @@ public final class RandomRuns {
     /**
      * Runs many cases and prints what they gave.
      *
-     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors);
-     *             progress every minute, the summary at the end, exit status 1 if any case had a violation
+     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors),
+     *             a time budget in minutes after which no case is begun (default none); progress every minute, the
+     *             summary at the end, exit status 1 if any case had a violation
      * @throws InterruptedException if interrupted while waiting for the threads
      */
     public static void main(String[] args) throws InterruptedException {
         long cases = args.length > 0 ? Long.parseLong(args[0]) : 1_000_000L;
         long first = args.length > 1 ? Long.parseLong(args[1]) : 1L;
         int threads = args.length > 2 ? Integer.parseInt(args[2]) : Runtime.getRuntime().availableProcessors();
+        // A time budget: no new case is begun after it, and the summary says how many were run.
+        double budgetMinutes = args.length > 3 ? Double.parseDouble(args[3]) : Double.POSITIVE_INFINITY;
+        long deadline = Double.isInfinite(budgetMinutes) ? Long.MAX_VALUE
+                : System.nanoTime() + (long) (budgetMinutes * 60e9);
         AtomicLong next = new AtomicLong(first);
         long end = first + cases;
         Map<String, Long> outcomes = new TreeMap<>();
@@ -149,7 +154,8 @@ public final class RandomRuns {
         Thread[] pool = new Thread[threads];
         for (int k = 0; k < threads; k++) {
             pool[k] = new Thread(() -> {
-                for (long seed = next.getAndIncrement(); seed < end; seed = next.getAndIncrement()) {
+                for (long seed = next.getAndIncrement(); seed < end && System.nanoTime() < deadline;
+                        seed = next.getAndIncrement()) {
                     Report r = runCase(seed);
                     synchronized (outcomes) {
                         outcomes.merge(r.outcome, 1L, Long::sum);
@@ -181,7 +187,9 @@ public final class RandomRuns {
         }
         double seconds = (System.nanoTime() - t0) * 1e-9;
         System.out.printf(Locale.ROOT, "seeds %d..%d on %d threads: %d cases in %.1f s, %.0f cases/s (each computed"
-                + " twice and checked)%n", first, end - 1, threads, totals[0], seconds, totals[0] / seconds);
+                + " twice and checked)%s%n", first, first + totals[0] - 1, threads, totals[0], seconds, totals[0] / seconds,
+                totals[0] < cases ? String.format(Locale.ROOT, "; stopped by the time budget of %s min before %d cases",
+                        budgetMinutes, cases) : "");
         System.out.println("outcomes: " + outcomes);
         System.out.printf(Locale.ROOT, "samples: %.1f per case; slowest case: seed %d, %.3f s%n",
                 (double) totals[1] / Math.max(1, totals[0]), (long) worst[1], worst[0]);
