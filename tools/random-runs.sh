@@ -4,7 +4,7 @@
 # change them under the run, and runs org.traindyn.runtime.RandomRuns for N seeded cases. Each case
 # (RandomScenario) is computed with its trajectory and again without, checked by RunInvariants (limits
 # recomputed from the sections, inside steps too; each step taken again; stops, points, bounded work),
-# and compared bit for bit; a refusal must be physically justified; a calculation over 10 s is a
+# and compared bit for bit; a refusal must be physically justified; a calculation over 30 s is a
 # violation. Progress every minute, a summary at the end.
 #
 # Usage: tools/random-runs.sh [CASES [FIRST_SEED [THREADS [MINUTES]]]]   (defaults: 1000000, 1, 1, none)

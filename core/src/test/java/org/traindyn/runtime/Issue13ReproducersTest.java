@@ -296,6 +296,6 @@ class Issue13ReproducersTest {
         RandomScenario sc = RandomScenario.generate(866);
         RandomRuns.Report r = RandomRuns.runCase(sc, System.nanoTime() - (long) ((RandomRuns.SLOW_CASE_S + 1) * 1e9));
         assertTrue(r.violations.stream().anyMatch(v -> v.startsWith("took ")), r.violations.toString());
-        assertTrue(RandomRuns.SLOW_CASE_S <= 10.0);
+        assertTrue(RandomRuns.SLOW_CASE_S <= 30.0);
     }
 }

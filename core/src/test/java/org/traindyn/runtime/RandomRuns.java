@@ -17,10 +17,11 @@ public final class RandomRuns {
 
     /**
      * A calculation that takes longer than this has unbounded work, s: the case's drawing and its first
-     * calculation (with its trajectory) are timed, not the checks. The slowest cases in range (a train at 1 km/h
-     * for 136 km, 0.5 s steps of the paper's Euler, a week of running time) take about 2 s.
+     * calculation (with its trajectory) are timed, not the checks. The slowest case in range found so far (seed
+     * 8609: a 10 km train creeping at 0.033 m/s for 168 km, 12 days of running time, where the speed's time
+     * constant is 0.106 s: 4.9 million steps of the paper's Euler) takes 5 to 10 s, as the machine is loaded.
      */
-    static final double SLOW_CASE_S = 10.0;
+    static final double SLOW_CASE_S = 30.0;
 
     /** The long run prints its progress this often, ns (a minute). */
     private static final long PROGRESS_NANOS = 60_000_000_000L;

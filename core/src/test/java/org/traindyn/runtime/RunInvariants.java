@@ -401,7 +401,9 @@ final class RunInvariants {
         double next = nextBreakpoint(s0);
         track.clampAt(next);
         double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(own, equation, mode, s0, v0));
-        if (dt < allowed * (1.0 - 1e-9)) {
+        // dt is a difference of two times: at a week of running time it is rounded by 1e-10 s (seed 8609: steps of
+        // exactly the 0.106 s time constant seemed shorter).
+        if (dt < allowed * (1.0 - 1e-9) - 4 * Math.ulp(tr.timeS(i))) {
             shortSteps++;
         }
         double[] one = {s0, v0, 0.0};
