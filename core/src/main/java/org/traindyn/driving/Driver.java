@@ -328,8 +328,9 @@ public final class Driver {
      * its end contradicts the forces: above the limit with no crossing of it found (the speed fell, then rose
      * again past it within the step: a tractive effort that grows steeply as the speed falls), or at rest where
      * full traction would start the train (a long step from a speed whose acceleration is zero at its start,
-     * as a cruise entering a climb under the strip's averaging, overshot below zero). Such steps came from the
-     * random suite (seeds 201735, 208779, 213797, 219594: 2.45 m/s at a limit of 1.87, a halt mid-leg).
+     * as a cruise entering a climb under the strip's averaging, overshot below zero; or a table's corner at
+     * 0 km/h met on the way down). Such steps came from the random suite (seeds 201735, 208779, 213797, 219594,
+     * 26118: 2.45 m/s at a limit of 1.87, halts mid-leg).
      */
     private double integrateUnderTraction(DrivingMode mode, double[] y, double h, MotionEvent[] events,
                                           double limit) {
@@ -339,7 +340,9 @@ public final class Driver {
         for (int attempt = 0; ; attempt++) {
             double dt = integrate(mode, y, step, events);
             boolean over = y[MotionIntegrator.SPEED] > limit + EPS_SPEED;
-            boolean falseHalt = propagator.lastEvent() == MotionEvent.HALT && !stalledAt(y[MotionIntegrator.POSITION]);
+            // At rest by the halt, or by the tractive effort's first corner when the table starts at 0 km/h.
+            boolean atRest = propagator.lastEvent() == MotionEvent.HALT || y[MotionIntegrator.SPEED] <= 0.0;
+            boolean falseHalt = atRest && !stalledAt(y[MotionIntegrator.POSITION]);
             if (!(over || falseHalt) || attempt >= MAX_RETRIES) {
                 return dt;
             }

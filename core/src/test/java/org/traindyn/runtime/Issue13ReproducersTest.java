@@ -227,8 +227,10 @@ class Issue13ReproducersTest {
         // ended a 10 s step at 2.449 m/s against 1.870 (seed 213797) and a 60 s step at 1.404 against 0.278
         // (208779), its tractive effort growing steeply as the speed fell; a cruise at 1 km/h entering a climb
         // (strip, 60 s) overshot to rest mid-leg (201735); a halt where full traction at rest still starts the
-        // train was refused as a stall (219594). Seed 102464 (Dormand-Prince) was the checker's tolerance.
-        for (long seed : new long[] {201735, 208779, 213797, 219594, 102464}) {
+        // train was refused as a stall (219594); the corner at 0 km/h of a tractive-effort table stood a train at
+        // rest mid-leg (26118). Seeds 102464 (Dormand-Prince) and 28850 (a point 1.002e-9 m short) were the
+        // checker's tolerances.
+        for (long seed : new long[] {201735, 208779, 213797, 219594, 102464, 26118, 28850}) {
             RandomRuns.Report r = RandomRuns.runCase(seed);
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
         }

@@ -266,7 +266,9 @@ final class RunInvariants {
     }
 
     private static boolean near(double a, double b) {
-        return Math.abs(a - b) <= rounding(b);
+        // As the calculation compares, and a few ulps more for the rounding of that comparison's own sum (seed 28850:
+        // a point timed at 1.002e-9 m short of it, which headM + 1e-9 rounds onto).
+        return Math.abs(a - b) <= rounding(b) + 4 * Math.ulp(b);
     }
 
     private void checkStops(RunningTimeResult r, Trajectory tr) {
@@ -353,7 +355,8 @@ final class RunInvariants {
 
     private static int firstAtOrBeyond(Trajectory tr, double x) {
         for (int i = 0; i < tr.size(); i++) {
-            if (tr.positionM(i) >= x - rounding(x)) {
+            // The calculation's own test (PointOfInterestTimes), rounding of its sum included.
+            if (x <= tr.positionM(i) + rounding(tr.positionM(i))) {
                 return i;
             }
         }
