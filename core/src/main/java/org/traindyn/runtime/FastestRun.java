@@ -19,8 +19,12 @@ import org.traindyn.physics.integration.MotionIntegrator;
  */
 final class FastestRun {
 
-    /** More pieces than any leg of a real line needs at any step in range (a day of 1 ms steps). */
-    private static final long MAX_PIECES_PER_LEG = 100_000_000L;
+    /**
+     * More pieces than any leg in range has been seen to need (the random suite's slowest, seed 8609: 4.9 million
+     * steps of 0.106 s for 12 days of running time at a 10 km train's creep): at 10^8 a leg that never ends took
+     * minutes and, keeping its trajectory, gigabytes before it was refused.
+     */
+    private static final long MAX_PIECES_PER_LEG = 20_000_000L;
     /** Pieces of no time in a row that mean the driver is stuck (a few events can end at one instant). */
     private static final int MAX_IDLE_PIECES = 64;
 
