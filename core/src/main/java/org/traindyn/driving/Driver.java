@@ -170,7 +170,12 @@ public final class Driver {
             }
             c.release();
         }
-        if (v > 0.0 && (v >= c.envelopeAt(s) - EPS_SPEED || nearMovingBrakingPoint(s, v))) {
+        // The envelope is read a rounding of positions ahead as well: near a stop it falls by a/v per metre, and where
+        // chainages are thousands of kilometres a braking point is located only to the resolution of positions, so
+        // that the train may stand that much before it (seed 29482, 5.9e-5 m before a stop at 3006.9 km: 2.3e-8 m/s
+        // short of the curve, then a thousand accelerations of no distance before the curve was met).
+        if (v > 0.0 && (v >= Math.min(c.envelopeAt(s), c.envelopeAt(s + Course.rounding(s))) - EPS_SPEED
+                || nearMovingBrakingPoint(s, v))) {
             if (nearMovingBrakingPoint(s, v)) {
                 c.commitToStop();
                 return brakeForStop(y, maxDurationS, h);
