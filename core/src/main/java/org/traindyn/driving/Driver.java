@@ -515,8 +515,12 @@ public final class Driver {
     private Piece brakeForLimit(double[] y, BrakingCurve curve, double h) {
         double v0 = y[MotionIntegrator.SPEED];
         // Braking ends at the target speed even before the target: a long step of a first-order method,
-        // braking at the deceleration of its start, falls below the curve and would otherwise halt short.
-        limitMps = curve.targetSpeedMps();
+        // braking at the deceleration of its start, falls below the curve and would otherwise halt short. Not
+        // where the brakes are weaker than the fall and the speed rises along the curve: reaching the target speed
+        // from below ends nothing there (seed 35166: a train at the target speed on its curve met it again after
+        // every femtosecond, 2*10^7 times).
+        limitMps = course.brakingAccelerationMps2(y[MotionIntegrator.POSITION], v0) > 0.0 ? Double.POSITIVE_INFINITY
+                : curve.targetSpeedMps();
         double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.HALT;

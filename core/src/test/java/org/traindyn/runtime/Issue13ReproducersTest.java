@@ -229,9 +229,11 @@ class Issue13ReproducersTest {
         // (strip, 60 s) overshot to rest mid-leg (201735); a halt where full traction at rest still starts the
         // train was refused as a stall (219594); the corner at 0 km/h of a tractive-effort table stood a train at
         // rest mid-leg (26118); at 3006.9 km a braking point located to the resolution of positions left a train
-        // 2.3e-8 m/s short of its curve for 1117 steps of no distance (29482). Seeds 102464 (Dormand-Prince) and 28850 (a point 1.002e-9 m short) were the
+        // 2.3e-8 m/s short of its curve for 1117 steps of no distance (29482); brakes weaker than the fall, a train
+        // at the target speed on its braking curve met that speed again after every femtosecond until the leg's
+        // cap of pieces (35166). Seeds 102464 (Dormand-Prince) and 28850 (a point 1.002e-9 m short) were the
         // checker's tolerances.
-        for (long seed : new long[] {201735, 208779, 213797, 219594, 102464, 26118, 28850, 29482}) {
+        for (long seed : new long[] {201735, 208779, 213797, 219594, 102464, 26118, 28850, 29482, 35166}) {
             RandomRuns.Report r = RandomRuns.runCase(seed);
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
         }
