@@ -51,6 +51,18 @@ public final class Driver {
      * constant) runs on at constant speed.
      */
     private static final double BALANCE = 1e-9;
+    /**
+     * The slowest a train runs under full traction, m/s (1 cm/s, 36 m/h): a train below it that at full power
+     * cannot exceed it where it is (it slows there at this speed), or could not reach it within
+     * {@link #CRAWL_TIME_S}, has stalled. Its balancing speed on the climb is a creep no railway runs at, and
+     * integrating it would take work without bound (a balancing speed of 1e-9 m/s: 10^8 steps for less than a
+     * millimetre).
+     */
+    public static final double CRAWL_MPS = 0.01;
+    /** See {@link #CRAWL_MPS}: the time full traction is given to reach that speed from where the train is, s. */
+    public static final double CRAWL_TIME_S = 3600.0;
+    /** A step under traction whose end contradicts the forces is taken again a quarter as long at most this often. */
+    private static final int MAX_RETRIES = 12;
     /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
     private static final double MIN_SPEED_CHANGE_MPS = 0.05;
 
@@ -58,6 +70,7 @@ public final class Driver {
     private final BrentSolver solver = new BrentSolver(1e-10);
     private final Piece piece = new Piece();
     private final double[] saved = new double[MotionIntegrator.STATE_SIZE];
+    private final double[] retry = new double[MotionIntegrator.STATE_SIZE];
     private final MotionEvent[] toLimit;
     private final MotionEvent[] brakingToLimit;
     private final MotionEvent[] watchCurves;
@@ -90,7 +103,7 @@ public final class Driver {
                 (e, y) -> {
                     piece.ending = Piece.Ending.BRAKING_POINT;
                     return MotionEvent.Action.STOP;
-                }).locatedWith((s, v, a) -> a - envelopeSlope(s) * v);
+                });
         // The tractive effort is linear between the points of its table: its slope jumps at each, and a
         // Runge–Kutta step across one loses its order (an error of h³ times the jump, up to centimetres a
         // step). Steps under traction end at the table's speeds, as they end at changes of the track.
@@ -157,7 +170,12 @@ public final class Driver {
             }
             c.release();
         }
-        if (v > 0.0 && (v >= c.envelopeAt(s) - EPS_SPEED || nearMovingBrakingPoint(s, v))) {
+        // The envelope is read a rounding of positions ahead as well: near a stop it falls by a/v per metre, and where
+        // chainages are thousands of kilometres a braking point is located only to the resolution of positions, so
+        // that the train may stand that much before it (seed 29482, 5.9e-5 m before a stop at 3006.9 km: 2.3e-8 m/s
+        // short of the curve, then a thousand accelerations of no distance before the curve was met).
+        if (v > 0.0 && (v >= Math.min(c.envelopeAt(s), c.envelopeAt(s + Course.rounding(s))) - EPS_SPEED
+                || nearMovingBrakingPoint(s, v))) {
             if (nearMovingBrakingPoint(s, v)) {
                 c.commitToStop();
                 return brakeForStop(y, maxDurationS, h);
@@ -177,15 +195,6 @@ public final class Driver {
             return hold(y, limit, maxDurationS, h);
         }
         return accelerate(y, limit, maxDurationS, h);
-    }
-
-    /**
-     * The slope of the braking envelope at a position, per second per metre, by a central difference
-     * (for locating a braking point by Newton's method; a kink of the envelope only slows it down).
-     */
-    private double envelopeSlope(double s) {
-        double ds = 1e-3 + 1e-9 * Math.abs(s);
-        return (course.envelopeAt(s + ds) - course.envelopeAt(s - ds)) / (2.0 * ds);
     }
 
     /** At a braking point: brakes for the stop or for the lower limit whose curve governs here. */
@@ -267,6 +276,25 @@ public final class Driver {
     }
 
     /**
+     * Whether a train at full traction below {@link #CRAWL_MPS} has stalled: at that speed it slows where it
+     * is, or its acceleration (the larger of its present one and the one at that speed) would not bring it
+     * there within {@link #CRAWL_TIME_S}.
+     *
+     * @param eq the forces, the track read on the side the train runs on
+     * @param positionM head position, m
+     * @param speedMps speed, m/s
+     * @param accelerationMps2 the acceleration at full traction at that speed, m/s²
+     * @return whether it crawls slower than any railway runs
+     */
+    public static boolean crawls(MotionEquation eq, double positionM, double speedMps, double accelerationMps2) {
+        if (!(speedMps < CRAWL_MPS)) {
+            return false;
+        }
+        double atCrawl = eq.acceleration(DrivingMode.ACCELERATING, positionM, CRAWL_MPS);
+        return !(atCrawl > 0.0) || Math.max(accelerationMps2, atCrawl) * CRAWL_TIME_S < CRAWL_MPS - speedMps;
+    }
+
+    /**
      * Full traction until the limit, a braking curve, a breakpoint or a corner of the tractive effort.
      * A train that has reached its balancing speed on a climb (within a billionth) runs on at it to the
      * next breakpoint as a cruise does, exactly and in one piece, so that the work of a crawl does not
@@ -281,7 +309,11 @@ public final class Driver {
         double a = eq.acceleration(DrivingMode.ACCELERATING, s, v);
         double traction = eq.lastTractionN();
         double rate = speedRate(eq, DrivingMode.ACCELERATING, s, v, a);
+        boolean crawl = crawls(eq, s, v, a);
         course.limitTrackTo(Double.POSITIVE_INFINITY);
+        if (crawl) {
+            return finish(y, DrivingMode.ACCELERATING, 0.0, Piece.Ending.STALL);
+        }
         if (rate < 0.0 && v > 0.0 && Math.abs(a) <= -rate * BALANCE * v) {
             Piece p = fullPowerCruise(y, v, maxDurationS, rate, h);
             if (p != null) {
@@ -290,13 +322,52 @@ public final class Driver {
         }
         cornerBelowMps = course.effortCornerBelow(v);
         cornerAboveMps = course.effortCornerAbove(v);
-        // The step cap from the acceleration and its rate just found at this very state (as integrate would).
-        double dt = integrate(DrivingMode.ACCELERATING, y, Math.min(h, capFrom(propagator.integrator(), a, rate, v)),
-                toLimit, a, traction);
+        double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
         }
         return finish(y, DrivingMode.ACCELERATING, dt, piece.ending);
+    }
+
+    /**
+     * A step under traction (full power, or holding the limit), taken again shorter, a quarter each time, while
+     * its end contradicts the forces: above the limit with no crossing of it found (the speed fell, then rose
+     * again past it within the step: a tractive effort that grows steeply as the speed falls), or at rest where
+     * full traction would start the train (a long step from a speed whose acceleration is zero at its start,
+     * as a cruise entering a climb under the strip's averaging, overshot below zero; or a table's corner at
+     * 0 km/h met on the way down). Such steps came from the random suite (seeds 201735, 208779, 213797, 219594,
+     * 26118: 2.45 m/s at a limit of 1.87, halts mid-leg).
+     */
+    private double integrateUnderTraction(DrivingMode mode, double[] y, double h, MotionEvent[] events,
+                                          double limit) {
+        System.arraycopy(y, 0, retry, 0, retry.length);
+        Piece.Ending ending = piece.ending;
+        double step = h;
+        for (int attempt = 0; ; attempt++) {
+            double dt = integrate(mode, y, step, events);
+            boolean over = y[MotionIntegrator.SPEED] > limit + EPS_SPEED;
+            // At rest by the halt, or by the tractive effort's first corner when the table starts at 0 km/h.
+            boolean atRest = propagator.lastEvent() == MotionEvent.HALT || y[MotionIntegrator.SPEED] <= 0.0;
+            boolean falseHalt = atRest && !stalledAt(y[MotionIntegrator.POSITION]);
+            if (!(over || falseHalt) || attempt >= MAX_RETRIES) {
+                return dt;
+            }
+            System.arraycopy(retry, 0, y, 0, retry.length);
+            piece.ending = ending;
+            step *= 0.25;
+        }
+    }
+
+    /** Whether full traction at rest at a position leaves the train standing, or creeping (see {@link #crawls}). */
+    private boolean stalledAt(double positionM) {
+        course.limitTrackTo(nextM);
+        try {
+            MotionEquation eq = course.equation();
+            double a0 = eq.acceleration(DrivingMode.ACCELERATING, positionM, 0.0);
+            return !(a0 > 0.0) || crawls(eq, positionM, 0.0, a0);
+        } finally {
+            course.limitTrackTo(Double.POSITIVE_INFINITY);
+        }
     }
 
     /** Holds the limit: exactly where the forces balance over the whole stretch, else by integration. */
@@ -317,9 +388,12 @@ public final class Driver {
         boolean balanced = eq.acceleration(DrivingMode.CRUISING, endCheck, limit) == 0.0;
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (!balanced) {
-            double dt = integrate(DrivingMode.CRUISING, y, h, watchCurves);
+            double dt = integrateUnderTraction(DrivingMode.CRUISING, y, h, watchCurves, limit);
             if (y[MotionIntegrator.SPEED] > limit + EPS_SPEED) {
                 piece.ending = Piece.Ending.LIMIT_NOT_HELD;
+            } else if (propagator.lastEvent() == MotionEvent.HALT) {
+                // Full power could not hold the speed on the climb, and the train has come to a stand there.
+                piece.ending = Piece.Ending.STALL;
             }
             return finish(y, DrivingMode.CRUISING, dt, piece.ending);
         }
@@ -442,8 +516,12 @@ public final class Driver {
     private Piece brakeForLimit(double[] y, BrakingCurve curve, double h) {
         double v0 = y[MotionIntegrator.SPEED];
         // Braking ends at the target speed even before the target: a long step of a first-order method,
-        // braking at the deceleration of its start, falls below the curve and would otherwise halt short.
-        limitMps = curve.targetSpeedMps();
+        // braking at the deceleration of its start, falls below the curve and would otherwise halt short. Not
+        // where the brakes are weaker than the fall and the speed rises along the curve: reaching the target speed
+        // from below ends nothing there (seed 35166: a train at the target speed on its curve met it again after
+        // every femtosecond, 2*10^7 times).
+        limitMps = course.brakingAccelerationMps2(y[MotionIntegrator.POSITION], v0) > 0.0 ? Double.POSITIVE_INFINITY
+                : curve.targetSpeedMps();
         double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.HALT;

@@ -19,8 +19,12 @@ import org.traindyn.physics.integration.MotionIntegrator;
  */
 final class FastestRun {
 
-    /** More pieces than any leg of a real line needs at any step in range (a day of 1 ms steps). */
-    private static final long MAX_PIECES_PER_LEG = 100_000_000L;
+    /**
+     * More pieces than any leg in range has been seen to need (the random suite's slowest, seed 8609: 4.9 million
+     * steps of 0.106 s for 12 days of running time at a 10 km train's creep): at 10^8 a leg that never ends took
+     * minutes and, keeping its trajectory, gigabytes before it was refused.
+     */
+    private static final long MAX_PIECES_PER_LEG = 20_000_000L;
     /** Pieces of no time in a row that mean the driver is stuck (a few events can end at one instant). */
     private static final int MAX_IDLE_PIECES = 64;
 
@@ -80,7 +84,8 @@ final class FastestRun {
                 points.add(new TimedPoint(stop.name(), TimedPoint.Kind.STOP, stop.positionM(), time, 0.0,
                         time + stop.dwellS()));
                 time += stop.dwellS();
-                trajectory.add(time, stop.positionM(), 0.0, DrivingMode.STOPPED);
+                // Where the train stands: at the stop, or at the one before if it is within rounding of it.
+                trajectory.add(time, y[MotionIntegrator.POSITION], 0.0, DrivingMode.STOPPED);
             }
         }
         runLeg(route.endM());
@@ -128,9 +133,11 @@ final class FastestRun {
                 case STALL:
                     throw new RunningTimeException(RunningTimeException.Reason.STALL, p.endPositionM(),
                             p.endSpeedMps(), String.format(Locale.ROOT, "the train stalls at %.1f m on route '%s':"
-                                    + " its full tractive effort cannot move it on against the resistance there; it"
+                                    + " its full tractive effort cannot move it on%s against the resistance there; it"
                                     + " needs more tractive effort or a gentler climb", p.endPositionM(),
-                                    route.name()));
+                                    route.name(), p.endSpeedMps() > 0.0 ? String.format(Locale.ROOT,
+                                            " faster than %s m/s (it creeps at %.3g m/s)", Driver.CRAWL_MPS,
+                                            p.endSpeedMps()) : ""));
                 case LIMIT_NOT_HELD:
                     throw new RunningTimeException(RunningTimeException.Reason.BRAKES_TOO_WEAK, p.startPositionM(),
                             p.startSpeedMps(), String.format(Locale.ROOT, "the train's brakes cannot hold %.1f km/h at"

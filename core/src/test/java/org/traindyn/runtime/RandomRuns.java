@@ -15,8 +15,16 @@ import java.util.concurrent.atomic.AtomicLong;
  */
 public final class RandomRuns {
 
-    /** A case that takes longer than this has unbounded work, s. */
-    static final double SLOW_CASE_S = 10.0;
+    /**
+     * A calculation that takes longer than this has unbounded work, s: the case's drawing and its first
+     * calculation (with its trajectory) are timed, not the checks. The slowest case in range found so far (seed
+     * 8609: a 10 km train creeping at 0.033 m/s for 168 km, 12 days of running time, where the speed's time
+     * constant is 0.106 s: 4.9 million steps of the paper's Euler) takes 5 to 10 s, as the machine is loaded.
+     */
+    static final double SLOW_CASE_S = 30.0;
+
+    /** The long run prints its progress this often, ns (a minute). */
+    private static final long PROGRESS_NANOS = 60_000_000_000L;
 
     private RandomRuns() {
     }
@@ -72,12 +80,18 @@ public final class RandomRuns {
         String outcome;
         int samples = 0;
         RunInvariants inv = new RunInvariants(sc.train, sc.route, sc.massModel, sc.integrator, sc.stepS);
+        double calcSeconds = Double.NaN;
         try {
-            RunningTimeResult first = calc.calculate(sc.train, sc.route);
-            RunningTimeResult second = calc.calculate(sc.train, sc.route);
+            RunningTimeResult first;
+            try {
+                first = calc.calculate(sc.train, sc.route);
+            } finally {
+                calcSeconds = (System.nanoTime() - startNanos) * 1e-9;
+            }
+            RunningTimeResult second = calc.withTrajectory(false).calculate(sc.train, sc.route);
             inv.check(first);
             violations.addAll(inv.violations());
-            String diff = RunInvariants.sameResult(first, second, true);
+            String diff = RunInvariants.sameResult(first, second, false);
             if (diff != null) {
                 violations.add(diff);
             }
@@ -87,7 +101,7 @@ public final class RandomRuns {
             outcome = "refused " + e.reason();
             inv.checkRefusal(e);
             violations.addAll(inv.violations());
-            String again = refusal(calc, sc);
+            String again = refusal(calc.withTrajectory(false), sc);
             if (!e.getMessage().equals(again)) {
                 violations.add("not deterministic: refused with '" + e.getMessage() + "', then '" + again + "'");
             }
@@ -97,8 +111,8 @@ public final class RandomRuns {
             violations.add(e + (st.length > 0 ? " at " + st[0] : ""));
         }
         double seconds = (System.nanoTime() - startNanos) * 1e-9;
-        if (seconds > SLOW_CASE_S) {
-            violations.add(String.format(Locale.ROOT, "took %.1f s", seconds));
+        if (calcSeconds > SLOW_CASE_S) {
+            violations.add(String.format(Locale.ROOT, "took %.1f s", calcSeconds));
         }
         String settings = sc.integrator + " " + sc.massModel + " " + sc.stepS + " s";
         return new Report(sc.seed, outcome, settings, violations, seconds, samples, inv.worstPositionM,
@@ -117,13 +131,19 @@ public final class RandomRuns {
     /**
      * Runs many cases and prints what they gave.
      *
-     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors)
+     * @param args number of cases (default 1,000,000), first seed (default 1), threads (default all processors),
+     *             a time budget in minutes after which no case is begun (default none); progress every minute, the
+     *             summary at the end, exit status 1 if any case had a violation
      * @throws InterruptedException if interrupted while waiting for the threads
      */
     public static void main(String[] args) throws InterruptedException {
         long cases = args.length > 0 ? Long.parseLong(args[0]) : 1_000_000L;
         long first = args.length > 1 ? Long.parseLong(args[1]) : 1L;
         int threads = args.length > 2 ? Integer.parseInt(args[2]) : Runtime.getRuntime().availableProcessors();
+        // A time budget: no new case is begun after it, and the summary says how many were run.
+        double budgetMinutes = args.length > 3 ? Double.parseDouble(args[3]) : Double.POSITIVE_INFINITY;
+        long deadline = Double.isInfinite(budgetMinutes) ? Long.MAX_VALUE
+                : System.nanoTime() + (long) (budgetMinutes * 60e9);
         AtomicLong next = new AtomicLong(first);
         long end = first + cases;
         Map<String, Long> outcomes = new TreeMap<>();
@@ -131,10 +151,12 @@ public final class RandomRuns {
         double[] worst = new double[4]; // slowest s, its seed, worst position m, worst speed m/s
         long[] totals = new long[2]; // cases done, samples
         long t0 = System.nanoTime();
+        long[] lastReport = {t0};
         Thread[] pool = new Thread[threads];
         for (int k = 0; k < threads; k++) {
             pool[k] = new Thread(() -> {
-                for (long seed = next.getAndIncrement(); seed < end; seed = next.getAndIncrement()) {
+                for (long seed = next.getAndIncrement(); seed < end && System.nanoTime() < deadline;
+                        seed = next.getAndIncrement()) {
                     Report r = runCase(seed);
                     synchronized (outcomes) {
                         outcomes.merge(r.outcome, 1L, Long::sum);
@@ -150,9 +172,11 @@ public final class RandomRuns {
                             failures.add(r);
                             System.out.println("seed " + r.seed + " [" + r.settings + "]: " + String.join("; ", r.violations));
                         }
-                        if (totals[0] % 100_000 == 0) {
-                            System.out.printf(Locale.ROOT, "%d cases, %d with violations, %.0f cases/s%n", totals[0],
-                                    failures.size(), totals[0] / ((System.nanoTime() - t0) * 1e-9));
+                        long now = System.nanoTime();
+                        if (now - lastReport[0] >= PROGRESS_NANOS || totals[0] == cases) {
+                            lastReport[0] = now;
+                            System.out.printf(Locale.ROOT, "%d of %d cases, %d with violations, %.0f cases/s, %s%n",
+                                    totals[0], cases, failures.size(), totals[0] / ((now - t0) * 1e-9), outcomes);
                         }
                     }
                 }
@@ -164,7 +188,9 @@ public final class RandomRuns {
         }
         double seconds = (System.nanoTime() - t0) * 1e-9;
         System.out.printf(Locale.ROOT, "seeds %d..%d on %d threads: %d cases in %.1f s, %.0f cases/s (each computed"
-                + " twice and checked)%n", first, end - 1, threads, totals[0], seconds, totals[0] / seconds);
+                + " twice and checked)%s%n", first, first + totals[0] - 1, threads, totals[0], seconds, totals[0] / seconds,
+                totals[0] < cases ? String.format(Locale.ROOT, "; stopped by the time budget of %s min before %d cases",
+                        budgetMinutes, cases) : "");
         System.out.println("outcomes: " + outcomes);
         System.out.printf(Locale.ROOT, "samples: %.1f per case; slowest case: seed %d, %.3f s%n",
                 (double) totals[1] / Math.max(1, totals[0]), (long) worst[1], worst[0]);

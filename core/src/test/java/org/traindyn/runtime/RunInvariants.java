@@ -150,15 +150,29 @@ final class RunInvariants {
      */
     void checkRefusal(RunningTimeException e) {
         double x = e.positionM();
-        double eps = 1e-6 * Math.max(1.0, Math.abs(x));
+        // Just beyond the position (a micrometre, or a few ulps at huge chainages): the side the train runs on.
+        double eps = Math.max(1e-6, 16 * Math.ulp(x));
         switch (e.reason()) {
             case STALL: {
                 track.clampAt(Double.POSITIVE_INFINITY);
-                double a = Math.max(equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
-                        equation.acceleration(DrivingMode.ACCELERATING, x + eps, 0.0));
-                if (a > 1e-9) {
-                    fail("refused as a stall at %s m, but full traction there at rest gives %s m/s^2: %s", x, a,
-                            e.getMessage());
+                // Stalled: full traction at rest there does not start it, or it creeps below the crawl speed: at
+                // that speed it slows, or it could not reach it within the crawl time (Driver.CRAWL_MPS).
+                boolean justified = false;
+                for (double at : new double[] {x, x + eps}) {
+                    double a0 = equation.acceleration(DrivingMode.ACCELERATING, at, 0.0);
+                    double ac = equation.acceleration(DrivingMode.ACCELERATING, at, org.traindyn.driving.Driver.CRAWL_MPS);
+                    justified |= a0 <= 1e-9 || ac <= 0.0 || Math.max(a0, ac) * org.traindyn.driving.Driver.CRAWL_TIME_S
+                            < org.traindyn.driving.Driver.CRAWL_MPS;
+                    if (e.speedMps() > 0.0 && e.speedMps() < org.traindyn.driving.Driver.CRAWL_MPS) {
+                        double av = equation.acceleration(DrivingMode.ACCELERATING, at, e.speedMps());
+                        justified |= org.traindyn.driving.Driver.crawls(equation, at, e.speedMps(), av);
+                    }
+                }
+                if (!justified) {
+                    fail("refused as a stall at %s m, %s m/s, but full traction there gives %s m/s^2 at rest and %s at"
+                            + " %s m/s: %s", x, e.speedMps(), equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
+                            equation.acceleration(DrivingMode.ACCELERATING, x, org.traindyn.driving.Driver.CRAWL_MPS),
+                            org.traindyn.driving.Driver.CRAWL_MPS, e.getMessage());
                 }
                 break;
             }
@@ -252,7 +266,9 @@ final class RunInvariants {
     }
 
     private static boolean near(double a, double b) {
-        return Math.abs(a - b) <= rounding(b);
+        // As the calculation compares, and a few ulps more for the rounding of that comparison's own sum (seed 28850:
+        // a point timed at 1.002e-9 m short of it, which headM + 1e-9 rounds onto).
+        return Math.abs(a - b) <= rounding(b) + 4 * Math.ulp(b);
     }
 
     private void checkStops(RunningTimeResult r, Trajectory tr) {
@@ -300,7 +316,10 @@ final class RunInvariants {
                         || tr.timeS(k) != p.departureS()) {
                     fail("no departure sample at %s m at %s s", x, p.departureS());
                 }
-                k++;
+                // A next stop within rounding of this one is reached without moving: this sample is its arrival.
+                if (timed.get(j + 1).timeS() != p.departureS()) {
+                    k++;
+                }
             }
         }
     }
@@ -336,7 +355,8 @@ final class RunInvariants {
 
     private static int firstAtOrBeyond(Trajectory tr, double x) {
         for (int i = 0; i < tr.size(); i++) {
-            if (tr.positionM(i) >= x - rounding(x)) {
+            // The calculation's own test (PointOfInterestTimes), rounding of its sum included.
+            if (x <= tr.positionM(i) + rounding(tr.positionM(i))) {
                 return i;
             }
         }
@@ -384,7 +404,9 @@ final class RunInvariants {
         double next = nextBreakpoint(s0);
         track.clampAt(next);
         double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(own, equation, mode, s0, v0));
-        if (dt < allowed * (1.0 - 1e-9)) {
+        // dt is a difference of two times: at a week of running time it is rounded by 1e-10 s (seed 8609: steps of
+        // exactly the 0.106 s time constant seemed shorter).
+        if (dt < allowed * (1.0 - 1e-9) - 4 * Math.ulp(tr.timeS(i))) {
             shortSteps++;
         }
         double[] one = {s0, v0, 0.0};
@@ -412,6 +434,13 @@ final class RunInvariants {
         boolean halt = v1 == 0.0 && one[MotionIntegrator.SPEED] <= 0.0;
         double tolS = roundM + 1e-9 * Math.abs(v0 + v1);
         double tolV = 1e-9 * Math.max(1.0, v1) + 1e-9 * Math.abs(v1 - v0);
+        if (integrator.equals("dp")) {
+            // Dormand-Prince controls its own sub-steps: its result is not continuous in the length of the step,
+            // it jumps by up to its tolerances (1e-9 absolute, 1e-10 relative) where the sub-steps change, and an
+            // event located on it is then off by that much (seed 102464: 2e-9 m/s at a tractive-effort corner).
+            tolS += 4 * (1e-9 + 1e-10 * Math.abs(s1));
+            tolV += 4 * (1e-9 + 1e-10 * Math.abs(v1));
+        }
         if (mode == DrivingMode.BRAKING) {
             // A train braking along a braking curve is put back on it where integration has drifted above it:
             // by at most the integration's own error, which the sub-steps measure.
