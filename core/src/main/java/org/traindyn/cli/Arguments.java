@@ -1,5 +1,8 @@
 package org.traindyn.cli;
 
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
+import java.nio.file.Paths;
 import java.util.HashMap;
 import java.util.HashSet;
 import java.util.Map;
@@ -82,6 +85,22 @@ public final class Arguments {
             throw new UsageException(name + " is required");
         }
         return v;
+    }
+
+    /**
+     * A file or directory name given with an option; one the platform cannot express is a usage error.
+     *
+     * @param name the name as given
+     * @param option the option it was given with, for the message
+     * @return the path
+     * @throws UsageException if the name is no valid file name here
+     */
+    public static Path path(String name, String option) {
+        try {
+            return Paths.get(name);
+        } catch (InvalidPathException e) {
+            throw new UsageException(option + " '" + abbreviated(name) + "' is no valid file name: " + e.getReason());
+        }
     }
 
     /** Refuses an option that was understood but not asked for (a programming error if ever): call it after reading them all. */

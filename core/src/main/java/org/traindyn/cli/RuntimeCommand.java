@@ -7,7 +7,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.PrintStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
-import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.Locale;
@@ -60,12 +59,12 @@ final class RuntimeCommand {
             usage(out);
             return 0;
         }
-        Path trainFile = path(args.required("--train"), "--train");
-        Path pathFile = path(args.required("--path"), "--path");
+        Path trainFile = Arguments.path(args.required("--train"), "--train");
+        Path pathFile = Arguments.path(args.required("--path"), "--path");
         boolean json = args.flag("--json");
         String outDir = args.optional("--out");
         if (outDir != null) {
-            Path dir = path(outDir, "--out");
+            Path dir = Arguments.path(outDir, "--out");
             if (Files.exists(dir) && !Files.isDirectory(dir)) {
                 throw new UsageException("--out " + outDir + " is not a directory");
             }
@@ -105,15 +104,6 @@ final class RuntimeCommand {
         return 0;
     }
 
-    /** A file or directory name from the command line; one the platform cannot express is a usage error. */
-    private static Path path(String name, String option) {
-        try {
-            return Paths.get(name);
-        } catch (InvalidPathException e) {
-            throw new UsageException(option + " '" + Arguments.abbreviated(name) + "' is no valid file name: "
-                    + e.getReason());
-        }
-    }
 
     private static RunningTimeCalculator calculator(Arguments args) {
         RunningTimeCalculator calc = RunningTimeCalculator.withDefaults();

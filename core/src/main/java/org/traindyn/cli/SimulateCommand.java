@@ -2,7 +2,6 @@ package org.traindyn.cli;
 
 import java.io.PrintStream;
 import java.nio.file.Files;
-import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.List;
@@ -62,8 +61,8 @@ final class SimulateCommand {
             usage(out);
             return 0;
         }
-        Path networkFile = path(args.required("--network"), "--network");
-        Path timetableFile = path(args.required("--timetable"), "--timetable");
+        Path networkFile = Arguments.path(args.required("--network"), "--network");
+        Path timetableFile = Arguments.path(args.required("--timetable"), "--timetable");
         int replications = (int) integer(args, "--replications", 1, MAX_REPLICATIONS, 1);
         String seedText = args.optional("--seed");
         Long seedOption = null;
@@ -77,7 +76,7 @@ final class SimulateCommand {
         int threads = (int) integer(args, "--threads", 1, MAX_THREADS, Runtime.getRuntime().availableProcessors());
         String outDir = args.optional("--out");
         if (outDir != null) {
-            Path dir = path(outDir, "--out");
+            Path dir = Arguments.path(outDir, "--out");
             if (Files.exists(dir) && !Files.isDirectory(dir)) {
                 throw new UsageException("--out " + outDir + " is not a directory");
             }
@@ -174,12 +173,4 @@ final class SimulateCommand {
         return n;
     }
 
-    private static Path path(String name, String option) {
-        try {
-            return Paths.get(name);
-        } catch (InvalidPathException e) {
-            throw new UsageException(option + " '" + Arguments.abbreviated(name) + "' is no valid file name: "
-                    + e.getReason());
-        }
-    }
 }
