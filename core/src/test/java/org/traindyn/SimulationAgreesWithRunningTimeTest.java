@@ -212,16 +212,13 @@ class SimulationAgreesWithRunningTimeTest {
                 double end = Math.min(until, reach);
                 double v1 = in.v + in.a * (end - in.t);
                 double s1 = s + 0.5 * (in.v + v1) * (end - in.t);
-                // The brakes at either end of the piece (the higher speed end gives more).
-                double allowed = Math.max(-brakes.acceleration(DrivingMode.BRAKING, s, in.v),
-                        -brakes.acceleration(DrivingMode.BRAKING, s1 - 1e-6, Math.max(0.0, v1)));
+                // The brakes at the sample, where the host is given the piece (a piece of full braking, handed
+                // over as its mean deceleration, asks less than that: the brakes give less as the speed falls).
+                double allowed = -brakes.acceleration(DrivingMode.BRAKING, s, in.v);
                 worstBrake = Math.max(worstBrake, -in.a - allowed);
-                // The last piece to a stop brakes at the braking curve's mean deceleration over its last
-                // second, so that the train stands exactly at the stop: with a braking force that is more than
-                // the brakes give at the lowest speeds by the fall of the resistance with speed, here up to
-                // 1.5e-4 of it (Driver's LANDING_SLACK). Braking along the curve to the halt instead left halts
-                // 1e-8 m off the stop in the random suite (issue 13); see the closing note of 16 December 2026.
-                assertTrue(-in.a <= allowed * (1.0 + 5e-4) + 1e-9, String.format(Locale.ROOT,
+                // Issue 9: at most what the brakes give, to 1e-9 m/s². The last piece to a stop brakes at the
+                // least the brakes give over it (BrakingCurve.Numeric's landing), full braking elsewhere.
+                assertTrue(-in.a <= allowed + 1e-9, String.format(Locale.ROOT,
                         "at %.3f s, %.3f m, %.6f m/s: deceleration %.12f m/s2 where the brakes give %.12f",
                         in.t, s, in.v, -in.a, allowed));
             }

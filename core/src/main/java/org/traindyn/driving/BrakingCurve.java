@@ -24,6 +24,15 @@ abstract class BrakingCurve {
     abstract double speedAt(double positionM);
 
     /**
+     * @return the speed below which the curve is one of constant deceleration to a halt at its target
+     *         (the last piece to a stop, driven kinematically so that the halt is exact), m/s; NaN if it
+     *         has no such piece
+     */
+    double landingSpeedMps() {
+        return Double.NaN;
+    }
+
+    /**
      * v(s) = sqrt(v_t² + 2·b·(x_t − s)) under a constant deceleration b (Wende 2003, p. 37). Its
      * target can be moved, so that one object serves a stop point that changes every calculation.
      */
@@ -90,6 +99,11 @@ abstract class BrakingCurve {
         double speedAt(double positionM) {
             return base.speedAt(positionM - shiftM);
         }
+
+        @Override
+        double landingSpeedMps() {
+            return base.landingSpeedMps();
+        }
     }
 
     /**
@@ -128,6 +142,8 @@ abstract class BrakingCurve {
         private boolean finished;
         /** Before this position even a standstill cannot be braked to the target (brakes weaker than the fall), m. */
         private double unbrakeableBeforeM = Double.NEGATIVE_INFINITY;
+        /** Below this speed the curve is the constant deceleration of its last piece to the halt, m/s (NaN: none). */
+        private double landingSpeedMps = Double.NaN;
 
         /**
          * @param eq the train's equation of motion, reading the track on both sides of a breakpoint
@@ -139,6 +155,19 @@ abstract class BrakingCurve {
          */
         Numeric(MotionEquation eq, double targetM, double targetSpeedMps, double fromM, double capMps,
                 double[] breakpointsM) {
+            this(eq, targetM, targetSpeedMps, fromM, capMps, breakpointsM, 0.0);
+        }
+
+        /**
+         * A curve whose last piece to a halt at its target lasts about {@code landingS} at a constant
+         * deceleration: the least the brakes give over that piece, at any of its speeds and positions.
+         * Braking at it the train stands exactly at the target and never brakes harder than its brakes
+         * allow; above the piece the curve is the braking model's own, integrated back from its start.
+         *
+         * @param landingS how long the last piece lasts, s (0: none; only for a target speed of 0)
+         */
+        Numeric(MotionEquation eq, double targetM, double targetSpeedMps, double fromM, double capMps,
+                double[] breakpointsM, double landingS) {
             this.eq = eq;
             this.breakpointsM = breakpointsM;
             this.targetM = targetM;
@@ -152,7 +181,86 @@ abstract class BrakingCurve {
             int k = Arrays.binarySearch(breakpointsM, targetM);
             bp = k >= 0 ? k - 1 : -k - 2;
             add(targetM, 0.5 * targetSpeedMps * targetSpeedMps);
+            if (landingS > 0.0 && targetSpeedMps == 0.0) {
+                addLanding(landingS);
+            }
             extendTo(fromM);
+        }
+
+        /**
+         * The landing: from the target back to where the speed is the brakes' deceleration at rest there
+         * times {@code landingS}, E falls linearly at the least deceleration the brakes give over it.
+         */
+        private void addLanding(double landingS) {
+            double atRest = brakes(targetM - Course.rounding(targetM), 0.0);
+            if (!(atRest > 0.0)) {
+                return;
+            }
+            double vL = atRest * landingS;
+            double least = atRest;
+            double lengthM = 0.5 * vL * vL / atRest;
+            // The least deceleration may lie at either end of the stretch, at any breakpoint in it, and (a
+            // resistance fitted with a negative linear term) between the speeds: twice, since the
+            // stretch grows as the least falls.
+            for (int pass = 0; pass < 2; pass++) {
+                double fromPos = targetM - lengthM;
+                least = Math.min(least, leastOverSpeeds(targetM - Course.rounding(targetM), vL));
+                least = Math.min(least, leastOverSpeeds(fromPos + Course.rounding(fromPos), vL));
+                for (int i = bp; i >= 0 && breakpointsM[i] > fromPos; i--) {
+                    double eps = Course.rounding(breakpointsM[i]);
+                    least = Math.min(least, Math.min(leastOverSpeeds(breakpointsM[i] - eps, vL),
+                            leastOverSpeeds(breakpointsM[i] + eps, vL)));
+                }
+                if (!(least > 0.0)) {
+                    return;
+                }
+                lengthM = 0.5 * vL * vL / least;
+            }
+            double startM = targetM - lengthM;
+            slopeBefore[0] = -least;
+            add(startM, least * lengthM);
+            slopeAfter[1] = -least;
+            landingSpeedMps = vL;
+        }
+
+        /** The brakes' deceleration at a position and speed, m/s² (negative where they cannot brake). */
+        private double brakes(double pos, double v) {
+            return -eq.acceleration(DrivingMode.BRAKING, pos, v);
+        }
+
+        /** The least deceleration of the brakes at a position over the speeds 0 to {@code vMax}, m/s². */
+        private double leastOverSpeeds(double pos, double vMax) {
+            double least = Math.min(brakes(pos, 0.0), brakes(pos, vMax));
+            // Resistance is convex in speed: its least lies at an end or at one interior minimum, which a
+            // golden-section search finds (60 steps: 1e-12 of the interval).
+            double lo = 0.0;
+            double hi = vMax;
+            double g = 0.5 * (Math.sqrt(5.0) - 1.0);
+            double x1 = hi - g * (hi - lo);
+            double x2 = lo + g * (hi - lo);
+            double f1 = brakes(pos, x1);
+            double f2 = brakes(pos, x2);
+            for (int i = 0; i < 60; i++) {
+                if (f1 < f2) {
+                    hi = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    x1 = hi - g * (hi - lo);
+                    f1 = brakes(pos, x1);
+                } else {
+                    lo = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    x2 = lo + g * (hi - lo);
+                    f2 = brakes(pos, x2);
+                }
+            }
+            return Math.min(least, Math.min(f1, f2));
+        }
+
+        @Override
+        double landingSpeedMps() {
+            return landingSpeedMps;
         }
 
         private void add(double pos, double energy) {

@@ -54,6 +54,8 @@ public final class Course {
     /** The code of {@link #commitment()} while landing (limits have 2 + 4k). */
     private static final int LANDING_CODE = 3;
 
+    /** The last piece to a stop begins when the brakes need this long to halt the train, s. */
+    static final double LANDING_S = 1.0;
     /** Speeds above every limit by this factor are of no interest to braking curves. */
     private static final double CURVE_CAP_FACTOR = 1.01;
     private static final double EPS_M = 1e-9;
@@ -326,7 +328,7 @@ public final class Course {
         if (uniform) {
             if (uniformStop == null) {
                 uniformStop = new BrakingCurve.Shifted(new BrakingCurve.Numeric(brakingEquation, 0.0, 0.0,
-                        Double.NEGATIVE_INFINITY, capMps, trackBreakpoints));
+                        Double.NEGATIVE_INFINITY, capMps, trackBreakpoints, LANDING_S));
             }
             uniformStop.moveTargetTo(positionM);
             stopCurve = uniformStop;
@@ -336,7 +338,8 @@ public final class Course {
         // stop is extended if the train is further back than it reaches.
         double fromM = Math.max(limits.startM(0), Math.min(headM, positionM) - 1.0);
         if (fixedStop == null || Math.abs(fixedStop.targetM() - positionM) > rounding(positionM)) {
-            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, fromM, capMps, trackBreakpoints);
+            fixedStop = new BrakingCurve.Numeric(brakingEquation, positionM, 0.0, fromM, capMps, trackBreakpoints,
+                    LANDING_S);
         } else if (fixedStop.coveredFromM() > fromM) {
             fixedStop.extendTo(fromM);
         }

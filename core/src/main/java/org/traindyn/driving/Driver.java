@@ -27,6 +27,8 @@ import org.traindyn.physics.integration.MotionPropagator;
 public final class Driver {
 
     private static final double EPS_SPEED = 1e-9;
+    /** A train this little above the last piece of a stop's braking curve, relative, is on it (see {@link #brakeForStop}). */
+    private static final double LOCATION_SLACK = 1e-7;
     /** A train braking for a target goes on while braking now would meet it this close, relative to the distance. */
     private static final double COMMITMENT_BAND = 1e-3;
     /** ... or this close, m. */
@@ -35,17 +37,6 @@ public final class Driver {
     private static final double RELEASE_FRACTION = 0.5;
     /** A train begins braking for a stop point that moves once its braking point is this close, s. */
     private static final double MOVING_LEAD_S = 0.1;
-    /** The last piece to a stop begins when the brakes need this long to halt the train, s. */
-    private static final double LANDING_S = 1.0;
-    /**
-     * The last piece to a stop may ask this much more of the brakes than full braking at its ends, relative
-     * (the curve's accuracy near a halt: a few parts in 10^6, E(s) having a √d term from the resistance's
-     * linear term). A train on or below its braking curve lands whatever this says: it brakes at the curve's
-     * mean deceleration over the last second, which exceeds the brakes' at the lowest speeds by the change of
-     * the resistance over that second relative to the braking force (parts in 10^4 for real trains), and
-     * stands exactly at the stop.
-     */
-    private static final double LANDING_SLACK = 1e-4;
     /**
      * At full traction a train within this share of its balancing speed (its acceleration times the time
      * constant) runs on at constant speed.
@@ -556,21 +547,37 @@ public final class Driver {
         // A train on or below the stop's braking curve can stand exactly at the stop: v²/(2·d) is then the
         // curve's mean deceleration over what is left (asked first: it needs no evaluation of the forces).
         BrakingCurve curve = course.stopCurve();
-        boolean canLand = (curve != null && v <= curve.speedAt(s) * (1.0 + 1e-9))
-                || landing <= Math.max(Math.max(-course.brakingAccelerationMps2(s, v),
+        // A train on or below the stop's braking curve where it is one of constant deceleration (the last piece
+        // of an exact stop's curve, or a curve of constant deceleration) stands exactly at the stop at v²/(2·d),
+        // never more than the brakes give (asked first: it needs no evaluation of the forces); elsewhere only if
+        // the brakes give that much all the way, at its ends: here at this speed, and at rest here and at the
+        // stop (the resistance is convex in speed; the strip's gradient changes along).
+        double landingSpeed = curve != null && !Double.isNaN(curve.landingSpeedMps()) ? curve.landingSpeedMps()
+                : -course.brakingAccelerationMps2(s, 0.0) * Course.LANDING_S;
+        boolean onCurve = curve != null && v <= curve.speedAt(s) * (1.0 + 1e-12);
+        if (curve != null && !onCurve && v <= landingSpeed && v <= curve.speedAt(s) * (1.0 + LOCATION_SLACK)) {
+            // Above the last piece of the curve by no more than the location of the event that brought the train
+            // here (a braking point found to 1e-10 s is a few parts in 10^9 of a low speed): the train is put on
+            // the curve, so that it lands at the least deceleration of its brakes and stands exactly at the stop.
+            v = curve.speedAt(s);
+            y[MotionIntegrator.SPEED] = v;
+            piece.startSpeedMps = v;
+            landing = v * v / (2.0 * d);
+            onCurve = true;
+        }
+        boolean canLand = (onCurve && (v <= landingSpeed * (1.0 + 1e-12) || Double.isNaN(curve.landingSpeedMps())))
+                || landing <= Math.min(Math.min(-course.brakingAccelerationMps2(s, v),
                         -course.brakingAccelerationMps2(s, 0.0)),
-                        -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0))
-                        * (1.0 + LANDING_SLACK);
+                        -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0));
         if (course.stopKind() != Course.StopKind.EXACT) {
             if (canLand) {
                 return land(y, landing, maxDurationS);
             }
             return brakeToHalt(y, h);
         }
-        // The last piece begins where the brakes would need about LANDING_S more to halt (at their
-        // deceleration at rest here): at the same point of the curve whatever the step, so that
-        // every user of the driver lands alike.
-        double landingSpeed = -course.brakingAccelerationMps2(s, 0.0) * LANDING_S;
+        // The last piece begins where the curve becomes one of constant deceleration, or (a curve of constant
+        // deceleration) where the brakes would need about LANDING_S more to halt: at the same point of the curve
+        // whatever the step, so that every user of the driver lands alike.
         if (v <= landingSpeed * (1.0 + 1e-12)) {
             if (canLand) {
                 return land(y, landing, maxDurationS);
@@ -633,8 +640,7 @@ public final class Driver {
 
     /**
      * The last piece to the stop at the constant deceleration v²/(2·d) that stands the train exactly at
-     * the stop point, to the last bit. It may ask a little more than full braking at the piece's ends (see
-     * {@link #LANDING_SLACK}).
+     * the stop point, to the last bit: never more than the brakes give along it (see {@link #brakeForStop}).
      */
     private Piece land(double[] y, double decelerationMps2, double maxDurationS) {
         double s = y[MotionIntegrator.POSITION];
