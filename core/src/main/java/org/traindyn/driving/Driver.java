@@ -33,6 +33,8 @@ public final class Driver {
     private static final double COMMITMENT_BAND = 1e-3;
     /** ... or this close, m. */
     private static final double COMMITMENT_BAND_M = 0.01;
+    /** ... and no further below the curve's speed than this share of it. */
+    private static final double COMMITMENT_SPEED_BAND = 0.01;
     /** A host that keeps one acceleration per period stops braking for a stop once it needs less than this share. */
     private static final double RELEASE_FRACTION = 0.5;
     /** A train begins braking for a stop point that moves once its braking point is this close, s. */
@@ -56,6 +58,8 @@ public final class Driver {
     private static final int MAX_RETRIES = 12;
     /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
     private static final double MIN_SPEED_CHANGE_MPS = 0.05;
+    /** The step of the difference that reads how the forces change along the track, m. */
+    private static final double POSITION_DIFFERENCE_M = 1e-3;
 
     private final MotionPropagator propagator;
     private final BrentSolver solver = new BrentSolver(1e-10);
@@ -246,8 +250,12 @@ public final class Driver {
         if (v >= vc) {
             return true;
         }
+        // Never far below in speed: where the brakes barely beat the fall (seed 300093, 1e-4 m/s² at a few mm/s)
+        // the distance band is met at half the curve's speed, and braking on would halt the train short of its
+        // target.
         double shortM = (vc * vc - v * v) / (2.0 * Math.max(decelerationMps2, 1e-6));
-        return shortM <= Math.max(COMMITMENT_BAND_M, COMMITMENT_BAND * (curve.targetM() - s));
+        return v >= vc * (1.0 - COMMITMENT_SPEED_BAND)
+                && shortM <= Math.max(COMMITMENT_BAND_M, COMMITMENT_BAND * (curve.targetM() - s));
     }
 
     // ---------------------------------------------------------------- the modes
@@ -701,7 +709,7 @@ public final class Driver {
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
             if (cap) {
-                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v));
+                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v, nextM));
             }
             return propagator.advance(eq, mode, y, h, a, traction, events);
         } finally {
@@ -711,25 +719,33 @@ public final class Driver {
 
     /**
      * The longest step the state allows (see {@link #integrate}), as the method asks for it
-     * ({@link MotionIntegrator#stepCapS}) from the speed's time constant and the time to change the speed by
-     * the larger of 5 cm/s and half of itself.
+     * ({@link MotionIntegrator#stepCapS}) from the time constants of the motion and the time to change the
+     * speed by the larger of 5 cm/s and half of itself. The speed's time constant is 1/|∂a/∂v|; the
+     * position's, 1/√|∂a/∂s|, where the forces change along the track within a piece (under the strip
+     * model the gradient under the train changes as it runs onto another: a train whose brakes barely hold
+     * it on a fall, running onto a level, once took a 40 s step from 4.2 m/s to a halt 28 m short of its
+     * braking curve's target, seed 225378).
      *
      * @param integrator the method
      * @param eq the forces, the track read on the step's side of the next breakpoint
      * @param mode what the driver does
      * @param positionM head position, m
      * @param speedMps speed, m/s
+     * @param nextBreakpointM the next change of the track ahead, m (the step ends there at the latest)
      * @return the cap, s (+∞ if nothing binds)
      */
     public static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
-                                  double speedMps) {
+                                  double speedMps, double nextBreakpointM) {
         double a = eq.acceleration(mode, positionM, speedMps);
-        return capFrom(integrator, a, speedRate(eq, mode, positionM, speedMps, a), speedMps);
-    }
-
-    /** The step cap from the acceleration and its rate ∂a/∂v at a state (see {@link #stepCapS}). */
-    private static double capFrom(MotionIntegrator integrator, double a, double rate, double speedMps) {
+        double rate = speedRate(eq, mode, positionM, speedMps, a);
         double tau = rate != 0.0 ? 1.0 / Math.abs(rate) : Double.POSITIVE_INFINITY;
+        double ds = Math.min(POSITION_DIFFERENCE_M, 0.5 * (nextBreakpointM - positionM));
+        if (speedMps > 0.0 && ds > 1e3 * Course.rounding(positionM)) {
+            double along = (eq.acceleration(mode, positionM + ds, speedMps) - a) / ds;
+            if (along != 0.0) {
+                tau = Math.min(tau, 1.0 / Math.sqrt(Math.abs(along)));
+            }
+        }
         double change = a != 0.0 ? Math.max(MIN_SPEED_CHANGE_MPS, 0.5 * speedMps) / Math.abs(a)
                 : Double.POSITIVE_INFINITY;
         return integrator.stepCapS(tau, change);

@@ -222,6 +222,26 @@ class Issue13ReproducersTest {
     }
 
     @Test
+    void theLongRunsTrainsAtRestShortOfTheirStopAndOnALastPieceAcrossARestrictionRunAsTheyShould() {
+        // Found by the long run of 16 December 2026 (seeds 1-402,084, commit 1f0bd91):
+        // - 300093: Davis resistance with a negative linear term on a -14.8 per mille fall, the brakes beating the
+        //   fall only below 0.0186 m/s: a train far below that braking curve (half its speed) stayed committed to
+        //   it, since braking on would meet the target within the distance band, and halted 2.5 km short of its
+        //   stop. A commitment now also needs the speed within 1 % of the curve's.
+        // - 225378 (strip, 60 s): a train whose brakes barely held it on a fall, running onto a level, took one
+        //   40 s step from 4.2 m/s to a halt 28 m short of a restriction: steps are now no longer than the time
+        //   constant of the position, 1/sqrt|da/ds|.
+        // - 36848, 192233, 238576: the last piece to a stop, at the braking curve's mean deceleration, crossed a
+        //   1 cm restriction above it by up to 0.023 m/s; it now brakes at the least the brakes give over it, on
+        //   the curve.
+        for (long seed : new long[] {300093, 225378, 36848, 192233, 238576}) {
+            RandomRuns.Report r = RandomRuns.runCase(seed);
+            assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
+            assertEquals("ok", r.outcome, "seed " + seed);
+        }
+    }
+
+    @Test
     void stepsUnderTractionWhoseEndContradictsTheForcesAreTakenAgainShorter() {
         // Found by the random suite's long run (seeds 200001-220000): a train at its limit slowing at full power
         // ended a 10 s step at 2.449 m/s against 1.870 (seed 213797) and a 60 s step at 1.404 against 0.278

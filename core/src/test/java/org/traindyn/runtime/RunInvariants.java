@@ -403,7 +403,7 @@ final class RunInvariants {
         // reads it.
         double next = nextBreakpoint(s0);
         track.clampAt(next);
-        double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(own, equation, mode, s0, v0));
+        double allowed = Math.min(stepS, org.traindyn.driving.Driver.stepCapS(own, equation, mode, s0, v0, next));
         // dt is a difference of two times: at a week of running time it is rounded by 1e-10 s (seed 8609: steps of
         // exactly the 0.106 s time constant seemed shorter).
         if (dt < allowed * (1.0 - 1e-9) - 4 * Math.ulp(tr.timeS(i))) {
