@@ -196,31 +196,30 @@ abstract class BrakingCurve {
             if (!(atRest > 0.0)) {
                 return;
             }
-            double vL = atRest * landingS;
-            double least = atRest;
-            double lengthM = 0.5 * vL * vL / atRest;
-            // The least deceleration may lie at either end of the stretch, at any breakpoint in it, and (a
-            // resistance fitted with a negative linear term) between the speeds: twice, since the
-            // stretch grows as the least falls.
-            for (int pass = 0; pass < 2; pass++) {
-                double fromPos = targetM - lengthM;
-                least = Math.min(least, leastOverSpeeds(targetM - Course.rounding(targetM), vL));
-                least = Math.min(least, leastOverSpeeds(fromPos + Course.rounding(fromPos), vL));
-                for (int i = bp; i >= 0 && breakpointsM[i] > fromPos; i--) {
-                    double eps = Course.rounding(breakpointsM[i]);
-                    least = Math.min(least, Math.min(leastOverSpeeds(breakpointsM[i] - eps, vL),
-                            leastOverSpeeds(breakpointsM[i] + eps, vL)));
-                }
-                if (!(least > 0.0)) {
-                    return;
-                }
-                lengthM = 0.5 * vL * vL / least;
+            // The least deceleration over the speeds up to the brakes' at rest times landingS, and over the
+            // stretch in which that halts the train: at either end, at every breakpoint in it, and (a resistance
+            // fitted with a negative linear term) between the speeds. The piece then lasts landingS at the least:
+            // it is shorter and slower than that stretch, so the least holds all along it.
+            double vMax = atRest * landingS;
+            double fromPos = targetM - 0.5 * vMax * vMax / atRest;
+            double least = Math.min(leastOverSpeeds(targetM - Course.rounding(targetM), vMax),
+                    leastOverSpeeds(fromPos + Course.rounding(fromPos), vMax));
+            for (int i = bp; i >= 0 && breakpointsM[i] > fromPos; i--) {
+                double eps = Course.rounding(breakpointsM[i]);
+                least = Math.min(least, Math.min(leastOverSpeeds(breakpointsM[i] - eps, vMax),
+                        leastOverSpeeds(breakpointsM[i] + eps, vMax)));
             }
-            double startM = targetM - lengthM;
+            if (!(least > 0.0)) {
+                return;
+            }
+            double lengthM = 0.5 * least * landingS * landingS;
+            if (!(lengthM > 1e3 * Course.rounding(targetM))) {
+                return;
+            }
             slopeBefore[0] = -least;
-            add(startM, least * lengthM);
+            add(targetM - lengthM, least * lengthM);
             slopeAfter[1] = -least;
-            landingSpeedMps = vL;
+            landingSpeedMps = least * landingS;
         }
 
         /** The brakes' deceleration at a position and speed, m/s² (negative where they cannot brake). */

@@ -45,4 +45,27 @@ final class BrakingEnvelope {
     double speedAt(double positionM) {
         return cursor < curves.length ? curves[cursor].speedAt(positionM) : Double.POSITIVE_INFINITY;
     }
+
+    /**
+     * The first lower limit between a position and a stop that a constant deceleration from there would
+     * pass above its target speed. Such a line (the last piece to a stop) brakes no harder than the brakes
+     * anywhere, so it can cross the curve of a limit ahead; it stays below that curve all the way if it is
+     * below it at its target.
+     *
+     * @param positionM head position, m (after {@link #advanceTo} there)
+     * @param speedMps speed there, m/s
+     * @param decelerationMps2 the constant deceleration, m/s²
+     * @param stopM where the line ends at rest, m
+     * @return the curve of that limit, or null if the line keeps below every one
+     */
+    BrakingCurve crossedBy(double positionM, double speedMps, double decelerationMps2, double stopM) {
+        for (int i = cursor; i < curves.length && curves[i].targetM() < stopM; i++) {
+            double w = curves[i].targetSpeedMps();
+            double e = speedMps * speedMps - 2.0 * decelerationMps2 * (curves[i].targetM() - positionM);
+            if (e > w * w * (1.0 + 1e-12)) {
+                return curves[i];
+            }
+        }
+        return null;
+    }
 }

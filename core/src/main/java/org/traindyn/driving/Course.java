@@ -601,6 +601,12 @@ public final class Course {
         return stopCurve != null && stopCurve.speedAt(positionM) <= limitEnvelope.speedAt(positionM);
     }
 
+    /** See {@link BrakingEnvelope#crossedBy}: the lower limit ahead that landing from here would exceed, or null. */
+    BrakingCurve limitCrossedByLanding(double positionM, double speedMps, double decelerationMps2) {
+        limitEnvelope.advanceTo(positionM + rounding(positionM));
+        return limitEnvelope.crossedBy(positionM, speedMps, decelerationMps2, stopM);
+    }
+
     BrakingCurve governingLimitCurve(double positionM) {
         return limitEnvelope.advanceTo(positionM + rounding(positionM));
     }

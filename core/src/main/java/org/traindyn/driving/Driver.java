@@ -563,9 +563,11 @@ public final class Driver {
         double landingSpeed = curve != null && !Double.isNaN(curve.landingSpeedMps()) ? curve.landingSpeedMps()
                 : -course.brakingAccelerationMps2(s, 0.0) * Course.LANDING_S;
         boolean onCurve = curve != null && v <= curve.speedAt(s) * (1.0 + 1e-12);
-        if (curve != null && !onCurve && v <= landingSpeed && v <= curve.speedAt(s) * (1.0 + LOCATION_SLACK)) {
+        if (curve != null && !onCurve && v <= landingSpeed
+                && v <= curve.speedAt(s) * (1.0 + LOCATION_SLACK + Course.rounding(s) / d)) {
             // Above the last piece of the curve by no more than the location of the event that brought the train
-            // here (a braking point found to 1e-10 s is a few parts in 10^9 of a low speed): the train is put on
+            // here (a braking point found to 1e-10 s is a few parts in 10^9 of a low speed; a position known to
+            // 8 ulps, at thousands of kilometres a part in 10^5 of a millimetre to go): the train is put on
             // the curve, so that it lands at the least deceleration of its brakes and stands exactly at the stop.
             v = curve.speedAt(s);
             y[MotionIntegrator.SPEED] = v;
@@ -577,6 +579,16 @@ public final class Driver {
                 || landing <= Math.min(Math.min(-course.brakingAccelerationMps2(s, v),
                         -course.brakingAccelerationMps2(s, 0.0)),
                         -course.brakingAccelerationMps2(course.stopM() - Course.rounding(course.stopM()), 0.0));
+        if (canLand) {
+            // The landing brakes no harder than the brakes anywhere, so it may pass above a lower limit between
+            // here and the stop, whose curve brakes harder (seed 9592: a 1 cm restriction 9 cm before a stop on a
+            // climb): the train brakes for that limit first.
+            BrakingCurve crossed = course.limitCrossedByLanding(s, v, landing);
+            if (crossed != null) {
+                course.commitToLimit(crossed);
+                return brakeForLimit(y, crossed, h);
+            }
+        }
         if (course.stopKind() != Course.StopKind.EXACT) {
             if (canLand) {
                 return land(y, landing, maxDurationS);

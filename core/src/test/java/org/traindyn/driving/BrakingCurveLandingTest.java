@@ -34,16 +34,15 @@ class BrakingCurveLandingTest {
                 route.trackProfile().resistance(MassModel.POINT_MASS, 400.0));
         BrakingCurve.Numeric curve = new BrakingCurve.Numeric(eq, STOP_M, 0.0, 0.0, 50.0, new double[0], 1.0);
 
-        // The piece begins where the brakes need one second at their deceleration at rest to halt.
-        double atRest = -eq.acceleration(DrivingMode.BRAKING, STOP_M - 1e-9, 0.0);
-        double vL = curve.landingSpeedMps();
-        assertEquals(atRest * 1.0, vL, 1e-15 * vL);
         // The least deceleration over the piece's speeds, sampled finely (the brakes here are monotone in
         // speed: the least is at rest).
+        double vL = curve.landingSpeedMps();
         double least = Double.POSITIVE_INFINITY;
         for (int i = 0; i <= 1000; i++) {
             least = Math.min(least, -eq.acceleration(DrivingMode.BRAKING, STOP_M - 0.1, vL * i / 1000.0));
         }
+        // The piece lasts one second at that deceleration.
+        assertEquals(least * 1.0, vL, 1e-12 * vL);
         double lengthM = vL * vL / (2.0 * least);
         // Along the piece E = v²/2 falls linearly at exactly that deceleration, so that v²/(2·d) from any
         // point of it is that deceleration and never more than the brakes give there.

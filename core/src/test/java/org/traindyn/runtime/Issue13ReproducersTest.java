@@ -234,7 +234,13 @@ class Issue13ReproducersTest {
         // - 36848, 192233, 238576: the last piece to a stop, at the braking curve's mean deceleration, crossed a
         //   1 cm restriction above it by up to 0.023 m/s; it now brakes at the least the brakes give over it, on
         //   the curve.
-        for (long seed : new long[] {300093, 225378, 36848, 192233, 238576}) {
+        // And what the first long run of the new landing found (seeds 1-200,000): 9592, 26876, 29686, 59770,
+        // 117018, 196144: the landing (a constant deceleration, the least of the brakes) crossed the curve of a
+        // lower limit between it and the stop, which brakes harder; the train now brakes for that limit first.
+        // 136167, 173328, 182358, 189110: at thousands of kilometres a position is known to 8 ulps, a part in 10^5
+        // of a millimetre to go, and a train that far above the landing's line is put on it.
+        for (long seed : new long[] {300093, 225378, 36848, 192233, 238576, 9592, 26876, 29686, 59770, 117018, 196144,
+            136167, 173328, 182358, 189110}) {
             RandomRuns.Report r = RandomRuns.runCase(seed);
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
             assertEquals("ok", r.outcome, "seed " + seed);
