@@ -103,6 +103,7 @@ public final class Course {
     private BrakingCurve committedLimit;
     /** Braking for the stop, the last piece at constant deceleration has begun (it may be cut at breakpoints). */
     private boolean landing;
+    private boolean forcesChangeAlongPieces;
 
     private Course(TrainModel train, TrackProfile profile, TrackResistance resistance, SpeedLimitProfile limits,
                    double[] trackBreakpoints, double[] extraBreakpointsM, double uniformTrackPermille) {
@@ -153,8 +154,10 @@ public final class Course {
         Checks.notNull("track profile", profile);
         Checks.notNull("mass model", massModel);
         TrackResistance resistance = profile.resistance(massModel, train.lengthM());
-        return new Course(train, profile, resistance, limits, trackBreakpoints(profile, massModel, train.lengthM()),
+        Course c = new Course(train, profile, resistance, limits, trackBreakpoints(profile, massModel, train.lengthM()),
                 extraBreakpointsM.clone(), 0.0);
+        c.forcesChangeAlongPieces = massModel != MassModel.POINT_MASS;
+        return c;
     }
 
     /**
@@ -522,6 +525,14 @@ public final class Course {
 
     MotionEquation equation() {
         return equation;
+    }
+
+    /**
+     * @return whether the track's resistance changes between breakpoints (the strip, whose averaged
+     *         gradient changes as it runs onto another); for the point mass it is constant between them
+     */
+    boolean forcesChangeAlongPieces() {
+        return forcesChangeAlongPieces;
     }
 
     /** Positions at or beyond the breakpoint read the value just before it, until cleared with +∞. */

@@ -721,7 +721,8 @@ public final class Driver {
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
             if (cap) {
-                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v, nextM));
+                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v,
+                        course.forcesChangeAlongPieces() ? nextM : Double.NaN));
             }
             return propagator.advance(eq, mode, y, h, a, traction, events);
         } finally {
@@ -743,7 +744,8 @@ public final class Driver {
      * @param mode what the driver does
      * @param positionM head position, m
      * @param speedMps speed, m/s
-     * @param nextBreakpointM the next change of the track ahead, m (the step ends there at the latest)
+     * @param nextBreakpointM the next change of the track ahead, m (the step ends there at the latest); NaN
+     *                        where the forces do not change between changes of the track (the point mass)
      * @return the cap, s (+∞ if nothing binds)
      */
     public static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
