@@ -58,6 +58,8 @@ public final class Driver {
     private static final int MAX_RETRIES = 12;
     /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
     private static final double MIN_SPEED_CHANGE_MPS = 0.05;
+    /** A step under full power reaches at most this many times as far as the next corner of the tractive effort. */
+    private static final double CORNER_REACH = 1.5;
     /** The step of the difference that reads how the forces change along the track, m. */
     private static final double POSITION_DIFFERENCE_M = 1e-3;
 
@@ -321,6 +323,15 @@ public final class Driver {
         }
         cornerBelowMps = course.effortCornerBelow(v);
         cornerAboveMps = course.effortCornerAbove(v);
+        // A step whose stages reach far beyond the next corner of the tractive effort reads the other slope there,
+        // and its end may lie on the wrong side of the corner, so that the crossing goes unseen (seed 78584: a
+        // table of 200 points up to 2 km/h, a train at its limit of 1 km/h slowing at full power, whose steps came
+        // back above the limit 250,000 times). The step goes at most half as far again as the corner at its
+        // starting acceleration: its end is beyond it, and the crossing is located.
+        double toCorner = a < 0.0 ? v - cornerBelowMps : a > 0.0 ? cornerAboveMps - v : Double.POSITIVE_INFINITY;
+        if (toCorner > 0.0 && toCorner < Double.POSITIVE_INFINITY) {
+            h = Math.min(h, CORNER_REACH * toCorner / Math.abs(a));
+        }
         double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
