@@ -332,7 +332,7 @@ public final class Driver {
         if (toCorner > 0.0 && toCorner < Double.POSITIVE_INFINITY) {
             h = Math.min(h, CORNER_REACH * toCorner / Math.abs(a));
         }
-        double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit);
+        double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit, a);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
         }
@@ -349,17 +349,26 @@ public final class Driver {
      * 26118: 2.45 m/s at a limit of 1.87, halts mid-leg).
      */
     private double integrateUnderTraction(DrivingMode mode, double[] y, double h, MotionEvent[] events,
-                                          double limit) {
+                                          double limit, double startAccelerationMps2) {
         System.arraycopy(y, 0, retry, 0, retry.length);
         Piece.Ending ending = piece.ending;
         double step = h;
+        // Where the forces do not change between breakpoints (the point mass) the speed obeys dv/dt = a(v) alone
+        // and cannot turn: a step that ends against the sign of its starting acceleration, or back at its
+        // starting speed through the limit event, has read the forces beyond a corner of the tractive effort
+        // (seed 106814: a train at its limit of 1 km/h slowing at full power came back to it 25,000 times).
+        boolean autonomous = !course.forcesChangeAlongPieces() && startAccelerationMps2 != 0.0
+                && !Double.isNaN(startAccelerationMps2);
         for (int attempt = 0; ; attempt++) {
             double dt = integrate(mode, y, step, events);
             boolean over = y[MotionIntegrator.SPEED] > limit + EPS_SPEED;
             // At rest by the halt, or by the tractive effort's first corner when the table starts at 0 km/h.
             boolean atRest = propagator.lastEvent() == MotionEvent.HALT || y[MotionIntegrator.SPEED] <= 0.0;
             boolean falseHalt = atRest && !stalledAt(y[MotionIntegrator.POSITION]);
-            if (!(over || falseHalt) || attempt >= MAX_RETRIES) {
+            double change = y[MotionIntegrator.SPEED] - retry[MotionIntegrator.SPEED];
+            boolean turned = autonomous && (change * startAccelerationMps2 < 0.0
+                    || change == 0.0 && piece.ending == Piece.Ending.LIMIT_REACHED);
+            if (!(over || falseHalt || turned) || attempt >= MAX_RETRIES) {
                 return dt;
             }
             System.arraycopy(retry, 0, y, 0, retry.length);
@@ -398,7 +407,7 @@ public final class Driver {
         boolean balanced = eq.acceleration(DrivingMode.CRUISING, endCheck, limit) == 0.0;
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (!balanced) {
-            double dt = integrateUnderTraction(DrivingMode.CRUISING, y, h, watchCurves, limit);
+            double dt = integrateUnderTraction(DrivingMode.CRUISING, y, h, watchCurves, limit, Double.NaN);
             if (y[MotionIntegrator.SPEED] > limit + EPS_SPEED) {
                 piece.ending = Piece.Ending.LIMIT_NOT_HELD;
             } else if (propagator.lastEvent() == MotionEvent.HALT) {

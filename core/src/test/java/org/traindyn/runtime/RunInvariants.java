@@ -434,12 +434,22 @@ final class RunInvariants {
         boolean halt = v1 == 0.0 && one[MotionIntegrator.SPEED] <= 0.0;
         double tolS = roundM + 1e-9 * Math.abs(v0 + v1);
         double tolV = 1e-9 * Math.max(1.0, v1) + 1e-9 * Math.abs(v1 - v0);
+        // An event that snaps the speed (a tractive-effort corner, the limit) ends the step at a time located to
+        // the root finder's 1e-10 s: the step again for that time differs from the snapped speed by the
+        // acceleration times that much (seed 83941: a light vehicle decelerating at 1,800 m/s² at full power,
+        // 3.4e-8 m/s), and in position by the speed times it.
+        // The driver also takes a speed within 1e-9 m/s of the limit to be at it (seed 389615: a train 1e-9 m/s
+        // below its limit at full power, its acceleration nearly zero, ended its step snapped to the limit).
+        double locatedS = 2e-10;
+        tolV += Math.abs(equation.acceleration(mode, s1, v1)) * locatedS + 1e-9;
+        tolS += Math.abs(v1) * locatedS;
         if (integrator.equals("dp")) {
             // Dormand-Prince controls its own sub-steps: its result is not continuous in the length of the step,
             // it jumps by up to its tolerances (1e-9 absolute, 1e-10 relative) where the sub-steps change, and an
             // event located on it is then off by that much (seed 102464: 2e-9 m/s at a tractive-effort corner).
-            tolS += 4 * (1e-9 + 1e-10 * Math.abs(s1));
-            tolV += 4 * (1e-9 + 1e-10 * Math.abs(v1));
+            // Seed 83396 (strip, 10 s): 6e-9 m/s at a corner.
+            tolS += 8 * (1e-9 + 1e-10 * Math.abs(s1));
+            tolV += 8 * (1e-9 + 1e-10 * Math.abs(v1));
         }
         if (mode == DrivingMode.BRAKING) {
             // A train braking along a braking curve is put back on it where integration has drifted above it:
