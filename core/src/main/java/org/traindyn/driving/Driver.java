@@ -73,6 +73,12 @@ public final class Driver {
     private final MotionEvent[] watchCurves;
     private final MotionEvent[] onlyBreakpoints;
     private final UnivariateFunction envelopeMinusSpeed;
+    /** s' - s1 + (v1 - v(s'))·dt/2 for {@link #keepOnCurve}: zero where the corrected state is on the curve. */
+    private final UnivariateFunction onCurveAfterCorrection;
+    private double keepS1;
+    private double keepV1;
+    private double keepDt;
+    private BrakingCurve keepCurve;
 
     private Course course;
     private double nextM;
@@ -121,6 +127,7 @@ public final class Driver {
         this.watchCurves = new MotionEvent[] {breakpoint, brakingPoint};
         this.onlyBreakpoints = new MotionEvent[] {breakpoint};
         this.envelopeMinusSpeed = x -> course.envelopeAt(x) - cruiseMps;
+        this.onCurveAfterCorrection = x -> x - keepS1 + 0.5 * (keepV1 - keepCurve.speedAt(x)) * keepDt;
     }
 
     /**
@@ -674,7 +681,20 @@ public final class Driver {
         if (piece.ending == Piece.Ending.BREAKPOINT) {
             return dt * (v0 + v1) / (v0 + vc);
         }
-        y[MotionIntegrator.POSITION] = s1 - 0.5 * (v1 - vc) * dt;
+        // Back by half the excess times the step, onto the curve where it is then: s' = s1 - (v1 - v(s'))·dt/2.
+        // Where the curve rises along the line (brakes weaker than the fall) v(s') is below v(s1), and a train
+        // put at s' with v(s1) would still be above it (seed 32981: 5.5e-4 m/s after each 10 s step of Euler).
+        double back = s1 - 0.5 * (v1 - vc) * dt;
+        double s0 = piece.startPositionM;
+        keepS1 = s1;
+        keepV1 = v1;
+        keepDt = dt;
+        keepCurve = curve;
+        if (curve.speedAt(back) < vc && onCurveAfterCorrection.value(s0) < 0.0 && onCurveAfterCorrection.value(back) > 0.0) {
+            back = solver.solve(200, onCurveAfterCorrection, s0, back);
+        }
+        y[MotionIntegrator.POSITION] = back;
+        y[MotionIntegrator.SPEED] = Math.min(vc, curve.speedAt(back));
         return dt;
     }
 

@@ -248,6 +248,26 @@ class Issue13ReproducersTest {
     }
 
     @Test
+    void theLongRunsBoundedWorkBrakingCurveAndCornerCasesRunAsTheyShould() {
+        // Found by the long run of 16 December 2026 (seeds 1-402,084, commit 1f0bd91), fixed the same day:
+        // - more steps shortened than events explain (bounded work): 45427, 78584, 106814, 109726, 153775, 184609,
+        //   285878, 376919: a train at its limit slowing at full power, a step whose stages read the tractive
+        //   effort beyond its next corner came back above the limit and was snapped to it, a quarter of a million
+        //   times; steps now reach at most 1.5 times as far as the corner, and (point mass) a step that turns
+        //   against its starting acceleration is taken again shorter;
+        // - 111499 (strip, 60 s): the same, 1.5 m/s above the limit inside the step;
+        // - braking along a curve where the brakes are weaker than the fall, a step put back on the curve landed
+        //   above it again (the curve rises along the line): 32981, 50319, 103538, 182000, 199864, 200092,
+        //   308493, 320084;
+        // - an event's location taken for a mismatch by the checker: 83396, 83941, 371642, 389615.
+        for (long seed : new long[] {45427, 78584, 106814, 109726, 153775, 184609, 285878, 376919, 111499, 32981,
+            50319, 103538, 182000, 199864, 200092, 308493, 320084, 83396, 83941, 371642, 389615}) {
+            RandomRuns.Report r = RandomRuns.runCase(seed);
+            assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
+        }
+    }
+
+    @Test
     void stepsUnderTractionWhoseEndContradictsTheForcesAreTakenAgainShorter() {
         // Found by the random suite's long run (seeds 200001-220000): a train at its limit slowing at full power
         // ended a 10 s step at 2.449 m/s against 1.870 (seed 213797) and a 60 s step at 1.404 against 0.278
