@@ -58,6 +58,14 @@ public final class Driver {
     private static final int MAX_RETRIES = 12;
     /** A step changes the speed by at most half of itself, or this much at low speed, m/s. */
     private static final double MIN_SPEED_CHANGE_MPS = 0.05;
+    /** A balanced creep (see {@link #balancedCreep}) where the step is at least this many time constants. */
+    private static final double STIFFNESS_FOR_CREEP = 4.0;
+    /** ... and the train within this share of its balancing speed. */
+    private static final double CREEP_BALANCE = 1e-6;
+    /** ... its time by Simpson's rule on 2 and 4 intervals agreeing to this share. */
+    private static final double CREEP_QUADRATURE = 1e-8;
+    /** ... and every braking curve above the creep by this factor. */
+    private static final double CREEP_CLEARANCE = 1.01;
     /** A step under full power reaches at most this many times as far as the next corner of the tractive effort. */
     private static final double CORNER_REACH = 1.5;
     /** The step of the difference that reads how the forces change along the track, m. */
@@ -73,6 +81,7 @@ public final class Driver {
     private final MotionEvent[] watchCurves;
     private final MotionEvent[] onlyBreakpoints;
     private final UnivariateFunction envelopeMinusSpeed;
+    private final double[] creepSpeeds = new double[5];
     /** s' - s1 + (v1 - v(s'))·dt/2 for {@link #keepOnCurve}: zero where the corrected state is on the curve. */
     private final UnivariateFunction onCurveAfterCorrection;
     private double keepS1;
@@ -328,6 +337,13 @@ public final class Driver {
                 return p;
             }
         }
+        if (course.forcesChangeAlongPieces() && rate < 0.0 && v > 0.0 && -rate * h > STIFFNESS_FOR_CREEP
+                && Math.abs(a) <= -rate * CREEP_BALANCE * v) {
+            Piece p = balancedCreep(y, v, limit, maxDurationS, h);
+            if (p != null) {
+                return p;
+            }
+        }
         cornerBelowMps = course.effortCornerBelow(v);
         cornerAboveMps = course.effortCornerAbove(v);
         // A step whose stages reach far beyond the next corner of the tractive effort reads the other slope there,
@@ -498,6 +514,109 @@ public final class Driver {
         y[MotionIntegrator.WORK] += effortN * (y[MotionIntegrator.POSITION] - s);
         piece.constantAcceleration = true;
         return finish(y, DrivingMode.ACCELERATING, dt, ending);
+    }
+
+    /**
+     * At full traction at its balancing speed, under the strip (the speed follows the gradient under the train as
+     * it changes along the way), where the speed settles far faster than a step (its time constant a quarter of
+     * the step or less): to the next breakpoint, or one step's distance, at the balancing speed, the time being
+     * the integral of 1/v over the distance (Simpson's rule on the balancing speeds at five points, the piece
+     * halved until two and four intervals agree).
+     * Integrating in time would take a step per time constant: a light vehicle creeping at 3 cm/s up a long
+     * climb, its time constant 0.04 s, needed 2·10^7 steps (random seeds 19510, 393553, 43469, 69008). The train
+     * lags its balancing speed by the time constant times the rate the speed changes, a part in 10^5 and less
+     * where this is used. Null (integrate instead) near a braking curve, above the limit, below the crawl speed,
+     * or where the forces do not balance within a millionth.
+     */
+    private Piece balancedCreep(double[] y, double v, double limit, double maxDurationS, double h) {
+        double s = y[MotionIntegrator.POSITION];
+        double to = Math.min(nextM, s + v * Math.min(h, maxDurationS));
+        if (!(to > s + Course.rounding(s)) || Double.isInfinite(to)) {
+            return null;
+        }
+        Piece.Ending ending = to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME;
+        // All within one segment of the tractive-effort table, clear of its corners: the balance then moves
+        // smoothly with the gradient. At a corner the acceleration may balance only at some positions, touching
+        // zero and rising again at others (seed 69008), and the train leaves the corner there.
+        double below = course.effortCornerBelow(v) * (1.0 + 1e-4);
+        double above = course.effortCornerAbove(v) * (1.0 - 1e-4);
+        MotionEquation eq = course.equation();
+        course.limitTrackTo(nextM);
+        try {
+            for (int halving = 0; halving < 8; halving++) {
+                double length = to - s;
+                creepSpeeds[0] = v;
+                for (int k = 1; k <= 4; k++) {
+                    double x = k == 4 ? to - Course.rounding(to) : s + 0.25 * k * length;
+                    double vb = balancingSpeed(eq, x, v);
+                    if (!(vb > below && vb < above && vb > CRAWL_MPS && vb <= limit)
+                            || course.envelopeAt(x) < CREEP_CLEARANCE * Math.max(v, vb)) {
+                        return null;
+                    }
+                    creepSpeeds[k] = vb;
+                }
+                // Simpson's rule on 1/v with 2 and with 4 intervals: where they agree the finer is exact to far
+                // less than their difference; else the piece is halved.
+                double coarse = length / 6.0 * (1.0 / creepSpeeds[0] + 4.0 / creepSpeeds[2] + 1.0 / creepSpeeds[4]);
+                double fine = length / 12.0 * (1.0 / creepSpeeds[0] + 4.0 / creepSpeeds[1] + 2.0 / creepSpeeds[2]
+                        + 4.0 / creepSpeeds[3] + 1.0 / creepSpeeds[4]);
+                if (Math.abs(fine - coarse) <= CREEP_QUADRATURE * fine) {
+                    if (fine > maxDurationS) {
+                        return null;
+                    }
+                    double work = 0.5 * (eq.tractionN(DrivingMode.ACCELERATING, s, v)
+                            + eq.tractionN(DrivingMode.ACCELERATING, to - Course.rounding(to), creepSpeeds[4])) * length;
+                    y[MotionIntegrator.POSITION] = to;
+                    y[MotionIntegrator.SPEED] = creepSpeeds[4];
+                    y[MotionIntegrator.WORK] += work;
+                    piece.atBalancingSpeed = true;
+                    return finish(y, DrivingMode.ACCELERATING, fine, ending);
+                }
+                to = s + 0.5 * length;
+                ending = Piece.Ending.TIME;
+            }
+            return null;
+        } finally {
+            course.limitTrackTo(Double.POSITIVE_INFINITY);
+        }
+    }
+
+    /**
+     * The speed near {@code guessMps} at which full traction balances the resistance at a position (Newton's
+     * method on a(v) = 0), m/s; NaN if it does not settle to a millionth of the acceleration's rate.
+     */
+    private static double balancingSpeed(MotionEquation eq, double positionM, double guessMps) {
+        double v = guessMps;
+        for (int i = 0; i < 8; i++) {
+            double a = eq.acceleration(DrivingMode.ACCELERATING, positionM, v);
+            double rate = speedRate(eq, DrivingMode.ACCELERATING, positionM, v, a);
+            if (!(rate < 0.0)) {
+                return Double.NaN;
+            }
+            if (Math.abs(a) <= -rate * 1e-12 * v) {
+                return stableBalance(eq, positionM, v);
+            }
+            v -= a / rate;
+            // Only a balance near the present speed: Newton's method may leave for another one, or for none.
+            if (!(v > 0.25 * guessMps && v < 4.0 * guessMps)) {
+                return Double.NaN;
+            }
+        }
+        double a = eq.acceleration(DrivingMode.ACCELERATING, positionM, v);
+        double rate = speedRate(eq, DrivingMode.ACCELERATING, positionM, v, a);
+        return Math.abs(a) <= -rate * CREEP_BALANCE * v ? stableBalance(eq, positionM, v) : Double.NaN;
+    }
+
+    /**
+     * The speed if full traction really balances there, the acceleration falling through zero (positive a
+     * millionth below, negative a millionth above), else NaN: at a corner of the tractive effort the acceleration
+     * may only touch zero and rise again (seed 69008: a least of +7e-7 m/s² at 0.17 m/s), and the train then
+     * passes the corner instead of staying at it.
+     */
+    private static double stableBalance(MotionEquation eq, double positionM, double v) {
+        double below = eq.acceleration(DrivingMode.ACCELERATING, positionM, v * (1.0 - CREEP_BALANCE));
+        double above = eq.acceleration(DrivingMode.ACCELERATING, positionM, v * (1.0 + CREEP_BALANCE));
+        return below > 0.0 && above < 0.0 ? v : Double.NaN;
     }
 
     /**

@@ -48,11 +48,13 @@ public final class Piece {
     double endPositionM;
     double endSpeedMps;
     boolean constantAcceleration;
+    boolean atBalancingSpeed;
 
     void begin(double positionM, double speedMps) {
         startPositionM = positionM;
         startSpeedMps = speedMps;
         constantAcceleration = false;
+        atBalancingSpeed = false;
         ending = Ending.TIME;
     }
 
@@ -94,6 +96,15 @@ public final class Piece {
     /** @return true if the speed changed at a constant rate (a cruise, or braking along a curve kinematically) */
     public boolean isConstantAcceleration() {
         return constantAcceleration;
+    }
+
+    /**
+     * @return true if the train ran at full traction at its balancing speed all along, that speed changing with
+     *         the strip's gradient (a creep whose speed settles far faster than the gradient changes): the time
+     *         is the integral of 1/v over the distance, not the result of integrating in time
+     */
+    public boolean isAtBalancingSpeed() {
+        return atBalancingSpeed;
     }
 
     @Override

@@ -98,6 +98,9 @@ public final class TabulatedTractiveEffort implements TractiveEffort {
 
     @Override
     public double maxForceN(double speedMps) {
+        if (Double.isNaN(speedMps)) {
+            throw new IllegalArgumentException("speed must be a number of m/s, was NaN");
+        }
         int last = speedsMps.length - 1;
         if (speedMps <= speedsMps[0]) {
             return forcesN[0];

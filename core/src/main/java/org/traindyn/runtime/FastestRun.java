@@ -159,7 +159,7 @@ final class FastestRun {
                 // Come to rest at the stop within rounding (a speed of 1e-13 m/s left at it): the arrival.
                 y[MotionIntegrator.POSITION] = legEnd;
                 if (p.durationS() > 0.0) {
-                    trajectory.relabelLast(p.mode(), p.isConstantAcceleration());
+                    trajectory.relabelLast(p.mode(), p.isConstantAcceleration(), p.isAtBalancingSpeed());
                     time += p.durationS();
                     trajectory.add(time, legEnd, 0.0, DrivingMode.STOPPED);
                     pois.passedUpTo(legEnd, time, 0.0, points);
@@ -172,7 +172,7 @@ final class FastestRun {
                         "internal error: the train comes to rest at %.9f m, not at the stop at %.9f m on route '%s'",
                         p.endPositionM(), legEnd, route.name()));
             }
-            trajectory.relabelLast(p.mode(), p.isConstantAcceleration());
+            trajectory.relabelLast(p.mode(), p.isConstantAcceleration(), p.isAtBalancingSpeed());
             if (p.durationS() > 0.0) {
                 time += p.durationS();
                 maxSpeed = Math.max(maxSpeed, p.endSpeedMps());

@@ -15,6 +15,7 @@ public final class Trajectory {
     private static final DrivingMode[] MODES = DrivingMode.values();
     /** Flag in a mode byte: the interval runs at a constant acceleration. */
     private static final int CONSTANT = 0x40;
+    private static final int BALANCED = 0x20;
 
     private final MotionEquation equation;
     private final VehicleResistance vehicleResistance;
@@ -73,8 +74,14 @@ public final class Trajectory {
      * rate over it (a cruise, a crawl at the balancing speed, the last piece to a stop).
      */
     void relabelLast(DrivingMode m, boolean constantAcceleration) {
+        relabelLast(m, constantAcceleration, false);
+    }
+
+    /** As {@link #relabelLast(DrivingMode, boolean)}, and whether the train runs at its balancing speed over it. */
+    void relabelLast(DrivingMode m, boolean constantAcceleration, boolean atBalancingSpeed) {
         if (kept) {
-            mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0));
+            mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0)
+                    | (atBalancingSpeed ? BALANCED : 0));
         }
     }
 
@@ -120,7 +127,7 @@ public final class Trajectory {
      * @return driving mode from this sample on
      */
     public DrivingMode mode(int i) {
-        return MODES[mode[i] & ~CONSTANT];
+        return MODES[mode[i] & ~(CONSTANT | BALANCED)];
     }
 
     /**
@@ -133,6 +140,18 @@ public final class Trajectory {
      */
     public boolean isConstantAcceleration(int i) {
         return (mode[i] & CONSTANT) != 0;
+    }
+
+    /**
+     * Whether the train runs at full traction at its balancing speed from this sample to the next, that speed
+     * following the strip's gradient (a creep whose speed settles far faster than the gradient changes): the
+     * interval's time is the integral of 1/v over its distance.
+     *
+     * @param i sample index
+     * @return true for such an interval
+     */
+    public boolean isAtBalancingSpeed(int i) {
+        return (mode[i] & BALANCED) != 0;
     }
 
     /**

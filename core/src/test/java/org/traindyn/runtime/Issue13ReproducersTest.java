@@ -268,6 +268,21 @@ class Issue13ReproducersTest {
     }
 
     @Test
+    void aCreepAtTheBalancingSpeedUnderTheStripIsOnePiecePerStepNotOnePerTimeConstant() {
+        // Found by the long run of 16 December 2026: light vehicles creeping at full traction up long climbs at
+        // 2 cm/s (seed 19510, strip, 10 s steps) and 17 cm/s (69008, Euler, 2 s), their time constants 0.04 to
+        // 0.1 s: one step per time constant, 2·10^7 steps and a refusal, or over 30 s. Now a balanced creep:
+        // the balancing speed at five points of a step's distance, the time by Simpson's rule on 1/v. 69008
+        // creeps where its tractive effort has a corner: there it balances at some positions and not at others,
+        // and is integrated as before (the creep keeps clear of corners).
+        for (long seed : new long[] {19510, 69008}) {
+            RandomRuns.Report r = RandomRuns.runCase(seed);
+            assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
+            assertEquals("ok", r.outcome, "seed " + seed);
+        }
+    }
+
+    @Test
     void stepsUnderTractionWhoseEndContradictsTheForcesAreTakenAgainShorter() {
         // Found by the random suite's long run (seeds 200001-220000): a train at its limit slowing at full power
         // ended a 10 s step at 2.449 m/s against 1.870 (seed 213797) and a 60 s step at 1.404 against 0.278

@@ -397,6 +397,10 @@ final class RunInvariants {
             }
             return;
         }
+        if (tr.isAtBalancingSpeed(i - 1)) {
+            checkBalancedCreep(s0, v0, s1, v1, dt);
+            return;
+        }
         // The same step again from the sample, with the case's own method: the calculation must have done what
         // its integrator does (events only snap a speed or a position to its exact value, within the root
         // finder's 1e-10 s). The track is read on the step's side of the next breakpoint, as the calculation
@@ -473,6 +477,80 @@ final class RunInvariants {
             fail("inside the step at %.6f m (%s, %.6f s) the speed reaches %.9f m/s, above the limit %.9f m/s", s0,
                     mode, dt, top, lim);
         }
+    }
+
+    /**
+     * A creep at full traction at the balancing speed (the strip): the end balances, the speeds stay within the
+     * limit, and the time is the integral of 1/v over the distance, here by Simpson's rule on 16 intervals with
+     * balancing speeds found by Brent's method (the calculation takes 2 with Newton's).
+     */
+    private void checkBalancedCreep(double s0, double v0, double s1, double v1, double dt) {
+        double next = nextBreakpoint(s0);
+        track.clampAt(next);
+        try {
+            int n = 16;
+            double h = (s1 - s0) / n;
+            double sum = 0.0;
+            for (int k = 0; k <= n; k++) {
+                double x = k == n ? s1 - rounding(s1) : s0 + k * h;
+                double vb = balancingSpeed(x, Math.min(v0, v1), Math.max(v0, v1));
+                if (Double.isNaN(vb)) {
+                    fail("creep at %.6f m (%.6f s): no balancing speed at %.6f m near %s m/s", s0, dt, x, v0);
+                    return;
+                }
+                if (vb > limit(s0, s1, true) + LIMIT_TOLERANCE_MPS) {
+                    fail("creep at %.6f m: its balancing speed %.9f m/s at %.6f m is above the limit", s0, vb, x);
+                }
+                if (k == n && Math.abs(vb - v1) > 1e-6 * v1) {
+                    fail("creep at %.6f m ends at %.9f m/s where the forces balance at %.9f m/s", s0, v1, vb);
+                }
+                sum += (k == 0 || k == n ? 1 : k % 2 == 1 ? 4 : 2) / vb;
+            }
+            double own = sum * h / 3.0;
+            if (Math.abs(own - dt) > 1e-6 * dt + 1e-9) {
+                fail("creep at %.6f m to %.6f m takes %.9f s; the integral of 1/v gives %.9f s", s0, s1, dt, own);
+            }
+        } finally {
+            track.clampAt(Double.POSITIVE_INFINITY);
+        }
+    }
+
+    /**
+     * The speed near [lo, hi] at which full traction balances the resistance at a position, where the
+     * acceleration falls through zero: the crossing nearest the middle on a grid of 17 speeds, in the narrowest of
+     * a few widening ranges (a tractive effort of many points may balance at several speeds, and at a corner
+     * rise again just above), refined by Brent's method; NaN if none is found up to a factor 2.
+     */
+    private double balancingSpeed(double x, double lo, double hi) {
+        org.apache.commons.math3.analysis.UnivariateFunction a = v -> equation.acceleration(DrivingMode.ACCELERATING,
+                x, v);
+        double middle = 0.5 * (lo + hi);
+        for (double f : new double[] {1e-4, 1e-3, 1e-2, 0.1, 0.5}) {
+            double l = lo * (1.0 - f);
+            double h = hi * (1.0 + f);
+            int n = 16;
+            double best = Double.NaN;
+            double prevV = l;
+            double prevA = a.value(l);
+            for (int k = 1; k <= n; k++) {
+                double v = l + (h - l) * k / n;
+                double av = a.value(v);
+                if (prevA > 0.0 && av <= 0.0) {
+                    double root = av == 0.0 ? v
+                            : new org.apache.commons.math3.analysis.solvers.BrentSolver(1e-15, 1e-14).solve(200, a,
+                                    prevV, v);
+                    if (Double.isNaN(best) || Math.abs(root - middle) < Math.abs(best - middle)) {
+                        best = root;
+                    }
+                }
+                prevV = v;
+                prevA = av;
+            }
+            if (!Double.isNaN(best)) {
+                return best;
+            }
+        }
+        return Double.NaN;
     }
 
     /** Positions this close are one, as the calculation compares them: a nanometre, or 8 ulps at huge chainages. */
