@@ -123,6 +123,12 @@ abstract class BrakingCurve {
         private static final double BENDING = 0.25;
         /** The grid never gets finer than this, m. */
         private static final double MIN_GRID_M = 1e-3;
+        /**
+         * ... but where E is tiny (the first micrometres of a curve to a halt whose brakes barely beat the fall,
+         * E growing with d² there, seed 171218: 6e-5 of the speed off at 0.1 mm/s), than this, m: the grid grows
+         * geometrically away from it, a few dozen points.
+         */
+        private static final double MIN_BENDING_GRID_M = 1e-7;
         /** More grid points than any line of this world needs (10,000 km at 5 m). */
         private static final int MAX_POINTS = 2_000_000;
         private final MotionEquation eq;
@@ -307,7 +313,7 @@ abstract class BrakingCurve {
                 // above does the same from a target at rest).
                 double slopeE = Math.abs(slopeBefore[n - 1]);
                 if (energy > 0.0 && slopeE * grid > BENDING * energy) {
-                    grid = Math.max(MIN_GRID_M, BENDING * energy / slopeE);
+                    grid = Math.max(MIN_BENDING_GRID_M, BENDING * energy / slopeE);
                 }
                 // Where the deceleration changes fast with speed (a light vehicle with a large Davis C), a
                 // step of E over ds changes it by ∂a/∂v·ds/v: no more than a twentieth, to keep RK4 accurate.

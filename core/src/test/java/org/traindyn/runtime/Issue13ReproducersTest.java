@@ -259,9 +259,11 @@ class Issue13ReproducersTest {
         // - braking along a curve where the brakes are weaker than the fall, a step put back on the curve landed
         //   above it again (the curve rises along the line): 32981, 50319, 103538, 182000, 199864, 200092,
         //   308493, 320084;
-        // - an event's location taken for a mismatch by the checker: 83396, 83941, 371642, 389615.
+        // - an event's location taken for a mismatch by the checker: 83396, 83941, 371642, 389615;
+        // - a braking curve to a halt whose brakes barely beat the fall (2.3e-5 m/s² at rest), integrated on a grid
+        //   no finer than 1 mm where E grows with d²: 6e-5 of the speed off at 0.1 mm/s (171218, a later run).
         for (long seed : new long[] {45427, 78584, 106814, 109726, 153775, 184609, 285878, 376919, 111499, 32981,
-            50319, 103538, 182000, 199864, 200092, 308493, 320084, 83396, 83941, 371642, 389615}) {
+            50319, 103538, 182000, 199864, 200092, 308493, 320084, 83396, 83941, 371642, 389615, 171218}) {
             RandomRuns.Report r = RandomRuns.runCase(seed);
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
         }
