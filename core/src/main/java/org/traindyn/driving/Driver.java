@@ -538,13 +538,17 @@ public final class Driver {
         // All within one segment of the tractive-effort table, clear of its corners: the balance then moves
         // smoothly with the gradient. At a corner the acceleration may balance only at some positions, touching
         // zero and rising again at others (seed 69008), and the train leaves the corner there.
-        double below = course.effortCornerBelow(v) * (1.0 + 1e-4);
-        double above = course.effortCornerAbove(v) * (1.0 - 1e-4);
+        // (The train itself may stand at a corner, where a step's event put it: seed 61253.)
+        double below = course.effortCornerBelow(v * (1.0 + 1e-4)) * (1.0 + 1e-4);
+        double above = course.effortCornerAbove(v * (1.0 - 1e-4)) * (1.0 - 1e-4);
         MotionEquation eq = course.equation();
         course.limitTrackTo(nextM);
         try {
             for (int halving = 0; halving < 8; halving++) {
                 double length = to - s;
+                if (!(v > below && v < above)) {
+                    return null;
+                }
                 creepSpeeds[0] = v;
                 for (int k = 1; k <= 4; k++) {
                     double x = k == 4 ? to - Course.rounding(to) : s + 0.25 * k * length;

@@ -277,7 +277,8 @@ class Issue13ReproducersTest {
         // the balancing speed at five points of a step's distance, the time by Simpson's rule on 1/v. 69008
         // creeps where its tractive effort has a corner: there it balances at some positions and not at others,
         // and is integrated as before (the creep keeps clear of corners).
-        for (long seed : new long[] {19510, 69008}) {
+        // 61253 (a later run): a fast train at its balancing speed exactly at a corner, where an event had put it.
+        for (long seed : new long[] {19510, 69008, 61253}) {
             RandomRuns.Report r = RandomRuns.runCase(seed);
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
             assertEquals("ok", r.outcome, "seed " + seed);

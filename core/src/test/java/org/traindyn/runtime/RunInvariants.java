@@ -492,7 +492,8 @@ final class RunInvariants {
             double h = (s1 - s0) / n;
             double sum = 0.0;
             for (int k = 0; k <= n; k++) {
-                double x = k == n ? s1 - rounding(s1) : s0 + k * h;
+                // The ends read just inside the piece: a piece that begins at a breakpoint is on its far side.
+                double x = k == n ? s1 - rounding(s1) : k == 0 ? s0 + rounding(s0) : s0 + k * h;
                 double vb = balancingSpeed(x, Math.min(v0, v1), Math.max(v0, v1));
                 if (Double.isNaN(vb)) {
                     fail("creep at %.6f m (%.6f s): no balancing speed at %.6f m near %s m/s", s0, dt, x, v0);
