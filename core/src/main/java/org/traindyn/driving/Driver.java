@@ -714,10 +714,12 @@ public final class Driver {
                 : -course.brakingAccelerationMps2(s, 0.0) * Course.LANDING_S;
         boolean onCurve = curve != null && v <= curve.speedAt(s) * (1.0 + 1e-12);
         if (curve != null && !onCurve && v <= landingSpeed
-                && v <= curve.speedAt(s) * (1.0 + LOCATION_SLACK + Course.rounding(s) / d)) {
+                && v <= curve.speedAt(s) * (1.0 + LOCATION_SLACK + 16.0 * Course.rounding(s) / d)) {
             // Above the last piece of the curve by no more than the location of the event that brought the train
             // here (a braking point found to 1e-10 s is a few parts in 10^9 of a low speed; a position known to
-            // 8 ulps, at thousands of kilometres a part in 10^5 of a millimetre to go): the train is put on
+            // 8 ulps, at thousands of kilometres a part in 10^5 of a millimetre to go, and a braking point found
+            // by Brent's method to its relative accuracy, 1e-14 of the chainage: at 7,406 km, 2.3e-7 of the speed
+            // 8 cm before a stop, seed 310899): the train is put on
             // the curve, so that it lands at the least deceleration of its brakes and stands exactly at the stop.
             v = curve.speedAt(s);
             y[MotionIntegrator.SPEED] = v;

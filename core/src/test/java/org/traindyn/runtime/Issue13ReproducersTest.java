@@ -239,8 +239,9 @@ class Issue13ReproducersTest {
         // lower limit between it and the stop, which brakes harder; the train now brakes for that limit first.
         // 136167, 173328, 182358, 189110: at thousands of kilometres a position is known to 8 ulps, a part in 10^5
         // of a millimetre to go, and a train that far above the landing's line is put on it.
+        // 310899 (the run of 10^6): at 7,406 km a braking point found by Brent's method to 1e-14 of the chainage.
         for (long seed : new long[] {300093, 225378, 36848, 192233, 238576, 9592, 26876, 29686, 59770, 117018, 196144,
-            136167, 173328, 182358, 189110}) {
+            136167, 173328, 182358, 189110, 310899}) {
             RandomRuns.Report r = RandomRuns.runCase(seed);
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
             assertEquals("ok", r.outcome, "seed " + seed);
