@@ -52,6 +52,8 @@ public final class Driver {
      * millimetre).
      */
     public static final double CRAWL_MPS = 0.01;
+    /** Speeds between the train's and {@link #CRAWL_MPS} at which full traction must accelerate it. */
+    private static final int CRAWL_SAMPLES = 32;
     /** See {@link #CRAWL_MPS}: the time full traction is given to reach that speed from where the train is, s. */
     public static final double CRAWL_TIME_S = 3600.0;
     /** A step under traction whose end contradicts the forces is taken again a quarter as long at most this often. */
@@ -308,7 +310,19 @@ public final class Driver {
             return false;
         }
         double atCrawl = eq.acceleration(DrivingMode.ACCELERATING, positionM, CRAWL_MPS);
-        return !(atCrawl > 0.0) || Math.max(accelerationMps2, atCrawl) * CRAWL_TIME_S < CRAWL_MPS - speedMps;
+        if (!(atCrawl > 0.0) || Math.max(accelerationMps2, atCrawl) * CRAWL_TIME_S < CRAWL_MPS - speedMps) {
+            return true;
+        }
+        // Full power brings the train to the crawl speed only if it accelerates all the way there: a tractive
+        // effort of many points may balance below it and accelerate again above (seed 393553: settled at 0.84 mm/s
+        // below a corner at 1.3 mm/s, 2·10^7 steps of 0.019 s).
+        for (int k = 1; k < CRAWL_SAMPLES; k++) {
+            double u = speedMps + (CRAWL_MPS - speedMps) * k / CRAWL_SAMPLES;
+            if (!(eq.acceleration(DrivingMode.ACCELERATING, positionM, u) > 0.0)) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**

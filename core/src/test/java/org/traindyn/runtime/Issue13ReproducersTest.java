@@ -284,6 +284,12 @@ class Issue13ReproducersTest {
             assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
             assertEquals("ok", r.outcome, "seed " + seed);
         }
+        // 393553 (strip, 60 s): full traction balanced it at 0.84 mm/s below a corner of its tractive effort, and
+        // accelerated it again above 1.3 mm/s; the crawl rule saw only the acceleration at 1 cm/s and ran 2·10^7
+        // steps. It is a stall: full power does not accelerate it all the way to the crawl speed.
+        RandomRuns.Report creep = RandomRuns.runCase(393553);
+        assertTrue(creep.violations.isEmpty(), String.join("\n", creep.violations));
+        assertEquals("refused STALL", creep.outcome);
     }
 
     @Test

@@ -167,6 +167,12 @@ final class RunInvariants {
                         double av = equation.acceleration(DrivingMode.ACCELERATING, at, e.speedMps());
                         justified |= org.traindyn.driving.Driver.crawls(equation, at, e.speedMps(), av);
                     }
+                    // ... or full traction does not accelerate it at every speed on the way up to the crawl speed
+                    // (a balance below it: seed 393553), sampled at 64 speeds.
+                    for (int k = 1; k < 64 && e.speedMps() < org.traindyn.driving.Driver.CRAWL_MPS; k++) {
+                        double u = e.speedMps() + (org.traindyn.driving.Driver.CRAWL_MPS - e.speedMps()) * k / 64;
+                        justified |= !(equation.acceleration(DrivingMode.ACCELERATING, at, u) > 0.0);
+                    }
                 }
                 if (!justified) {
                     fail("refused as a stall at %s m, %s m/s, but full traction there gives %s m/s^2 at rest and %s at"
