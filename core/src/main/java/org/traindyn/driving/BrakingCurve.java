@@ -318,21 +318,37 @@ abstract class BrakingCurve {
                 // Where the deceleration changes fast with speed (a light vehicle with a large Davis C), a
                 // step of E over ds changes it by ∂a/∂v·ds/v: no more than a twentieth, to keep RK4 accurate.
                 double v = Math.sqrt(2.0 * energy);
+                boolean settledGrid = false;
                 if (v > 0.0) {
                     double dv = 1e-6 * Math.max(1.0, v);
                     double p = pos - Course.rounding(pos);
                     double slope = (eq.acceleration(DrivingMode.BRAKING, p, v + dv)
                             - eq.acceleration(DrivingMode.BRAKING, p, v)) / dv;
                     if (Math.abs(slope) * grid > STIFFNESS * v) {
-                        grid = Math.max(MIN_GRID_M, STIFFNESS * v / Math.abs(slope));
+                        double stiff = STIFFNESS * v / Math.abs(slope);
+                        // Settled where the brakes balance the fall and give less as the speed rises (the curve
+                        // converges back towards that speed): E changes by less than a billionth of itself over a
+                        // full grid step. The stiffness rule held one light vehicle's curve at the 1 mm floor for
+                        // kilometres, more than the curve's cap of points (seed 594001): see below.
+                        if (slope > 0.0 && slopeE * GRID_M <= 1e-9 * energy) {
+                            settledGrid = true;
+                        }
+                        grid = Math.max(MIN_GRID_M, stiff);
                     }
                 }
-                double next = Math.max(pos - grid, fromM);
                 while (bp >= 0 && breakpointsM[bp] >= pos) {
                     bp--;
                 }
-                if (bp >= 0 && breakpointsM[bp] > next) {
-                    next = breakpointsM[bp];
+                double next = nextSample(pos - grid, fromM);
+                if (settledGrid) {
+                    // Settled at the end of a full grid step too (the same forces there): E stays where it is
+                    // over it, exactly, without an integration step that the stiffness would make unstable.
+                    double far = nextSample(pos - GRID_M, fromM);
+                    if (Math.abs(deriv(eq, far + Course.rounding(far), energy)) * (pos - far) <= 1e-9 * energy) {
+                        pos = far;
+                        add(pos, energy);
+                        continue;
+                    }
                 }
                 energy = Math.max(0.0, rk4Back(eq, pos, energy, pos - next));
                 pos = next;
@@ -343,6 +359,15 @@ abstract class BrakingCurve {
                     finished = true;
                 }
             }
+        }
+
+        /** The next sample back: {@code candidate}, but no further back than fromM or the next breakpoint. */
+        private double nextSample(double candidate, double fromM) {
+            double next = Math.max(candidate, fromM);
+            if (bp >= 0 && breakpointsM[bp] > next) {
+                next = breakpointsM[bp];
+            }
+            return next;
         }
 
         /** @return the first position the curve is known for, m (before it: +∞, or 0 if unbrakeable) */
