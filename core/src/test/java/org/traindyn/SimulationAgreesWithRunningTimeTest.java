@@ -207,11 +207,6 @@ class SimulationAgreesWithRunningTimeTest {
                 worstSpeed = Math.max(worstSpeed, Math.abs(in.v - speedAt(fine.trajectory(), s)));
             }
             if (in.a < 0.0) {
-                double until = i + 1 < log.size() ? log.get(i + 1).t : Double.POSITIVE_INFINITY;
-                double reach = in.t + (in.vEnd - in.v) / in.a;
-                double end = Math.min(until, reach);
-                double v1 = in.v + in.a * (end - in.t);
-                double s1 = s + 0.5 * (in.v + v1) * (end - in.t);
                 // The brakes at the sample, where the host is given the piece (a piece of full braking, handed
                 // over as its mean deceleration, asks less than that: the brakes give less as the speed falls).
                 double allowed = -brakes.acceleration(DrivingMode.BRAKING, s, in.v);

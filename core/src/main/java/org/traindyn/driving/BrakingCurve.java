@@ -325,7 +325,6 @@ abstract class BrakingCurve {
                     double slope = (eq.acceleration(DrivingMode.BRAKING, p, v + dv)
                             - eq.acceleration(DrivingMode.BRAKING, p, v)) / dv;
                     if (Math.abs(slope) * grid > STIFFNESS * v) {
-                        double stiff = STIFFNESS * v / Math.abs(slope);
                         // Settled where the brakes balance the fall and give less as the speed rises (the curve
                         // converges back towards that speed): E changes by less than a billionth of itself over a
                         // full grid step. The stiffness rule held one light vehicle's curve at the 1 mm floor for
@@ -333,7 +332,7 @@ abstract class BrakingCurve {
                         if (slope > 0.0 && slopeE * GRID_M <= 1e-9 * energy) {
                             settledGrid = true;
                         }
-                        grid = Math.max(MIN_GRID_M, stiff);
+                        grid = Math.max(MIN_GRID_M, STIFFNESS * v / Math.abs(slope));
                     }
                 }
                 while (bp >= 0 && breakpointsM[bp] >= pos) {

@@ -713,11 +713,6 @@ public final class Driver {
         double v = y[MotionIntegrator.SPEED];
         double d = course.stopM() - s;
         double landing = v * v / (2.0 * d);
-        // What the brakes give on the way to the halt, at its ends: here at this speed, and at rest here and
-        // at the stop (the resistance is convex in speed, so the most is at one end of the speeds; at rest
-        // where a fit's negative linear term makes it fall with speed; the strip's gradient changes along).
-        // A train on or below the stop's braking curve can stand exactly at the stop: v²/(2·d) is then the
-        // curve's mean deceleration over what is left (asked first: it needs no evaluation of the forces).
         BrakingCurve curve = course.stopCurve();
         // A train on or below the stop's braking curve where it is one of constant deceleration (the last piece
         // of an exact stop's curve, or a curve of constant deceleration) stands exactly at the stop at v²/(2·d),
@@ -829,7 +824,7 @@ public final class Driver {
         keepV1 = v1;
         keepDt = dt;
         keepCurve = curve;
-        if (curve.speedAt(back) < vc && onCurveAfterCorrection.value(s0) < 0.0 && onCurveAfterCorrection.value(back) > 0.0) {
+        if (onCurveAfterCorrection.value(s0) < 0.0 && onCurveAfterCorrection.value(back) > 0.0) {
             back = solver.solve(200, onCurveAfterCorrection, s0, back);
         }
         y[MotionIntegrator.POSITION] = back;

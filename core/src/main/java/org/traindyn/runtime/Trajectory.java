@@ -70,14 +70,10 @@ public final class Trajectory {
     }
 
     /**
-     * The mode of the interval that starts at the last sample, and whether the speed changes at a constant
-     * rate over it (a cruise, a crawl at the balancing speed, the last piece to a stop).
+     * The mode of the interval that starts at the last sample, whether the speed changes at a constant
+     * rate over it (a cruise, a crawl at the balancing speed, the last piece to a stop), and whether the train
+     * follows its balancing speed under the strip over it (see {@link #isAtBalancingSpeed}).
      */
-    void relabelLast(DrivingMode m, boolean constantAcceleration) {
-        relabelLast(m, constantAcceleration, false);
-    }
-
-    /** As {@link #relabelLast(DrivingMode, boolean)}, and whether the train runs at its balancing speed over it. */
     void relabelLast(DrivingMode m, boolean constantAcceleration, boolean atBalancingSpeed) {
         if (kept) {
             mode[size - 1] = (byte) (m.ordinal() | (constantAcceleration ? CONSTANT : 0)

@@ -3,6 +3,7 @@ package org.traindyn.driving;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.traindyn.physics.DrivingMode;
@@ -27,11 +28,7 @@ class BrakingCurveLandingTest {
     void theLastPieceIsTheLeastDecelerationOfTheBrakesOverIt(double gradientPerMille) {
         // OSRD's standard train with a braking force of 0.5·m·ρ against a Davis resistance that grows with
         // speed: the brakes give least at rest.
-        Route route = Route.builder("level or falling")
-                .section(Route.Section.of(0.0, 6000.0, Speed.ofKmh(160), gradientPerMille, 0.0, TunnelType.NONE))
-                .build();
-        MotionEquation eq = new MotionEquation(TestTrains.osrdStandardForceBraking(),
-                route.trackProfile().resistance(MassModel.POINT_MASS, 400.0));
+        MotionEquation eq = onGradient(gradientPerMille);
         BrakingCurve.Numeric curve = new BrakingCurve.Numeric(eq, STOP_M, 0.0, 0.0, 50.0, new double[0], 1.0);
 
         // The least deceleration over the piece's speeds, sampled finely (the brakes here are monotone in
@@ -62,17 +59,21 @@ class BrakingCurveLandingTest {
         assertEquals(brakes, (e1 - e2) / (2 * h), 1e-6 * brakes);
     }
 
-    @ParameterizedTest(name = "gradient {0} per mille")
-    @ValueSource(doubles = {-10.0})
-    void aCurveToASpeedAboveRestHasNoLandingPiece(double gradientPerMille) {
-        Route route = Route.builder("falling")
-                .section(Route.Section.of(0.0, 6000.0, Speed.ofKmh(160), gradientPerMille, 0.0, TunnelType.NONE))
-                .build();
-        MotionEquation eq = new MotionEquation(TestTrains.osrdStandardForceBraking(),
-                route.trackProfile().resistance(MassModel.POINT_MASS, 400.0));
+    @Test
+    void aCurveToASpeedAboveRestHasNoLandingPiece() {
+        MotionEquation eq = onGradient(-10.0);
         assertTrue(Double.isNaN(new BrakingCurve.Numeric(eq, STOP_M, 10.0, 0.0, 50.0, new double[0], 1.0)
                 .landingSpeedMps()));
         assertTrue(Double.isNaN(new BrakingCurve.Numeric(eq, STOP_M, 0.0, 0.0, 50.0, new double[0])
                 .landingSpeedMps()));
+    }
+
+    /** OSRD's standard train with a braking force on 6 km of one gradient, point mass. */
+    private static MotionEquation onGradient(double gradientPerMille) {
+        Route route = Route.builder("one gradient")
+                .section(Route.Section.of(0.0, 6000.0, Speed.ofKmh(160), gradientPerMille, 0.0, TunnelType.NONE))
+                .build();
+        return new MotionEquation(TestTrains.osrdStandardForceBraking(),
+                route.trackProfile().resistance(MassModel.POINT_MASS, 400.0));
     }
 }
