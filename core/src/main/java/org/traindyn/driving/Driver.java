@@ -66,10 +66,19 @@ public final class Driver {
     private static final double CREEP_BALANCE = 1e-6;
     /** ... its time by Simpson's rule on 2 and 4 intervals agreeing to this share. */
     private static final double CREEP_QUADRATURE = 1e-8;
+    /**
+     * ... over at most this many steps' distance at a time (halved where the quadrature asks): a creep of 1 cm/s
+     * over 100 km is 10^7 s (seed 860945: 360,000 pieces of 2 s).
+     */
+    private static final double CREEP_STEPS = 64.0;
     /** ... and every braking curve above the creep by this factor. */
     private static final double CREEP_CLEARANCE = 1.01;
+    /** Full braking along a settled braking curve (see {@link #settledBraking}): flat to this share. */
+    private static final double SETTLED = 1e-9;
     /** A step under full power reaches at most this many times as far as the next corner of the tractive effort. */
     private static final double CORNER_REACH = 1.5;
+    /** The step of the difference that reads how the acceleration changes with the speed, relative (m/s below 1 m/s). */
+    private static final double SPEED_DIFFERENCE = 1e-6;
     /** The step of the difference that reads how the forces change along the track, m. */
     private static final double POSITION_DIFFERENCE_M = 1e-3;
 
@@ -351,8 +360,9 @@ public final class Driver {
                 return p;
             }
         }
-        if (course.forcesChangeAlongPieces() && rate < 0.0 && v > 0.0 && -rate * h > STIFFNESS_FOR_CREEP
-                && Math.abs(a) <= -rate * CREEP_BALANCE * v) {
+        double creepRate = course.forcesChangeAlongPieces() && v > 0.0 ? creepRate(s, v, a) : Double.NaN;
+        if (creepRate < 0.0 && -creepRate * h > STIFFNESS_FOR_CREEP
+                && Math.abs(a) <= -creepRate * CREEP_BALANCE * v) {
             Piece p = balancedCreep(y, v, limit, maxDurationS, h);
             if (p != null) {
                 return p;
@@ -544,7 +554,7 @@ public final class Driver {
      */
     private Piece balancedCreep(double[] y, double v, double limit, double maxDurationS, double h) {
         double s = y[MotionIntegrator.POSITION];
-        double to = Math.min(nextM, s + v * Math.min(h, maxDurationS));
+        double to = Math.min(nextM, s + v * Math.min(CREEP_STEPS * h, maxDurationS));
         if (!(to > s + Course.rounding(s)) || Double.isInfinite(to)) {
             return null;
         }
@@ -553,8 +563,9 @@ public final class Driver {
         // smoothly with the gradient. At a corner the acceleration may balance only at some positions, touching
         // zero and rising again at others (seed 69008), and the train leaves the corner there.
         // (The train itself may stand at a corner, where a step's event put it: seed 61253.)
-        double below = course.effortCornerBelow(v * (1.0 + 1e-4)) * (1.0 + 1e-4);
-        double above = course.effortCornerAbove(v * (1.0 - 1e-4)) * (1.0 - 1e-4);
+        double margin = cornerMarginMps(v);
+        double below = course.effortCornerBelow(v + margin) + margin;
+        double above = course.effortCornerAbove(v - margin) - margin;
         MotionEquation eq = course.equation();
         course.limitTrackTo(nextM);
         try {
@@ -566,7 +577,7 @@ public final class Driver {
                 creepSpeeds[0] = v;
                 for (int k = 1; k <= 4; k++) {
                     double x = k == 4 ? to - Course.rounding(to) : s + 0.25 * k * length;
-                    double vb = balancingSpeed(eq, x, v);
+                    double vb = balancingSpeed(eq, x, v, below, above);
                     if (!(vb > below && vb < above && vb > CRAWL_MPS && vb <= limit)
                             || course.envelopeAt(x) < CREEP_CLEARANCE * Math.max(v, vb)) {
                         return null;
@@ -600,40 +611,86 @@ public final class Driver {
     }
 
     /**
-     * The speed near {@code guessMps} at which full traction balances the resistance at a position (Newton's
-     * method on a(v) = 0), m/s; NaN if it does not settle to a millionth of the acceleration's rate.
+     * ∂a/∂v at full traction read within the tractive effort's segment the train is in, 1/s: next to a corner
+     * where the effort falls steeply to a dip and rises steeply after it, the steeper side may be the other
+     * segment's (seed 860945), where the train is not.
      */
-    private static double balancingSpeed(MotionEquation eq, double positionM, double guessMps) {
+    private double creepRate(double s, double v, double a) {
+        double margin = cornerMarginMps(v);
+        double below = course.effortCornerBelow(v + margin);
+        double above = course.effortCornerAbove(v - margin);
+        course.limitTrackTo(nextM);
+        try {
+            return segmentRate(course.equation(), s, v, a, below, above);
+        } finally {
+            course.limitTrackTo(Double.POSITIVE_INFINITY);
+        }
+    }
+
+    /**
+     * How far a balanced creep keeps from a corner of the tractive effort, m/s: a few roundings of the speed. The
+     * balance and its check read the acceleration inside the segment only ({@link #balancingSpeed}), so the
+     * balance may lie as near a corner as that. (A relative 1e-4 kept seeds 682134, 860945 and 997342 off: balances
+     * 5e-6 and 2e-6 m/s below corners where the effort falls by 110 kN and 5 MN, time constants of 1.3–1.4 ms,
+     * 2·10^7 steps for 24 km.)
+     */
+    private static double cornerMarginMps(double v) {
+        return 1e-12 * v;
+    }
+
+    /**
+     * The speed near {@code guessMps} at which full traction balances the resistance at a position (Newton's
+     * method on a(v) = 0), within the segment of the tractive effort from {@code lowMps} to {@code highMps},
+     * m/s; NaN if it does not settle to a millionth of the acceleration's rate, leaves the segment, or is no
+     * stable balance. Within the segment the acceleration is smooth, so the differences are read inside it.
+     */
+    private static double balancingSpeed(MotionEquation eq, double positionM, double guessMps, double lowMps,
+                                         double highMps) {
         double v = guessMps;
-        for (int i = 0; i < 8; i++) {
+        for (int i = 0; i <= 8; i++) {
             double a = eq.acceleration(DrivingMode.ACCELERATING, positionM, v);
-            double rate = speedRate(eq, DrivingMode.ACCELERATING, positionM, v, a);
+            double rate = segmentRate(eq, positionM, v, a, lowMps, highMps);
             if (!(rate < 0.0)) {
                 return Double.NaN;
             }
-            if (Math.abs(a) <= -rate * 1e-12 * v) {
-                return stableBalance(eq, positionM, v);
+            double tolerance = i < 8 ? 1e-12 : CREEP_BALANCE;
+            if (Math.abs(a) <= -rate * tolerance * v) {
+                return stableBalance(eq, positionM, v, lowMps, highMps);
             }
             v -= a / rate;
-            // Only a balance near the present speed: Newton's method may leave for another one, or for none.
-            if (!(v > 0.25 * guessMps && v < 4.0 * guessMps)) {
+            // Only a balance near the present speed, in the segment: Newton's method may leave for another one.
+            if (!(v > Math.max(0.25 * guessMps, lowMps) && v < Math.min(4.0 * guessMps, highMps))) {
                 return Double.NaN;
             }
         }
-        double a = eq.acceleration(DrivingMode.ACCELERATING, positionM, v);
-        double rate = speedRate(eq, DrivingMode.ACCELERATING, positionM, v, a);
-        return Math.abs(a) <= -rate * CREEP_BALANCE * v ? stableBalance(eq, positionM, v) : Double.NaN;
+        return Double.NaN;
+    }
+
+    /** ∂a/∂v by a one-sided difference that stays within the segment from lowMps to highMps, 1/s. */
+    private static double segmentRate(MotionEquation eq, double positionM, double v, double a, double lowMps,
+                                      double highMps) {
+        double dv = SPEED_DIFFERENCE * Math.max(1.0, v);
+        if (v + dv > highMps) {
+            dv = v - dv >= lowMps ? -dv : 0.5 * (highMps - v);
+        }
+        if (dv == 0.0) {
+            return Double.NaN;
+        }
+        return (eq.acceleration(DrivingMode.ACCELERATING, positionM, v + dv) - a) / dv;
     }
 
     /**
      * The speed if full traction really balances there, the acceleration falling through zero (positive a
-     * millionth below, negative a millionth above), else NaN: at a corner of the tractive effort the acceleration
-     * may only touch zero and rise again (seed 69008: a least of +7e-7 m/s² at 0.17 m/s), and the train then
-     * passes the corner instead of staying at it.
+     * millionth below, negative a millionth above, or halfway to the segment's ends where they are nearer), else
+     * NaN: at a corner of the tractive effort the acceleration may only touch zero and rise again (seed 69008: a
+     * least of +7e-7 m/s² at 0.17 m/s), and the train then passes the corner instead of staying at it.
      */
-    private static double stableBalance(MotionEquation eq, double positionM, double v) {
-        double below = eq.acceleration(DrivingMode.ACCELERATING, positionM, v * (1.0 - CREEP_BALANCE));
-        double above = eq.acceleration(DrivingMode.ACCELERATING, positionM, v * (1.0 + CREEP_BALANCE));
+    private static double stableBalance(MotionEquation eq, double positionM, double v, double lowMps,
+                                        double highMps) {
+        double under = Math.max(v * (1.0 - CREEP_BALANCE), 0.5 * (lowMps + v));
+        double over = Math.min(v * (1.0 + CREEP_BALANCE), 0.5 * (v + highMps));
+        double below = eq.acceleration(DrivingMode.ACCELERATING, positionM, under);
+        double above = eq.acceleration(DrivingMode.ACCELERATING, positionM, over);
         return below > 0.0 && above < 0.0 ? v : Double.NaN;
     }
 
@@ -765,6 +822,12 @@ public final class Driver {
             }
             return brakeToHalt(y, h);
         }
+        if (onCurve) {
+            Piece p = settledBraking(y, curve, maxDurationS, h);
+            if (p != null) {
+                return p;
+            }
+        }
         System.arraycopy(y, 0, saved, 0, saved.length);
         limitMps = landingSpeed;
         double dt = integrate(DrivingMode.BRAKING, y, h, brakingToLimit);
@@ -790,6 +853,93 @@ public final class Driver {
             piece.ending = Piece.Ending.TIME;
         }
         return finish(y, DrivingMode.BRAKING, dt, piece.ending);
+    }
+
+    /**
+     * Full braking along a stretch where the curve has settled at the speed at which the brakes balance the fall
+     * (see {@link BrakingCurve}): on at that speed for one step (the point mass: to the next breakpoint), in one
+     * piece, the speed at the end the curve's there (the mean speed gives the time); null (integrate instead)
+     * unless the train is on the curve, the curve flat to a billionth over the piece, and full braking balances
+     * at both ends (see {@link #settled}). Where the resistance falls as the speed rises (a negative Davis
+     * B) that balance is unstable: a train integrated on it drops below the curve, accelerates back to it and
+     * brakes again, two pieces a step (seed 594001: 205,629 pieces more than a step each over 20 km at 5 mm/s).
+     */
+    private Piece settledBraking(double[] y, BrakingCurve curve, double maxDurationS, double h) {
+        double v = y[MotionIntegrator.SPEED];
+        if (!(v > 0.0)) {
+            return null;
+        }
+        // Where the forces do not change between breakpoints (the point mass) the curve, flat at both ends, is
+        // flat all the way between (dE/ds depends on E alone there), and once it leaves the settled speed it does
+        // not come back: on to where it leaves it (found by bisection), as a cruise goes; else one step.
+        // A piece at least a step long: the test of the balance is over the piece's time, and a short piece passes
+        // it whatever the brakes do.
+        double stepS = Math.min(h, maxDurationS);
+        double flat = course.forcesChangeAlongPieces() ? 0.0 : flatFor(curve, y, maxDurationS);
+        Piece p = flat > v * stepS ? settledPiece(y, curve, flat, 0.0) : null;
+        return p != null ? p : settledPiece(y, curve, v * stepS, stepS);
+    }
+
+    /** How far from the train the curve stays within {@link #SETTLED} of its speed, up to the next breakpoint, m. */
+    private double flatFor(BrakingCurve curve, double[] y, double maxDurationS) {
+        double s = y[MotionIntegrator.POSITION];
+        double v = y[MotionIntegrator.SPEED];
+        double far = Math.min(Math.min(nextM, course.stopM()), s + v * maxDurationS);
+        if (Double.isInfinite(far)) {
+            return 0.0;
+        }
+        far -= Course.rounding(far);
+        if (Math.abs(curve.speedAt(far) - v) <= SETTLED * v) {
+            return far - s;
+        }
+        double near = s;
+        for (int i = 0; i < 60 && far - near > Course.rounding(far); i++) {
+            double mid = 0.5 * (near + far);
+            if (Math.abs(curve.speedAt(mid) - v) <= SETTLED * v) {
+                near = mid;
+            } else {
+                far = mid;
+            }
+        }
+        return near - s;
+    }
+
+    private Piece settledPiece(double[] y, BrakingCurve curve, double lengthM, double leastDurationS) {
+        double s = y[MotionIntegrator.POSITION];
+        double v = y[MotionIntegrator.SPEED];
+        double to = Math.min(nextM, s + lengthM);
+        double probe = to - Course.rounding(to);
+        if (Double.isInfinite(to) || !(probe > s) || to >= course.stopM()) {
+            return null;
+        }
+        double vEnd = curve.speedAt(probe);
+        if (Math.abs(curve.speedAt(s) - v) > SETTLED * v || Math.abs(vEnd - v) > SETTLED * v
+                || course.envelopeAt(probe) < vEnd) {
+            return null;
+        }
+        double dt = 2.0 * (to - s) / (v + vEnd);
+        MotionEquation eq = course.equation();
+        course.limitTrackTo(nextM);
+        double a0 = eq.acceleration(DrivingMode.BRAKING, s, v);
+        double a1 = eq.acceleration(DrivingMode.BRAKING, probe, vEnd);
+        double rate = Math.abs(speedRate(eq, DrivingMode.BRAKING, s, v, a0));
+        course.limitTrackTo(Double.POSITIVE_INFINITY);
+        double judgedS = Math.max(dt, leastDurationS);
+        if (!settled(a0, v, rate, judgedS) || !settled(a1, vEnd, rate, judgedS)) {
+            return null;
+        }
+        y[MotionIntegrator.POSITION] = to;
+        y[MotionIntegrator.SPEED] = vEnd;
+        piece.constantAcceleration = true;
+        return finish(y, DrivingMode.BRAKING, dt, to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME);
+    }
+
+    /**
+     * Whether full braking balances at a speed: the speed within a billionth of the balance (by the rate of the
+     * acceleration with speed, 1/s), or changing by less than a billionth over the piece's time.
+     */
+    public static boolean settled(double accelerationMps2, double speedMps, double rate, double durationS) {
+        return Math.abs(accelerationMps2) <= SETTLED * speedMps * Math.max(Math.abs(rate), 1.0 / durationS);
     }
 
     /**
@@ -945,7 +1095,7 @@ public final class Driver {
      */
     private static double speedRate(MotionEquation eq, DrivingMode mode, double positionM, double speedMps,
                                     double a) {
-        double dv = 1e-6 * Math.max(1.0, speedMps);
+        double dv = SPEED_DIFFERENCE * Math.max(1.0, speedMps);
         double up = (eq.acceleration(mode, positionM, speedMps + dv) - a) / dv;
         if (speedMps < dv) {
             return up;

@@ -293,6 +293,38 @@ class Issue13ReproducersTest {
     }
 
     @Test
+    void aBalanceJustBelowACornerOfTheTractiveEffortIsACreepToo() {
+        // Found by the long run of 16 December 2026 (10^6 cases): tables of 180 points up to 2 km/h with dips where
+        // the effort falls by 110 kN (seeds 682134, Dormand-Prince; 997342, RK4) or 5 MN (860945, at 1.1 cm/s)
+        // to a corner and rises after it. Full traction balanced 2e-6 to 5e-6 m/s below such a corner, time
+        // constants of 1.3-1.4 ms; the creep kept 1e-4 of the speed clear of corners and was not taken: 2·10^7
+        // steps and a refusal, or 34-170 s. The balance is now found and checked within the segment of the table
+        // (one-sided differences inside it), and the checker's search starts a 1e-7 around the speed.
+        for (long seed : new long[] {682134, 860945, 997342}) {
+            long t0 = System.nanoTime();
+            RandomRuns.Report r = RandomRuns.runCase(seed);
+            assertTrue(r.violations.isEmpty(), "seed " + seed + ": " + String.join("\n", r.violations));
+            assertEquals("ok", r.outcome, "seed " + seed);
+            assertTrue(System.nanoTime() - t0 < 15e9, "seed " + seed + " took " + (System.nanoTime() - t0) * 1e-9 + " s");
+        }
+    }
+
+    @Test
+    void brakingAlongACurveSettledAtAnUnstableBalanceIsOnePiece() {
+        // Found by the long run of 16 December 2026: a 676 kg vehicle with 11.7 N of brakes on -13 per mille, its
+        // Davis B negative (-949 N/(m/s)), braking for a stop 20 km ahead (seed 594001, RK4, point mass, 1 s). Its
+        // braking curve settles at the 4.9 mm/s at which the brakes balance the fall; there the resistance falls as
+        // the speed rises, so the balance is unstable: integrated, the train dropped below the curve, accelerated
+        // back to it and braked again (205,629 pieces more than a step each, 4·10^6 samples). Now full braking at
+        // that speed runs in one piece to where the curve leaves it (the checker: the brakes balance at both ends
+        // of a piece braking at constant speed).
+        RandomRuns.Report r = RandomRuns.runCase(594001);
+        assertTrue(r.violations.isEmpty(), String.join("\n", r.violations));
+        assertEquals("ok", r.outcome);
+        assertTrue(r.samples < 1000, r.samples + " samples"); // 512 now, 4,003,886 before
+    }
+
+    @Test
     void stepsUnderTractionWhoseEndContradictsTheForcesAreTakenAgainShorter() {
         // Found by the random suite's long run (seeds 200001-220000): a train at its limit slowing at full power
         // ended a 10 s step at 2.449 m/s against 1.870 (seed 213797) and a 60 s step at 1.404 against 0.278

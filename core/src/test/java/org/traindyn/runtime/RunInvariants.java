@@ -401,6 +401,9 @@ final class RunInvariants {
             if (Math.abs(ds - trapezoid) > roundM + 1e-9 * ds) {
                 fail("step at %.6f m (%s, %.6f s): %.9f m run, the mean speed gives %.9f m", s0, mode, dt, ds, trapezoid);
             }
+            if (mode == DrivingMode.BRAKING && Math.abs(v1 - v0) <= 2e-9 * v0) {
+                checkSettledBraking(s0, v0, s1, v1, dt);
+            }
             return;
         }
         if (tr.isAtBalancingSpeed(i - 1)) {
@@ -486,6 +489,32 @@ final class RunInvariants {
     }
 
     /**
+     * Full braking at constant speed (along a settled braking curve): the brakes balance the fall at both ends,
+     * the speed within two billionths of the balance by the acceleration's rate (a central difference here), or
+     * changing by less than that over the piece.
+     */
+    private void checkSettledBraking(double s0, double v0, double s1, double v1, double dt) {
+        double next = nextBreakpoint(s0);
+        track.clampAt(next);
+        try {
+            double[] xs = {s0 + rounding(s0), s1 - rounding(s1)};
+            double[] vs = {v0, v1};
+            for (int k = 0; k < 2; k++) {
+                double a = equation.acceleration(DrivingMode.BRAKING, xs[k], vs[k]);
+                double dv = 1e-6 * Math.max(1.0, vs[k]);
+                double rate = (equation.acceleration(DrivingMode.BRAKING, xs[k], vs[k] + dv)
+                        - equation.acceleration(DrivingMode.BRAKING, xs[k], Math.max(0.0, vs[k] - dv))) / (2 * dv);
+                if (Math.abs(a) > 2e-9 * vs[k] * Math.max(Math.abs(rate), 1.0 / dt)) {
+                    fail("braking at constant speed from %.6f m to %.6f m (%.6f s): at %.6f m %.9f m/s the brakes"
+                            + " leave %.3e m/s²", s0, s1, dt, xs[k], vs[k], a);
+                }
+            }
+        } finally {
+            track.clampAt(Double.POSITIVE_INFINITY);
+        }
+    }
+
+    /**
      * A creep at full traction at the balancing speed (the strip): the end balances, the speeds stay within the
      * limit, and the time is the integral of 1/v over the distance, here by Simpson's rule on 16 intervals with
      * balancing speeds found by Brent's method (the calculation takes 2 with Newton's).
@@ -526,13 +555,14 @@ final class RunInvariants {
      * The speed near [lo, hi] at which full traction balances the resistance at a position, where the
      * acceleration falls through zero: the crossing nearest the middle on a grid of 17 speeds, in the narrowest of
      * a few widening ranges (a tractive effort of many points may balance at several speeds, and at a corner
-     * rise again just above), refined by Brent's method; NaN if none is found up to a factor 2.
+     * rise again just above, seeds 682134 and 860945 a few 1e-7 m/s from the balance), refined by Brent's method;
+     * NaN if none is found up to a factor 2.
      */
     private double balancingSpeed(double x, double lo, double hi) {
         org.apache.commons.math3.analysis.UnivariateFunction a = v -> equation.acceleration(DrivingMode.ACCELERATING,
                 x, v);
         double middle = 0.5 * (lo + hi);
-        for (double f : new double[] {1e-4, 1e-3, 1e-2, 0.1, 0.5}) {
+        for (double f : new double[] {1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5}) {
             double l = lo * (1.0 - f);
             double h = hi * (1.0 + f);
             int n = 16;
