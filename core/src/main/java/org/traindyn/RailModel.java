@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.IdentityHashMap;
 import java.util.Map;
-import java.util.Set;
 import java.util.function.Consumer;
 import java.util.List;
 import java.util.Locale;
@@ -37,6 +36,11 @@ public final class RailModel {
     private boolean retrying;
     private boolean retryAgain;
     private final List<Train> trains = new ArrayList<>();
+    /** The deadlock search's state of each train visited: {@link #ON_PATH} or {@link #DONE}; kept between periods. */
+    private final Map<Train, Integer> searchState = new IdentityHashMap<>();
+    private final List<Train> searchPath = new ArrayList<>();
+    private static final int ON_PATH = 1;
+    private static final int DONE = 2;
     /** The trains of the supervision under way. */
     private Train[] round = new Train[16];
     private final List<Runnable> supervisionHooks = new ArrayList<>();
@@ -218,28 +222,18 @@ public final class RailModel {
     private void findDeadlock() {
         boolean anyStanding = false;
         for (int i = 0; i < trains.size() && !anyStanding; i++) {
-            Train t = trains.get(i);
-            anyStanding = t.isWaitingForRoute() && t.getSpeed() == 0.0;
+            anyStanding = standsWaiting(trains.get(i));
         }
         if (!anyStanding) {
-            return; // nobody stands waiting: no deadlock, and nothing to allocate
+            return; // nobody stands waiting: no deadlock
         }
-        Map<Train, Set<Object>> waitsFor = new IdentityHashMap<>();
-        for (Train t : trains) {
-            if (t.isWaitingForRoute() && t.getSpeed() == 0.0) {
-                // Insertion order (the order the interlocking met them), so that the cycle found is the same every run.
-                Set<Object> blockers = new java.util.LinkedHashSet<>();
-                interlocking.blockersOf(t, blockers);
-                waitsFor.put(t, blockers);
-            }
-        }
-        if (waitsFor.isEmpty()) {
-            return;
-        }
-        // Depth-first search for a cycle among waiting trains only: a blocker that is moving will release.
-        Map<Train, Integer> state = new IdentityHashMap<>();
-        for (Train start : trains) {
-            List<Train> cycle = cycleFrom(start, waitsFor, state, new ArrayList<>());
+        // Depth-first search for a cycle among waiting trains only: a blocker that is moving will release. The
+        // blockers in the order the interlocking met them, so that the cycle found is the same every run; the
+        // search's map and path are kept, so that a period with trains waiting at signals allocates nothing.
+        searchState.clear();
+        for (int i = 0; i < trains.size(); i++) {
+            searchPath.clear();
+            List<Train> cycle = cycleFrom(trains.get(i));
             if (cycle != null) {
                 List<String> waits = new ArrayList<>();
                 for (Train t : cycle) {
@@ -251,31 +245,34 @@ public final class RailModel {
         }
     }
 
-    private static List<Train> cycleFrom(Train t, Map<Train, Set<Object>> waitsFor, Map<Train, Integer> state,
-                                         List<Train> path) {
-        Set<Object> next = waitsFor.get(t);
-        if (next == null) {
+    private static boolean standsWaiting(Train t) {
+        return t.isWaitingForRoute() && t.getSpeed() == 0.0;
+    }
+
+    private List<Train> cycleFrom(Train t) {
+        if (!standsWaiting(t)) {
             return null;
         }
-        Integer st = state.get(t);
+        Integer st = searchState.get(t);
         if (st != null) {
-            if (st == 1) {
-                return new ArrayList<>(path.subList(indexOfIdentity(path, t), path.size()));
+            if (st == ON_PATH) {
+                return new ArrayList<>(searchPath.subList(indexOfIdentity(searchPath, t), searchPath.size()));
             }
             return null;
         }
-        state.put(t, 1);
-        path.add(t);
-        for (Object o : next) {
+        searchState.put(t, ON_PATH);
+        searchPath.add(t);
+        for (int i = 0, n = interlocking.blockerCount(t); i < n; i++) {
+            Object o = interlocking.blocker(t, i);
             if (o instanceof Train) {
-                List<Train> c = cycleFrom((Train) o, waitsFor, state, path);
+                List<Train> c = cycleFrom((Train) o);
                 if (c != null) {
                     return c;
                 }
             }
         }
-        path.remove(path.size() - 1);
-        state.put(t, 2);
+        searchPath.remove(searchPath.size() - 1);
+        searchState.put(t, DONE);
         return null;
     }
 

@@ -689,7 +689,7 @@ public class Train {
         double s = headAt(now);
         double stop = distanceToStopM();
         boolean moves = stop < distanceToStopTargetM() - 1e-6;
-        TrainDynamics td = model.simulation().findAttachment(TrainDynamics.class).orElse(null);
+        TrainDynamics td = model.simulation().attachmentOrNull(TrainDynamics.class);
         driver.plan(now, route, s, v, stop, moves, cruise, accelerationMps2, decelerationMps2, lengthM,
                 td == null ? null : td.lineLimits(route, Double.MAX_VALUE, lengthM), td == null ? 0 : td.featuresVersion());
         motion = driver.motion;

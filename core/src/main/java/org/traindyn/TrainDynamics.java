@@ -51,6 +51,8 @@ public final class TrainDynamics {
     private final Map<Object, TrackFeatures> features = new IdentityHashMap<>();
     private final Map<TrainHost, TrainState> states = new IdentityHashMap<>();
     private final List<TrainHost> order = new ArrayList<>();
+    /** {@link #order} read-only, made once: hosts ask for it every period. */
+    private final List<TrainHost> trainsView = Collections.unmodifiableList(order);
     /** The states in the order of {@link #order}, so that a calculation does not look trains up. */
     private final List<TrainState> stateList = new ArrayList<>();
     private CurveResistanceFormula curveFormula = RocklCurveResistance.standardGauge();
@@ -86,9 +88,9 @@ public final class TrainDynamics {
      * @return the instance
      */
     public static TrainDynamics getInstance() {
-        return Simulation.currentIfAny()
-                .map(sim -> sim.attachment(TrainDynamics.class, TrainDynamics::new))
-                .orElseGet(OUTSIDE_SIMULATION::get);
+        // Without an Optional: models ask for it every period.
+        Simulation sim = Simulation.currentOrNull();
+        return sim != null ? sim.attachment(TrainDynamics.class, TrainDynamics::new) : OUTSIDE_SIMULATION.get();
     }
 
     /**
@@ -334,7 +336,7 @@ public final class TrainDynamics {
 
     /** @return the registered trains, in the order they were added */
     public List<TrainHost> trains() {
-        return Collections.unmodifiableList(order);
+        return trainsView;
     }
 
     /**
@@ -434,8 +436,8 @@ public final class TrainDynamics {
                     "calculateSpeeds(%s): time goes back; the previous calculation was at %s s", time,
                     lastCalculationS));
         }
-        Simulation sim = Simulation.currentIfAny().orElse(null);
-        if (sim != null && sim.findAttachment(TrainDynamics.class).orElse(null) == this
+        Simulation sim = Simulation.currentOrNull();
+        if (sim != null && sim.attachmentOrNull(TrainDynamics.class) == this
                 && Math.abs(sim.time() - time) > 1e-9 * Math.max(1.0, Math.abs(time))) {
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "calculateSpeeds(%s): the simulation's clock says %s s; pass time()", time, sim.time()));

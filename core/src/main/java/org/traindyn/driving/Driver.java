@@ -1,10 +1,10 @@
 package org.traindyn.driving;
 
 import org.apache.commons.math3.analysis.UnivariateFunction;
-import org.apache.commons.math3.analysis.solvers.BrentSolver;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.MotionEquation;
+import org.traindyn.physics.integration.BrentRootFinder;
 import org.traindyn.physics.integration.MotionEvent;
 import org.traindyn.physics.integration.MotionIntegrator;
 import org.traindyn.physics.integration.MotionPropagator;
@@ -83,7 +83,7 @@ public final class Driver {
     private static final double POSITION_DIFFERENCE_M = 1e-3;
 
     private final MotionPropagator propagator;
-    private final BrentSolver solver = new BrentSolver(1e-10);
+    private final BrentRootFinder solver = new BrentRootFinder(1e-10);
     private final Piece piece = new Piece();
     private final double[] saved = new double[MotionIntegrator.STATE_SIZE];
     private final double[] retry = new double[MotionIntegrator.STATE_SIZE];

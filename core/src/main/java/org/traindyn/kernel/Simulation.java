@@ -66,6 +66,15 @@ public final class Simulation {
     }
 
     /**
+     * As {@link #currentIfAny}, without an {@code Optional}: for what runs every period.
+     *
+     * @return the simulation current on the calling thread, or null
+     */
+    public static Simulation currentOrNull() {
+        return CURRENT.get();
+    }
+
+    /**
      * Makes this simulation current on the calling thread until the returned scope is closed, e.g.
      * to build a model before running it: {@code try (Simulation.Scope s = sim.makeCurrent()) { … }}.
      *
@@ -335,7 +344,18 @@ public final class Simulation {
      * @return the object, or empty
      */
     public <T> Optional<T> findAttachment(Class<T> key) {
-        return Optional.ofNullable(key.cast(attachments.get(key)));
+        return Optional.ofNullable(attachmentOrNull(key));
+    }
+
+    /**
+     * As {@link #findAttachment}, without an {@code Optional}: for what runs every period.
+     *
+     * @param key the type of the object
+     * @param <T> its type
+     * @return the object, or null
+     */
+    public <T> T attachmentOrNull(Class<T> key) {
+        return key.cast(attachments.get(key));
     }
 
     void enqueue(Event e, double atS) {

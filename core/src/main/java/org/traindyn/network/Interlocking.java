@@ -221,11 +221,12 @@ public final class Interlocking {
             if (free < Double.POSITIVE_INFINITY) {
                 first = from + free;
                 Object ahead = occupancy.lastOccupantAhead();
-                TrackPosition at = route.positionAt(clampToRoute(route, first));
                 if (note(h, ahead)) {
-                    h.refusedTrack = at.track();
-                    h.refusedLo = at.offsetM();
-                    h.refusedHi = at.offsetM();
+                    // Without a TrackPosition: each follower's request each period comes here.
+                    double at = clampToRoute(route, first);
+                    h.refusedTrack = route.trackAt(at);
+                    h.refusedLo = route.offsetAt(at);
+                    h.refusedHi = h.refusedLo;
                     h.refusedByTrainAhead = true;
                 }
             }
@@ -516,6 +517,24 @@ public final class Interlocking {
     }
 
     /**
+     * @param owner a train
+     * @return how many owners were in the way of its last refused (or cut short) request, as {@link #blockersOf}
+     */
+    public int blockerCount(Object owner) {
+        Holder h = holders.get(owner);
+        return h == null ? 0 : h.blockers.size();
+    }
+
+    /**
+     * @param owner a train
+     * @param i     0 … {@link #blockerCount} − 1, in the order the request met them
+     * @return the owner that was in the way
+     */
+    public Object blocker(Object owner, int i) {
+        return holders.get(owner).blockers.get(i);
+    }
+
+    /**
      * What was in the way of an owner's last refused request, for messages.
      *
      * @param owner the train
@@ -559,8 +578,9 @@ public final class Interlocking {
     }
 
     private static boolean containsIdentity(List<Object> list, Object o) {
-        for (Object x : list) {
-            if (x == o) {
+        // By index: an iterator here was the largest allocation of a steady state (the SUMO scenario with signals).
+        for (int i = 0, n = list.size(); i < n; i++) {
+            if (list.get(i) == o) {
                 return true;
             }
         }

@@ -2,7 +2,6 @@ package org.traindyn.physics.integration;
 
 import java.util.Arrays;
 import org.apache.commons.math3.analysis.UnivariateFunction;
-import org.apache.commons.math3.analysis.solvers.BrentSolver;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.MotionEquation;
@@ -25,7 +24,7 @@ public final class MotionPropagator {
     private static final int MAX_EVENTS = 16;
 
     private final MotionIntegrator integrator;
-    private final BrentSolver solver = new BrentSolver(TIME_ACCURACY_S);
+    private final BrentRootFinder solver = new BrentRootFinder(TIME_ACCURACY_S);
     private final PartialStep partial = new PartialStep();
     private final double[] start = new double[MotionIntegrator.STATE_SIZE];
     private final double[] crossingS = new double[MAX_EVENTS + 1];
