@@ -37,8 +37,14 @@ public final class Driver {
     private static final double COMMITMENT_SPEED_BAND = 0.01;
     /** A host that keeps one acceleration per period stops braking for a stop once it needs less than this share. */
     private static final double RELEASE_FRACTION = 0.5;
-    /** A train begins braking for a stop point that moves once its braking point is this close, s. */
-    private static final double MOVING_LEAD_S = 0.1;
+    /**
+     * A train begins braking for a stop point that moves once its braking point is this close, s: a follower on
+     * moving block ({@link Course.StopKind#MOVING}), planned again as the rear ahead moves on, half a second (it
+     * brakes a little earlier and more gently, and is planned far less often within a period: the SUMO scenario
+     * 1.4–1.9 times cheaper than with 0.1 s); for a host that keeps one acceleration per period, 0.1 s.
+     */
+    private static final double MOVING_LEAD_S = 0.5;
+    private static final double COARSE_LEAD_S = 0.1;
     /**
      * At full traction a train within this share of its balancing speed (its acceleration times the time
      * constant) runs on at constant speed.
@@ -240,15 +246,18 @@ public final class Driver {
 
     /**
      * Whether the braking point for a stop point that moves (the rear of the train ahead) lies less
-     * than {@link #MOVING_LEAD_S} ahead. A follower at its braking distance behind a leader at the
+     * than {@link #MOVING_LEAD_S} ahead ({@link #COARSE_LEAD_S} for a host that keeps one acceleration per period). A follower at its braking distance behind a leader at the
      * same speed meets that point again at every plan, a hair further on: it begins braking now
      * (more gently than its brakes guarantee, since it is still below the curve) instead of
      * planning ever shorter cruises.
      */
     private boolean nearMovingBrakingPoint(double s, double v) {
         BrakingCurve curve = course.stopCurve();
-        return curve != null && course.stopKind() != Course.StopKind.EXACT && v > 0.0
-                && s + v * MOVING_LEAD_S < course.stopM() && v >= curve.speedAt(s + v * MOVING_LEAD_S) - EPS_SPEED;
+        if (curve == null || course.stopKind() == Course.StopKind.EXACT || !(v > 0.0)) {
+            return false;
+        }
+        double lead = v * (course.stopKind() == Course.StopKind.MOVING ? MOVING_LEAD_S : COARSE_LEAD_S);
+        return s + lead < course.stopM() && v >= curve.speedAt(s + lead) - EPS_SPEED;
     }
 
     /**
