@@ -179,9 +179,10 @@ class SimulationAgreesWithRunningTimeTest {
         TimedPoint stop = calc.points().stream().filter(p -> p.name().equals("stop")).findFirst().orElseThrow();
         double stopError = arrivals[0] - stop.timeS();
         double endError = arrivals[1] - calc.runningTimeS();
-        // Issue 9 asks for 1 ms; the runs agree to 0.25 ms (table printed below).
-        assertEquals(stop.timeS(), arrivals[0], 5e-4, "arrival at the stop");
-        assertEquals(calc.runningTimeS(), arrivals[1], 5e-4, "arrival at the end");
+        // Issue 9 asked for 1 ms; the runs agree to 6 µs (table printed below; the 0.1 s periods, where the
+        // simulation's clock sums ten thousand periods and more): the tolerance is close to that.
+        assertEquals(stop.timeS(), arrivals[0], 2e-5, "arrival at the stop");
+        assertEquals(calc.runningTimeS(), arrivals[1], 2e-5, "arrival at the end");
 
         // Speed over distance, against a fine calculation (0.05 s steps), at every instruction.
         RunningTimeResult fine = RunningTimeCalculator.withDefaults().withMassModel(massModel).withStepS(0.05)
@@ -218,7 +219,8 @@ class SimulationAgreesWithRunningTimeTest {
                         in.t, s, in.v, -in.a, allowed));
             }
         }
-        assertTrue(worstSpeed < 0.005, "speed differs from the calculation by " + worstSpeed + " m/s");
+        // 3e-6 m/s at worst now (0.1 s periods); 5 mm/s was the tolerance before the one planner.
+        assertTrue(worstSpeed < 1e-5, "speed differs from the calculation by " + worstSpeed + " m/s");
         SUMMARY.add(String.format(Locale.ROOT, "| %-5s | %-17s | %4.1f | %+.6f | %+.6f | %.6f | %+.3e |",
                 forceBraking ? "force" : "decel", massModel, periodS, stopError, endError, worstSpeed, worstBrake));
     }
