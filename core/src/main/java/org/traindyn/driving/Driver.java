@@ -44,6 +44,7 @@ public final class Driver {
      * 1.4–1.9 times cheaper than with 0.1 s); for a host that keeps one acceleration per period, 0.1 s.
      */
     private static final double MOVING_LEAD_S = 0.5;
+    /** See {@link #MOVING_LEAD_S}: for a host that keeps one acceleration per period, s. */
     private static final double COARSE_LEAD_S = 0.1;
     /**
      * At full traction a train within this share of its balancing speed (its acceleration times the time
@@ -83,7 +84,7 @@ public final class Driver {
     private static final double SETTLED = 1e-9;
     /** A step under full power reaches at most this many times as far as the next corner of the tractive effort. */
     private static final double CORNER_REACH = 1.5;
-    /** The step of the difference that reads how the acceleration changes with the speed, relative (m/s below 1 m/s). */
+    /** The step of the difference that reads ∂a/∂v: relative to the speed, in m/s below 1 m/s. */
     private static final double SPEED_DIFFERENCE = 1e-6;
     /** The step of the difference that reads how the forces change along the track, m. */
     private static final double POSITION_DIFFERENCE_M = 1e-3;
@@ -246,10 +247,10 @@ public final class Driver {
 
     /**
      * Whether the braking point for a stop point that moves (the rear of the train ahead) lies less
-     * than {@link #MOVING_LEAD_S} ahead ({@link #COARSE_LEAD_S} for a host that keeps one acceleration per period). A follower at its braking distance behind a leader at the
-     * same speed meets that point again at every plan, a hair further on: it begins braking now
-     * (more gently than its brakes guarantee, since it is still below the curve) instead of
-     * planning ever shorter cruises.
+     * than {@link #MOVING_LEAD_S} ahead ({@link #COARSE_LEAD_S} for a host that keeps one acceleration per
+     * period). A follower at its braking distance behind a leader at the same speed meets that point again at
+     * every plan, a hair further on: it begins braking now (more gently than its brakes guarantee, since it is
+     * still below the curve) instead of planning ever shorter cruises.
      */
     private boolean nearMovingBrakingPoint(double s, double v) {
         BrakingCurve curve = course.stopCurve();
@@ -552,8 +553,8 @@ public final class Driver {
     /**
      * At full traction at its balancing speed, under the strip (the speed follows the gradient under the train as
      * it changes along the way), where the speed settles far faster than a step (its time constant a quarter of
-     * the step or less): to the next breakpoint, or one step's distance, at the balancing speed, the time being
-     * the integral of 1/v over the distance (Simpson's rule on the balancing speeds at five points, the piece
+     * the step or less): to the next breakpoint, or up to {@link #CREEP_STEPS} steps' distance, at the balancing
+     * speed, the time being the integral of 1/v over the distance (Simpson's rule on the balancing speeds at five points, the piece
      * halved until two and four intervals agree).
      * Integrating in time would take a step per time constant: a light vehicle creeping at 3 cm/s up a long
      * climb, its time constant 0.04 s, needed 2·10^7 steps (random seeds 19510, 393553, 43469, 69008). The train
@@ -568,8 +569,8 @@ public final class Driver {
             return null;
         }
         Piece.Ending ending = to == nextM ? Piece.Ending.BREAKPOINT : Piece.Ending.TIME;
-        // All within one segment of the tractive-effort table, clear of its corners: the balance then moves
-        // smoothly with the gradient. At a corner the acceleration may balance only at some positions, touching
+        // All within one segment of the tractive-effort table (up to its corners, see cornerMarginMps): the balance
+        // moves smoothly with the gradient. At a corner the acceleration may balance only at some positions, touching
         // zero and rising again at others (seed 69008), and the train leaves the corner there.
         // (The train itself may stand at a corner, where a step's event put it: seed 61253.)
         double margin = cornerMarginMps(v);
@@ -884,6 +885,14 @@ public final class Driver {
         // A piece at least a step long: the test of the balance is over the piece's time, and a short piece passes
         // it whatever the brakes do.
         double stepS = Math.min(h, maxDurationS);
+        // The common case first, cheaply: a curve that is not flat over one step (ordinary braking) takes neither
+        // piece, and the bisection below is not run at every braking step.
+        double s = y[MotionIntegrator.POSITION];
+        double stepEnd = Math.min(nextM, s + v * stepS);
+        if (Double.isInfinite(stepEnd) || stepEnd >= course.stopM()
+                || Math.abs(curve.speedAt(stepEnd - Course.rounding(stepEnd)) - v) > SETTLED * v) {
+            return null;
+        }
         double flat = course.forcesChangeAlongPieces() ? 0.0 : flatFor(curve, y, maxDurationS);
         Piece p = flat > v * stepS ? settledPiece(y, curve, flat, 0.0) : null;
         return p != null ? p : settledPiece(y, curve, v * stepS, stepS);
@@ -947,7 +956,7 @@ public final class Driver {
      * Whether full braking balances at a speed: the speed within a billionth of the balance (by the rate of the
      * acceleration with speed, 1/s), or changing by less than a billionth over the piece's time.
      */
-    public static boolean settled(double accelerationMps2, double speedMps, double rate, double durationS) {
+    private static boolean settled(double accelerationMps2, double speedMps, double rate, double durationS) {
         return Math.abs(accelerationMps2) <= SETTLED * speedMps * Math.max(Math.abs(rate), 1.0 / durationS);
     }
 
