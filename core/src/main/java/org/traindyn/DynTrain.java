@@ -171,9 +171,7 @@ public class DynTrain extends Train implements DynamicTrain {
 
     @Override
     void authorityGrew() {
-        if (isDrivenByDynamics()) {
-            requestRecalculation(0.0);
-        }
+        dynamics().authorityGrew(this);
     }
 
     @Override

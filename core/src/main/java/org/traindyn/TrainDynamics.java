@@ -71,6 +71,8 @@ public final class TrainDynamics {
     private boolean periodKnown;
     /** Changes whenever a curve, gradient or tunnel is registered, so cached windows are refilled. */
     private long featuresVersion;
+    /** Plans made so far (see {@link #plans()}). */
+    private long plans;
 
     /**
      * A new, empty instance. An AnyLogic model holds one in a variable of its top-level agent
@@ -334,6 +336,31 @@ public final class TrainDynamics {
         return states.containsKey(train);
     }
 
+    /**
+     * Asks for a re-plan of a registered train whose movement authority has grown, unless it holds its speed on a
+     * cruise that nothing can end before the next calculation: a stop point further away only lengthens such a
+     * cruise, and the next calculation checks the hold again.
+     *
+     * @param train the train (ignored if not registered)
+     */
+    void authorityGrew(TrainHost train) {
+        TrainState st = states.get(train);
+        if (st != null && !(st.holding && lastCalculationS + periodS <= st.holdUntilS - 1e-9)) {
+            train.requestReplanS(0.0);
+        }
+    }
+
+    /**
+     * How many times a train has been planned so far: regular calculations of trains not left alone on a hold, and
+     * re-plans within a period. For measuring what a simulation costs (a plan is the expensive part of a
+     * train-step; a train holding its speed costs none).
+     *
+     * @return the number of plans since this dynamics was created
+     */
+    public long plans() {
+        return plans;
+    }
+
     /** @return the registered trains, in the order they were added */
     public List<TrainHost> trains() {
         return trainsView;
@@ -477,7 +504,26 @@ public final class TrainDynamics {
         while (next <= time + 1e-9) {
             next += periodS;
         }
+        // On moving block the authority grows at every supervision, and each growth asks for a re-plan: one that
+        // finds the train holding as before, or planned at this very instant from what it would be planned from
+        // now, would give the same commands again.
+        if ((st.holding && stillHolds(st, time, next - time)) || plannedNowFromSame(st, time)) {
+            return;
+        }
         calculate(st, time, next - time, periodKnown);
+    }
+
+    /**
+     * Whether the train was planned at this instant, on its route, from the same place, speed, stop point, stop
+     * target, required speed and course as it would be planned from now.
+     */
+    private boolean plannedNowFromSame(TrainState st, double time) {
+        TrainHost train = st.train;
+        return st.plannedAtS == time && !st.handedOver && train.wayRoute() == st.plannedRoute
+                && train.wayDistanceM() == st.plannedFromM && train.speedMps() == st.plannedSpeedMps
+                && st.requiredMps == st.plannedRequiredMps && featuresVersion == st.plannedVersion
+                && train.trainCharacteristics() == st.courseCharacteristics
+                && train.stopDistanceM() == st.plannedToStopM && train.stopTargetDistanceM() == st.plannedToTargetM;
     }
 
     /**
@@ -489,6 +535,7 @@ public final class TrainDynamics {
      */
     private void calculate(TrainState st, double time, double horizonS, boolean periodKnown) {
         TrainHost train = st.train;
+        plans++;
         st.holding = false;
         double v0 = Math.max(0.0, train.speedMps());
         if (st.handedOver && v0 > 0.0) {
@@ -507,6 +554,15 @@ public final class TrainDynamics {
         double s0 = onRoute ? d0 : 0.0;
         double toStop = train.stopDistanceM();
         double toTarget = train.stopTargetDistanceM();
+        // What the plan starts from: a re-plan asked for at this instant from the same needs none (onRoute only).
+        st.plannedAtS = onRoute ? time : Double.NaN;
+        st.plannedRoute = route;
+        st.plannedFromM = d0;
+        st.plannedSpeedMps = train.speedMps();
+        st.plannedRequiredMps = st.requiredMps;
+        st.plannedVersion = featuresVersion;
+        st.plannedToStopM = toStop;
+        st.plannedToTargetM = toTarget;
         boolean coarse = st.replannable != Boolean.TRUE;
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
@@ -919,6 +975,15 @@ public final class TrainDynamics {
         double holdStopM;
         double holdTargetM;
         long holdCourseVersion;
+        /** When the last plan was made (NaN: none to compare with), and from what. */
+        double plannedAtS = Double.NaN;
+        Object plannedRoute;
+        double plannedFromM;
+        double plannedSpeedMps;
+        double plannedRequiredMps;
+        long plannedVersion;
+        double plannedToStopM;
+        double plannedToTargetM;
 
         TrainState(TrainHost train) {
             this.train = train;
