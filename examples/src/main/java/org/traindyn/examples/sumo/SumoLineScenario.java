@@ -86,12 +86,14 @@ public final class SumoLineScenario {
         private final long trainSteps;
         private final long calculations;
         private final double endS;
+        private final long plans;
 
-        Result(double[] exitTimesS, long trainSteps, long calculations, double endS) {
+        Result(double[] exitTimesS, long trainSteps, long calculations, double endS, long plans) {
             this.exitTimesS = exitTimesS;
             this.trainSteps = trainSteps;
             this.calculations = calculations;
             this.endS = endS;
+            this.plans = plans;
         }
 
         /** @return when each train (in the order made) left the line at its end, s; NaN if it never did */
@@ -112,6 +114,11 @@ public final class SumoLineScenario {
         /** @return the model time when the last train left, s */
         public double endS() {
             return endS;
+        }
+
+        /** @return how many times the dynamics planned a train ({@link TrainDynamics#plans()}) */
+        public long plans() {
+            return plans;
         }
     }
 
@@ -181,7 +188,8 @@ public final class SumoLineScenario {
          */
         public Result run() {
             sim.runUntil(Math.max(86_400.0, 864.0 * trains));
-            return new Result(exits.clone(), trainSteps, calculations, sim.time());
+            return new Result(exits.clone(), trainSteps, calculations, sim.time(),
+                    sim.attachment(TrainDynamics.class, TrainDynamics::new).plans());
         }
 
         /**
@@ -240,6 +248,8 @@ public final class SumoLineScenario {
                             + " (%.3f s CPU): %.0f train-steps/s%n", trains,
                     signals > 0 ? "signals every " + signals + " m" : "moving block", r.endS(), r.trainSteps(), wall,
                     cpu, r.trainSteps() / wall);
+            out.printf(Locale.ROOT, "plans: %d, %.3f per train-step%n", r.plans(),
+                    (double) r.plans() / Math.max(1, r.trainSteps()));
         }
         if (exitsOut != null) {
             Files.write(exitsOut, exitLines(r), StandardCharsets.UTF_8);
