@@ -27,6 +27,11 @@ public final class Interlocking {
     private final Map<Object, Holder> holders = new IdentityHashMap<>();
     private final Map<RailwayTrack, TrackReservations> byTrack = new IdentityHashMap<>();
     private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
+    /** The owner and the track last looked up, with their records (see {@link #existingHolder}). */
+    private Object cachedOwner;
+    private Holder cachedHolder;
+    private RailwayTrack cachedTrack;
+    private TrackReservations cachedReservations;
     /** Notes what {@link #isFree} meets, reused (it holds nothing). */
     private final Holder probe = new Holder(this);
 
@@ -140,7 +145,42 @@ public final class Interlocking {
     }
 
     private Holder holder(Object owner) {
-        return holders.computeIfAbsent(Objects.requireNonNull(owner, "owner"), Holder::new);
+        if (owner == cachedOwner && owner != null) {
+            return cachedHolder;
+        }
+        Holder h = holders.computeIfAbsent(Objects.requireNonNull(owner, "owner"), Holder::new);
+        cachedOwner = owner;
+        cachedHolder = h;
+        return h;
+    }
+
+    /**
+     * The record of an owner, or null: the last one asked for is kept at hand, since a train asks for itself
+     * several times in a row (release behind, reserve ahead, look for conflicts).
+     */
+    private Holder existingHolder(Object owner) {
+        if (owner == cachedOwner && owner != null) {
+            return cachedHolder;
+        }
+        Holder h = holders.get(owner);
+        if (h != null) {
+            cachedOwner = owner;
+            cachedHolder = h;
+        }
+        return h;
+    }
+
+    /** The reservations on a track, or null if none was ever made there (records of tracks are never removed). */
+    private TrackReservations reservationsOn(RailwayTrack track) {
+        if (track == cachedTrack && track != null) {
+            return cachedReservations;
+        }
+        TrackReservations on = byTrack.get(track);
+        if (on != null) {
+            cachedTrack = track;
+            cachedReservations = on;
+        }
+        return on;
     }
 
     // ---------------------------------------------------------------- requests
@@ -197,7 +237,7 @@ public final class Interlocking {
      * @return true if free for it
      */
     public boolean isFree(Object owner, TrackRoute route, double fromM, double toM, boolean exclusive) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         // Findings go to a probe, so that asking changes nothing of what the owner's last request met.
         probe.clearRefusal();
         return firstConflict(probe, route, fromM, toM, exclusive, h == null ? probe : h) >= toM - TOLERANCE_M;
@@ -240,7 +280,7 @@ public final class Interlocking {
             }
             double a = Math.max(fromM, leg.startM());
             double b = Math.min(toM, leg.endM());
-            TrackReservations on = byTrack.get(leg.track());
+            TrackReservations on = reservationsOn(leg.track());
             if (b - a > TOLERANCE_M && on != null) {
                 double lo = Math.min(leg.offsetAt(a), leg.offsetAt(b));
                 double hi = Math.max(leg.offsetAt(a), leg.offsetAt(b));
@@ -382,7 +422,7 @@ public final class Interlocking {
      * @return true if anything was released
      */
     public boolean retainAhead(Object owner, TrackRoute route, double rearM) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         if (h == null) {
             return false;
         }
@@ -444,6 +484,10 @@ public final class Interlocking {
      */
     public void releaseAll(Object owner) {
         Holder h = holders.remove(owner);
+        if (owner == cachedOwner) {
+            cachedOwner = null;
+            cachedHolder = null;
+        }
         if (h == null) {
             return;
         }
@@ -467,7 +511,7 @@ public final class Interlocking {
      * @return the end of the reserved stretch, metres along the route ({@code fromM} if nothing is)
      */
     public double reservedUpTo(Object owner, TrackRoute route, double fromM) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         if (h == null) {
             return fromM;
         }
@@ -508,7 +552,7 @@ public final class Interlocking {
      * @param out receives them, each once
      */
     public void blockersOf(Object owner, Set<Object> out) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         if (h != null) {
             for (Object b : h.blockers) {
                 out.add(b);
@@ -521,7 +565,7 @@ public final class Interlocking {
      * @return how many owners were in the way of its last refused (or cut short) request, as {@link #blockersOf}
      */
     public int blockerCount(Object owner) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         return h == null ? 0 : h.blockers.size();
     }
 
@@ -531,7 +575,7 @@ public final class Interlocking {
      * @return the owner that was in the way
      */
     public Object blocker(Object owner, int i) {
-        return holders.get(owner).blockers.get(i);
+        return existingHolder(owner).blockers.get(i);
     }
 
     /**
@@ -541,7 +585,7 @@ public final class Interlocking {
      * @return e.g. {@code "L1 200.0-500.0 m (train 'b')"}, or empty
      */
     public String refusalOf(Object owner) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         return h == null ? "" : h.refusal();
     }
 
@@ -552,7 +596,7 @@ public final class Interlocking {
      * @return true if it holds a reservation
      */
     public boolean holdsAny(Object owner) {
-        Holder h = holders.get(owner);
+        Holder h = existingHolder(owner);
         return h != null && !h.pieces.isEmpty();
     }
 
@@ -565,7 +609,7 @@ public final class Interlocking {
      */
     public List<double[]> reservationsOn(RailwayTrack track, List<Object> owners) {
         List<double[]> out = new ArrayList<>();
-        TrackReservations on = byTrack.get(track);
+        TrackReservations on = reservationsOn(track);
         if (on != null) {
             for (SortedIntervals<Piece> list : List.of(on.blocks, on.forward, on.backward)) {
                 for (int i = 0; i < list.size(); i++) {

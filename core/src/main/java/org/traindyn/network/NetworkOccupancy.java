@@ -28,6 +28,9 @@ public final class NetworkOccupancy {
     private Object lastAhead;
     private Object cachedOwner;
     private Occupant cachedOccupant;
+    /** The track last looked up, with its record (see {@link #slotsOn}). */
+    private RailwayTrack cachedTrack;
+    private Slots cachedSlots;
     private Consumer<Collision> collisionHandler = c -> {
         throw new CollisionException(c);
     };
@@ -215,7 +218,7 @@ public final class NetworkOccupancy {
             if (l.startM() > limit) {
                 break;
             }
-            Slots s = byTrack.get(l.track());
+            Slots s = slotsOn(l.track());
             if (s == null || s.list.size() == 0) {
                 continue;
             }
@@ -319,7 +322,7 @@ public final class NetworkOccupancy {
      * @return true if nobody else covers more than {@link #OVERLAP_TOLERANCE_M} of it
      */
     public boolean isFree(RailwayTrack track, double fromOffsetM, double toOffsetM, Object ignored) {
-        Slots s = byTrack.get(track);
+        Slots s = slotsOn(track);
         if (s == null) {
             return true;
         }
@@ -343,7 +346,7 @@ public final class NetworkOccupancy {
      */
     public List<Object> occupantsOn(RailwayTrack track) {
         List<Object> list = new ArrayList<>();
-        Slots s = byTrack.get(track);
+        Slots s = slotsOn(track);
         for (int j = 0; s != null && j < s.list.size(); j++) {
             Object o = s.list.get(j).occupant.owner;
             if (!containsIdentity(list, o)) {
@@ -361,7 +364,7 @@ public final class NetworkOccupancy {
     public List<Collision> collisions() {
         List<Collision> list = new ArrayList<>();
         for (RailwayTrack t : network.tracks()) {
-            Slots s = byTrack.get(t);
+            Slots s = slotsOn(t);
             for (int i = 0; s != null && i < s.list.size(); i++) {
                 // Sorted by lower end: only the pieces that begin before this one ends can overlap it.
                 Piece a = s.list.get(i);
@@ -429,10 +432,26 @@ public final class NetworkOccupancy {
     }
 
     private Slots slots(RailwayTrack track) {
-        Slots s = byTrack.get(track);
+        Slots s = slotsOn(track);
         if (s == null) {
             s = new Slots(track);
             byTrack.put(track, s);
+        }
+        return s;
+    }
+
+    /**
+     * The occupants' pieces on a track, or null if nobody was ever there (records of tracks are never removed):
+     * the track last asked for is kept at hand, since the trains of a line ask for the same one in turn.
+     */
+    private Slots slotsOn(RailwayTrack track) {
+        if (track == cachedTrack && track != null) {
+            return cachedSlots;
+        }
+        Slots s = byTrack.get(track);
+        if (s != null) {
+            cachedTrack = track;
+            cachedSlots = s;
         }
         return s;
     }
