@@ -47,6 +47,8 @@ public final class MotionPropagator {
     private double probeS;
     /** The length of the partial step whose state the caller's array holds (NaN: other, or changed by a handler). */
     private double heldS;
+    /** The caller's state array of the step under way. */
+    private double[] held;
     private boolean endAccelerationKnown;
     private double endAccelerationMps2;
 
@@ -120,6 +122,7 @@ public final class MotionPropagator {
         }
         probeS = Double.NaN;
         integrator.stepFrom(equation, mode, y, stepS, this.startAccelerationMps2, this.startTractionN);
+        held = y;
         heldS = stepS;
         this.equation = equation;
         this.mode = mode;
@@ -435,8 +438,10 @@ public final class MotionPropagator {
 
         @Override
         public double value(double tau) {
-            System.arraycopy(start, 0, probe, 0, MotionIntegrator.STATE_SIZE);
-            if (tau > 0.0) {
+            // The interval's end is where the caller's state already is (a root finder asks for it when the
+            // crossing lies in the second half): the same partial step, to the bit.
+            System.arraycopy(tau == heldS && tau > 0.0 ? held : start, 0, probe, 0, MotionIntegrator.STATE_SIZE);
+            if (tau > 0.0 && tau != heldS) {
                 integrator.stepFrom(equation, mode, probe, tau, startAccelerationMps2, startTractionN);
             }
             probeS = tau;
