@@ -568,6 +568,8 @@ public final class TrainDynamics {
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
         double stopM = toStop == Double.POSITIVE_INFINITY ? toStop : s0 + toStop;
         c.setStop(stopM, kind, s0, v0);
+        // A follower keeps its run to the next calculation clear of its braking point: no new stop point within.
+        c.setMovingLeadS(kind == Course.StopKind.MOVING && periodKnown ? horizonS : Double.NaN);
         boolean brakingForStopAtStart = c.isBrakingForStop();
         Driver d = driver();
         y[MotionIntegrator.POSITION] = s0;
@@ -707,6 +709,9 @@ public final class TrainDynamics {
         hold[MotionIntegrator.POSITION] = s0;
         hold[MotionIntegrator.SPEED] = v0;
         hold[MotionIntegrator.WORK] = 0.0;
+        if (!Double.isNaN(c.movingLeadS())) {
+            c.setMovingLeadS(periodS);
+        }
         Piece p = d.drive(c, hold, st.requiredMps, Double.POSITIVE_INFINITY, maxStepS);
         c.restoreCommitment(commitment);
         if (p.mode() != DrivingMode.CRUISING || !p.isConstantAcceleration() || p.endSpeedMps() != v0

@@ -33,6 +33,8 @@ class HeadwayTest {
     private static final double LIMIT_KMH = 160.0;
     /** OSRD's standard train brakes at a constant 0.5 m/s², which is also what moving block assumes. */
     private static final double BRAKING_MPS2 = 0.5;
+    /** The period of the calculations, s. */
+    private static final double PERIOD_S = 1.0;
 
     /** Runs a leader departing at 0 s and a follower at gapS; returns {leader's, follower's} running time. */
     private static double[] run(double gapS, boolean signals) {
@@ -58,7 +60,7 @@ class HeadwayTest {
                     TrainDynamics.getInstance().removeTrain(t);
                     times.add(new double[] {sim.time()});
                 }));
-        sim.scheduleCyclic(0.0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        sim.scheduleCyclic(0.0, PERIOD_S, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
         sim.runUntil(3600.0);
         assertEquals(2, times.size(), "both trains ran through");
         return new double[] {times.get(0)[0] - 0.0, times.get(1)[0] - gapS};
@@ -149,15 +151,17 @@ class HeadwayTest {
 
     /**
      * Moving block: the follower at x with speed v needs the leader's rear beyond x + margin +
-     * v²/(2·b) (it plans to stand behind where the leader's rear is now): H ≥ t(x + L + m + v²/2b) − t(x),
-     * until the leader has left at the end.
+     * v²/(2·b) (it plans to stand behind where the leader's rear is now), and, planned once a period (1 s)
+     * against the rear as it is then, beyond the run to the next calculation at that speed as well:
+     * H ≥ t(x + L + m + v·T + v²/2b) − t(x), until the leader has left at the end.
      */
     private static double analyticMovingBlock(Trajectory tr) {
         double worst = 0.0;
         double leaves = timeAt(tr, LINE_M);
         for (double x = LENGTH_M; x < LINE_M; x += 1.0) {
             double v = speedAt(tr, x);
-            double need = x + LENGTH_M + RailModel.DEFAULT_SAFETY_MARGIN_M + v * v / (2.0 * BRAKING_MPS2);
+            double need = x + LENGTH_M + RailModel.DEFAULT_SAFETY_MARGIN_M + v * PERIOD_S
+                    + v * v / (2.0 * BRAKING_MPS2);
             double release = need >= LINE_M ? leaves : timeAt(tr, need);
             worst = Math.max(worst, release - timeAt(tr, x));
         }

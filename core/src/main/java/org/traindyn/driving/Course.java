@@ -95,6 +95,7 @@ public final class Course {
     private double stopM = Double.POSITIVE_INFINITY;
     private BrakingCurve stopCurve;
     private StopKind stopKind = StopKind.EXACT;
+    private double movingLeadS = Double.NaN;
     private final BrakingCurve.Analytic movingStop = new BrakingCurve.Analytic(0.0, 0.0, 1.0);
     private BrakingCurve.Numeric fixedStop;
     private BrakingCurve.Shifted uniformStop;
@@ -628,6 +629,22 @@ public final class Course {
 
     StopKind stopKind() {
         return stopKind;
+    }
+
+    /**
+     * How long the train runs on its present plan before it is planned again against the stop point as it will
+     * then be, for a {@link StopKind#MOVING} stop (the rear of the train ahead): the driver keeps that long's
+     * run at its speed clear of the braking point, so that the plan needs no new stop point within it.
+     *
+     * @param seconds the lead, s, &gt; 0; NaN for the driver's own (half a second)
+     */
+    public void setMovingLeadS(double seconds) {
+        movingLeadS = seconds;
+    }
+
+    /** @return the lead set with {@link #setMovingLeadS}, s, or NaN */
+    public double movingLeadS() {
+        return movingLeadS;
     }
 
     /**

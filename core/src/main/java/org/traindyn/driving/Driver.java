@@ -39,13 +39,21 @@ public final class Driver {
     private static final double RELEASE_FRACTION = 0.5;
     /**
      * A train begins braking for a stop point that moves once its braking point is this close, s: a follower on
-     * moving block ({@link Course.StopKind#MOVING}), planned again as the rear ahead moves on, half a second (it
-     * brakes a little earlier and more gently, and is planned far less often within a period: the SUMO scenario
-     * 1.4–1.9 times cheaper than with 0.1 s); for a host that keeps one acceleration per period, 0.1 s.
+     * moving block ({@link Course.StopKind#MOVING}) whose lead is not set ({@link Course#setMovingLeadS}; the
+     * dynamics sets it to the time to the next calculation once the period is known), half a second; for a
+     * host that keeps one acceleration per period, 0.1 s.
      */
     private static final double MOVING_LEAD_S = 0.5;
     /** See {@link #MOVING_LEAD_S}: for a host that keeps one acceleration per period, s. */
     private static final double COARSE_LEAD_S = 0.1;
+    /**
+     * A follower this close in speed to the curve of its lead, as a share of its speed, is on it and holds its
+     * speed (see {@link #onMovingLeadCurve}): a leader that ran a little faster than it over the period leaves it
+     * 1e-8 to 1e-2 of its speed below the curve, and half of its plans were accelerations of under 10 ms to gain
+     * a few mm/s (the SUMO scenario: 1e-6 of the speed 5.5 s of thread CPU, 1e-4 4.2 s, 1e-3 3.5 s; the last
+     * exit 20,741, 20,742 and 20,747 s). A ten-thousandth (3 mm/s at 30 m/s) is not worth full traction.
+     */
+    private static final double LEAD_CURVE_BAND = 1e-4;
     /**
      * At full traction a train within this share of its balancing speed (its acceleration times the time
      * constant) runs on at constant speed.
@@ -149,7 +157,18 @@ public final class Driver {
                     piece.ending = Piece.Ending.EFFORT_CORNER;
                     return MotionEvent.Action.RESET_STATE;
                 });
-        this.toLimit = new MotionEvent[] {breakpoint, limit, brakingPoint, cornerBelow, cornerAbove};
+        // A follower with a lead set stops accelerating where running on at its speed for the lead would just
+        // bring it to its braking point (elsewhere the function stays negative: no event).
+        MotionEvent leadPoint = MotionEvent.when("braking point a lead ahead", (s, v) -> {
+            BrakingCurve curve = course.stopCurve();
+            double lead = course.movingLeadS();
+            return curve == null || course.stopKind() != Course.StopKind.MOVING || Double.isNaN(lead) ? -1.0
+                    : v - curve.speedAt(s + lead * v);
+        }, null, (e, y) -> {
+            piece.ending = Piece.Ending.BRAKING_POINT;
+            return MotionEvent.Action.STOP;
+        });
+        this.toLimit = new MotionEvent[] {breakpoint, limit, brakingPoint, cornerBelow, cornerAbove, leadPoint};
         this.brakingToLimit = new MotionEvent[] {breakpoint, limit};
         this.watchCurves = new MotionEvent[] {breakpoint, brakingPoint};
         this.onlyBreakpoints = new MotionEvent[] {breakpoint};
@@ -205,6 +224,10 @@ public final class Driver {
         // chainages are thousands of kilometres a braking point is located only to the resolution of positions, so
         // that the train may stand that much before it (seed 29482, 5.9e-5 m before a stop at 3006.9 km: 2.3e-8 m/s
         // short of the curve, then a thousand accelerations of no distance before the curve was met).
+        if (v > 0.0 && v < limit - EPS_SPEED && onMovingLeadCurve(s, v)
+                && v < Math.min(c.envelopeAt(s), c.envelopeAt(s + Course.rounding(s))) - EPS_SPEED) {
+            return hold(y, v, maxDurationS, h);
+        }
         if (v > 0.0 && (v >= Math.min(c.envelopeAt(s), c.envelopeAt(s + Course.rounding(s))) - EPS_SPEED
                 || nearMovingBrakingPoint(s, v))) {
             if (nearMovingBrakingPoint(s, v)) {
@@ -246,19 +269,43 @@ public final class Driver {
     }
 
     /**
-     * Whether the braking point for a stop point that moves (the rear of the train ahead) lies less
-     * than {@link #MOVING_LEAD_S} ahead ({@link #COARSE_LEAD_S} for a host that keeps one acceleration per
-     * period). A follower at its braking distance behind a leader at the same speed meets that point again at
-     * every plan, a hair further on: it begins braking now (more gently than its brakes guarantee, since it is
-     * still below the curve) instead of planning ever shorter cruises.
+     * Whether the braking point for a stop point that moves (the rear of the train ahead) lies less than the
+     * lead ahead (the lead set on the course, else {@link #MOVING_LEAD_S}; {@link #COARSE_LEAD_S} for a host that
+     * keeps one acceleration per period) at the present speed. A follower at its braking distance behind a leader
+     * at the same speed meets that point again at every plan, a hair further on: it begins braking now (more
+     * gently than its brakes guarantee, since it is still below the curve) instead of planning ever shorter
+     * cruises; with the lead set to the time to the next calculation, a follower on the curve of its lead holds
+     * its speed instead ({@link #onMovingLeadCurve}), and one below it accelerates to it.
      */
     private boolean nearMovingBrakingPoint(double s, double v) {
         BrakingCurve curve = course.stopCurve();
         if (curve == null || course.stopKind() == Course.StopKind.EXACT || !(v > 0.0)) {
             return false;
         }
-        double lead = v * (course.stopKind() == Course.StopKind.MOVING ? MOVING_LEAD_S : COARSE_LEAD_S);
+        double lead = v * leadS();
         return s + lead < course.stopM() && v >= curve.speedAt(s + lead) - EPS_SPEED;
+    }
+
+    private double leadS() {
+        if (course.stopKind() != Course.StopKind.MOVING) {
+            return COARSE_LEAD_S;
+        }
+        double set = course.movingLeadS();
+        return Double.isNaN(set) ? MOVING_LEAD_S : set;
+    }
+
+    /**
+     * Whether a follower whose lead is set ({@link Course#setMovingLeadS}) is on the curve of its lead: running
+     * on at its speed for the lead brings it to its braking point, no sooner. It holds that speed.
+     */
+    private boolean onMovingLeadCurve(double s, double v) {
+        BrakingCurve curve = course.stopCurve();
+        if (curve == null || course.stopKind() != Course.StopKind.MOVING || Double.isNaN(course.movingLeadS())
+                || !(v > 0.0)) {
+            return false;
+        }
+        double lead = v * course.movingLeadS();
+        return s + lead < course.stopM() && Math.abs(v - curve.speedAt(s + lead)) <= LEAD_CURVE_BAND * v;
     }
 
     /**
