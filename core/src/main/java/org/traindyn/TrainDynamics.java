@@ -44,6 +44,12 @@ public final class TrainDynamics {
     private static final int MAX_PIECES_PER_PLAN = 100_000;
     /** More pieces of no time in a row than a change of mode takes: the plan has reached its end. */
     private static final int MAX_IDLE_PIECES = 8;
+    /**
+     * The longest a moving-block follower keeps its run clear of its braking point, s: the time to the next
+     * calculation up to this (a longer period would keep followers far apart); with a longer period it is planned
+     * again within it, at its braking point.
+     */
+    private static final double MAX_FOLLOWING_LEAD_S = 1.0;
 
     private static final ThreadLocal<TrainDynamics> OUTSIDE_SIMULATION = ThreadLocal.withInitial(TrainDynamics::new);
 
@@ -569,7 +575,8 @@ public final class TrainDynamics {
         double stopM = toStop == Double.POSITIVE_INFINITY ? toStop : s0 + toStop;
         c.setStop(stopM, kind, s0, v0);
         // A follower keeps its run to the next calculation clear of its braking point: no new stop point within.
-        c.setMovingLeadS(kind == Course.StopKind.MOVING && periodKnown ? horizonS : Double.NaN);
+        c.setMovingLeadS(kind == Course.StopKind.MOVING && periodKnown ? Math.min(horizonS, MAX_FOLLOWING_LEAD_S)
+                : Double.NaN);
         boolean brakingForStopAtStart = c.isBrakingForStop();
         Driver d = driver();
         y[MotionIntegrator.POSITION] = s0;
@@ -710,7 +717,7 @@ public final class TrainDynamics {
         hold[MotionIntegrator.SPEED] = v0;
         hold[MotionIntegrator.WORK] = 0.0;
         if (!Double.isNaN(c.movingLeadS())) {
-            c.setMovingLeadS(periodS);
+            c.setMovingLeadS(Math.min(periodS, MAX_FOLLOWING_LEAD_S));
         }
         Piece p = d.drive(c, hold, st.requiredMps, Double.POSITIVE_INFINITY, maxStepS);
         c.restoreCommitment(commitment);

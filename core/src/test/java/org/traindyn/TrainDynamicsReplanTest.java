@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.traindyn.blocks.TrainDispose;
 import org.traindyn.blocks.TrainMoveTo;
 import org.traindyn.blocks.TrainSource;
@@ -38,12 +40,16 @@ class TrainDynamicsReplanTest {
         final List<Double> exits = new ArrayList<>();
 
         TwoTrains() {
+            this(150.0, 1.0);
+        }
+
+        TwoTrains(double gapS, double periodS) {
             RailwayNetwork net = new RailwayNetwork();
             RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
             RailModel model = RailModel.create(sim, net);
             TrainSource<DynTrain> source = new TrainSource<>(model, "source",
                     () -> new DynTrain(model, "t" + trains.size(), TestTrains.osrdStandard()))
-                    .entry(line, 400.0, Direction.FORWARD).arrivalTimes(0.0, 150.0)
+                    .entry(line, 400.0, Direction.FORWARD).arrivalTimes(0.0, gapS)
                     .onExit(t -> {
                         trains.add(t);
                         TrainDynamics.getInstance().addTrain(t);
@@ -54,7 +60,7 @@ class TrainDynamicsReplanTest {
                         TrainDynamics.getInstance().removeTrain(t);
                         exits.add(sim.time());
                     }));
-            sim.scheduleCyclic(0.0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+            sim.scheduleCyclic(0.0, periodS, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
         }
 
         long plansUntil(double timeS) {
@@ -83,6 +89,42 @@ class TrainDynamicsReplanTest {
         assertTrue(during <= 50, "plans over 600 s of two trains holding: " + during);
         run.plansUntil(3600.0);
         assertEquals(2, run.exits.size(), "both ran through");
+    }
+
+    /**
+     * A follower closing up on a leader that holds 30 m/s ends up holding 30 m/s itself, its braking distance
+     * (30² / (2 · 0.5) = 900 m) and the run to the next calculation (30 m at a period of 1 s, at most 1 s's run
+     * with longer periods) short of its stop point behind the leader, planned once a period and never braking.
+     */
+    @ParameterizedTest
+    @ValueSource(doubles = {1.0, 5.0})
+    void aFollowerBehindALeaderAtConstantSpeedHoldsItsSpeedAtItsBrakingDistanceAndOneRun(double periodS) {
+        TwoTrains run = new TwoTrains(40.0, periodS);
+        run.plansUntil(600.0);
+        DynTrain follower = run.trains.get(1);
+        long before = run.plansUntil(600.0);
+        double minSpeed = Double.POSITIVE_INFINITY;
+        double maxSpeed = 0.0;
+        for (double t = 600.0 + periodS; t <= 900.0; t += periodS) {
+            run.plansUntil(t);
+            assertTrue(follower.getDistanceToStop() < follower.getDistanceToStopTarget() - 1.0, "it follows");
+            assertTrue(follower.getMode() != DrivingMode.BRAKING, "it never brakes, at " + t + " s");
+            minSpeed = Math.min(minSpeed, follower.getSpeed());
+            maxSpeed = Math.max(maxSpeed, follower.getSpeed());
+        }
+        long plans = run.plansUntil(900.0) - before;
+        double braking = REQUIRED_MPS * REQUIRED_MPS / (2.0 * 0.5);
+        System.out.printf(java.util.Locale.ROOT, "period %.0f s: follower %.6f-%.6f m/s, %.3f m to its stop point,"
+                + " %d plans%n", periodS, minSpeed, maxSpeed, follower.getDistanceToStop(), plans);
+        // It holds where it is within a ten-thousandth of its speed of the curve of its lead (Driver.LEAD_CURVE_BAND):
+        // at most 3 mm/s slower than the leader, and 3 mm/s · (v / b + 1 s) = 0.18 m further back.
+        assertEquals(REQUIRED_MPS, minSpeed, 1e-4 * REQUIRED_MPS, "the leader's speed");
+        assertTrue(maxSpeed <= REQUIRED_MPS + 1e-9, "never above its required speed");
+        double lead = Math.min(periodS, 1.0);
+        assertEquals(braking + REQUIRED_MPS * lead + 0.09, follower.getDistanceToStop(), 0.09);
+        // Both trains: 311 plans in 300 s at a period of 1 s; 360 at 5 s, the follower planned again within the
+        // period at its braking point about once a second (the lead is at most 1 s).
+        assertTrue(plans <= 1.25 * 300.0 / lead, "about one plan a period, or a second: " + plans);
     }
 
     @Test
