@@ -427,15 +427,17 @@ public final class Interlocking {
             return false;
         }
         boolean released = false;
+        int fromLeg = route.legIndexAt(clampToRoute(route, rearM));
         for (int k = h.pieces.size() - 1; k >= 0; k--) {
             Piece p = h.pieces.get(k);
             double keepLo = Double.POSITIVE_INFINITY;
             double keepHi = Double.NEGATIVE_INFINITY;
-            for (int i = route.legIndexAt(clampToRoute(route, rearM)); i < route.legCount(); i++) {
-                TrackRoute.Leg leg = route.leg(i);
-                if (leg.track() != p.track) {
+            // Only the legs on the piece's track, from the rear on: a long route has many others.
+            for (int i : route.legsOn(p.track)) {
+                if (i < fromLeg) {
                     continue;
                 }
+                TrackRoute.Leg leg = route.leg(i);
                 double a = Math.max(rearM, leg.startM());
                 double lo = Math.min(leg.offsetAt(a), leg.offsetAt(leg.endM()));
                 double hi = Math.max(leg.offsetAt(a), leg.offsetAt(leg.endM()));

@@ -1,8 +1,11 @@
 package org.traindyn.network;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Collections;
+import java.util.IdentityHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Locale;
 import java.util.StringJoiner;
 
@@ -19,6 +22,9 @@ public final class TrackRoute {
     private final double lengthM;
     private final double startDistanceM;
     private final double endDistanceM;
+    /** The legs on each track, built when first asked for (the route itself never changes). */
+    private Map<RailwayTrack, int[]> legsByTrack;
+    private static final int[] NO_LEGS = new int[0];
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM) {
         int n = tracks.size();
@@ -131,6 +137,27 @@ public final class TrackRoute {
      */
     public Leg leg(int i) {
         return legs.get(i);
+    }
+
+    /**
+     * The legs that run on a track, in route order (one, or more on a route that comes back to it).
+     *
+     * @param track a track
+     * @return their indices, ascending; empty if the route does not run on it (a shared array: not to be changed)
+     */
+    public int[] legsOn(RailwayTrack track) {
+        if (legsByTrack == null) {
+            Map<RailwayTrack, int[]> map = new IdentityHashMap<>();
+            for (Leg l : legs) {
+                int[] before = map.get(l.track);
+                int[] now = before == null ? new int[1] : Arrays.copyOf(before, before.length + 1);
+                now[now.length - 1] = l.index;
+                map.put(l.track, now);
+            }
+            legsByTrack = map;
+        }
+        int[] found = legsByTrack.get(track);
+        return found == null ? NO_LEGS : found;
     }
 
     /** @return the first leg */

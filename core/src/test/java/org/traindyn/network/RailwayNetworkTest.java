@@ -1,5 +1,6 @@
 package org.traindyn.network;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
@@ -104,6 +105,11 @@ class RailwayNetworkTest {
         assertThrows(IllegalArgumentException.class, () -> r.positionAt(r.length() + 1));
         IllegalArgumentException notOn = assertThrows(IllegalArgumentException.class, () -> r.distanceOf(st.p1, 0));
         assertTrue(notOn.getMessage().contains("'P1'"), notOn.getMessage());
+        // The legs on each track, which the release of reservations behind a train looks at.
+        assertArrayEquals(new int[] {0}, r.legsOn(st.l1));
+        assertArrayEquals(new int[] {1}, r.legsOn(st.p3));
+        assertArrayEquals(new int[] {2}, r.legsOn(st.l2));
+        assertArrayEquals(new int[0], r.legsOn(st.p1), "a track the route does not run on");
     }
 
     @Test
