@@ -706,8 +706,10 @@ public class Train {
             next = Math.min(next, motion.endS);
         }
         if (onArrival != null && !stopsAtTarget) {
+            // At the target now (a re-plan at the instant the head gets there, before the milestone that was
+            // due then): the milestone is now, so that the arrival is not left to the next supervision.
             double reach = motion.timeAtPosition(targetM);
-            if (reach > now) {
+            if (reach >= now) {
                 next = Math.min(next, reach);
             }
         }
@@ -725,9 +727,11 @@ public class Train {
         }
         double now = model.time();
         double s = headAt(now);
+        // Running on, the head is there when the motion says it gets there (the milestone's own time), whatever
+        // the rounding of the position then.
         boolean arrived = stopsAtTarget
                 ? motion.speedAt(now) == 0.0 && Math.abs(targetM - s) <= ARRIVAL_TOLERANCE_M
-                : s >= targetM - EPS_M;
+                : s >= targetM - EPS_M || motion.timeAtPosition(targetM) <= now;
         if (arrived) {
             Runnable r = onArrival;
             onArrival = null;
