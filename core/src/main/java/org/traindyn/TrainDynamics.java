@@ -344,14 +344,16 @@ public final class TrainDynamics {
 
     /**
      * Asks for a re-plan of a registered train whose movement authority has grown, unless it holds its speed on a
-     * cruise that nothing can end before the next calculation: a stop point further away only lengthens such a
-     * cruise, and the next calculation checks the hold again.
+     * cruise that nothing can end before the next calculation, or holds as a follower on the curve of its lead: a
+     * stop point further away only lengthens such a cruise, and the next calculation checks the hold again.
      *
      * @param train the train (ignored if not registered)
      */
     void authorityGrew(TrainHost train) {
         TrainState st = states.get(train);
-        if (st != null && !(st.holding && lastCalculationS + periodS <= st.holdUntilS - 1e-9)) {
+        // A follower holding on the curve of its lead keeps its plan to the next calculation as well: a rear ahead
+        // that has run on only leaves it more room, and it is planned against the rear once a period.
+        if (st != null && !(st.holding && (st.leadHold || lastCalculationS + periodS <= st.holdUntilS - 1e-9))) {
             train.requestReplanS(0.0);
         }
     }
@@ -726,6 +728,7 @@ public final class TrainDynamics {
             return;
         }
         st.holding = true;
+        st.leadHold = onRoute && !Double.isNaN(c.movingLeadS());
         st.holdSinceS = time;
         st.holdUntilS = time + p.durationS();
         st.holdSpeedMps = v0;
@@ -748,7 +751,8 @@ public final class TrainDynamics {
             return false;
         }
         TrainHost train = st.train;
-        if (time + horizonS > st.holdUntilS - 1e-9 || st.holdCourseVersion != featuresVersion
+        boolean cruiseEnds = time + horizonS > st.holdUntilS - 1e-9;
+        if ((cruiseEnds && !st.leadHold) || st.holdCourseVersion != featuresVersion
                 || train.trainCharacteristics() != st.courseCharacteristics || st.handedOver) {
             return false;
         }
@@ -778,9 +782,22 @@ public final class TrainDynamics {
         double toStop = train.stopDistanceM();
         double toTarget = train.stopTargetDistanceM();
         double slack = 1e-9 * Math.max(1.0, Math.abs(s));
-        if (!(toStop + travelled >= st.holdStopM - slack) || !(toTarget + travelled >= st.holdTargetM - slack)
-                || (toStop < toTarget - 1e-6) != (st.holdStopM < st.holdTargetM - 1e-6)) {
-            return false;
+        boolean nearer = !(toStop + travelled >= st.holdStopM - slack) || !(toTarget + travelled >= st.holdTargetM - slack)
+                || (toStop < toTarget - 1e-6) != (st.holdStopM < st.holdTargetM - 1e-6);
+        if (cruiseEnds || nearer) {
+            // A follower on the curve of its lead: the rear ahead has run on about as far as it has. It holds on
+            // if a plan now would give it the same cruise through the period (on the curve of its lead, no
+            // breakpoint within the run), which the driver decides as a plan would.
+            if (!st.leadHold || Double.isNaN(st.holdFromM) || !periodKnown || !(toStop < toTarget - 1e-6)) {
+                return false;
+            }
+            Course c = st.course;
+            c.setStop(s + toStop, Course.StopKind.MOVING, s, v);
+            c.setMovingLeadS(Math.min(horizonS, MAX_FOLLOWING_LEAD_S));
+            if (!driver().holdsOnMovingLeadCurve(c, s, v, st.requiredMps, horizonS)) {
+                return false;
+            }
+            st.holdUntilS = time + horizonS;
         }
         st.mode = DrivingMode.CRUISING;
         st.lastTimeS = time;
@@ -987,6 +1004,8 @@ public final class TrainDynamics {
         double holdStopM;
         double holdTargetM;
         long holdCourseVersion;
+        /** True while the hold is a follower's on the curve of its lead (see {@link #stillHolds}). */
+        boolean leadHold;
         /** When the last plan was made (NaN: none to compare with), and from what. */
         double plannedAtS = Double.NaN;
         Object plannedRoute;

@@ -94,7 +94,8 @@ class TrainDynamicsReplanTest {
     /**
      * A follower closing up on a leader that holds 30 m/s ends up holding 30 m/s itself, its braking distance
      * (30² / (2 · 0.5) = 900 m) and the run to the next calculation (30 m at a period of 1 s, at most 1 s's run
-     * with longer periods) short of its stop point behind the leader, planned once a period and never braking.
+     * with longer periods) short of its stop point behind the leader, never braking, and left alone while the rear
+     * ahead runs on as it does.
      */
     @ParameterizedTest
     @ValueSource(doubles = {1.0, 5.0})
@@ -122,9 +123,11 @@ class TrainDynamicsReplanTest {
         assertTrue(maxSpeed <= REQUIRED_MPS + 1e-9, "never above its required speed");
         double lead = Math.min(periodS, 1.0);
         assertEquals(braking + REQUIRED_MPS * lead + 0.09, follower.getDistanceToStop(), 0.09);
-        // Both trains: 311 plans in 300 s at a period of 1 s; 360 at 5 s, the follower planned again within the
-        // period at its braking point about once a second (the lead is at most 1 s).
-        assertTrue(plans <= 1.25 * 300.0 / lead, "about one plan a period, or a second: " + plans);
+        // Both trains: at a period of 1 s the follower's hold on the curve of its lead is kept from period to period
+        // while the rear ahead runs on as it does (13 plans in 300 s; 311 when it was planned every period); at
+        // 5 s it is planned again within the period at its braking point about once a second (the lead is at most
+        // 1 s): 360.
+        assertTrue(plans <= (periodS <= 1.0 ? 20 : 1.25 * 300.0), "plans of both trains over 300 s: " + plans);
     }
 
     @Test

@@ -295,6 +295,47 @@ public final class Driver {
     }
 
     /**
+     * Whether a plan from a state would begin with a cruise at its speed that lasts for a run: a follower whose
+     * lead is set on the course, uncommitted, below its braking curves, with no breakpoint of the course within the
+     * run at that speed, and either below its limit on the curve of its lead (see {@link #onMovingLeadCurve}) or at
+     * its limit with its braking point more than the lead's run ahead.
+     *
+     * @param c the train's course, its stop point and lead set
+     * @param positionM head position on the course, m
+     * @param speedMps speed, m/s
+     * @param speedCapMps the speed the driver is told not to exceed, m/s
+     * @param runS how long the cruise must last, s
+     * @return true if {@link #drive} would hold that speed for the run
+     */
+    public boolean holdsOnMovingLeadCurve(Course c, double positionM, double speedMps, double speedCapMps,
+                                          double runS) {
+        this.course = c;
+        double s = c.snapToBreakpoint(positionM);
+        double v = speedMps;
+        // A run longer than the lead reaches the braking point, and the plan's cruise would end there.
+        if (!(v > 0.0) || s != positionM || c.committedTo() != Course.NO_COMMITMENT || c.isLanding()
+                || c.stopM() - s <= Course.rounding(c.stopM()) || Double.isNaN(c.movingLeadS())
+                || !(runS <= c.movingLeadS()) || c.stopKind() != Course.StopKind.MOVING) {
+            return false;
+        }
+        c.locate(s);
+        double limit = Math.min(c.limitAt(s), speedCapMps);
+        // No breakpoint within the run, and its end short of every braking curve (they only fall towards their
+        // targets between breakpoints): the cruise lasts the run, and never passes a braking point.
+        double end = s + v * runS;
+        if (!(c.nextBreakpointAfter(s) > end)
+                || !(v < Math.min(c.envelopeAt(s), c.envelopeAt(s + Course.rounding(s))) - EPS_SPEED)
+                || !(v < c.envelopeAt(end) - EPS_SPEED)) {
+            return false;
+        }
+        if (v < limit - EPS_SPEED) {
+            return onMovingLeadCurve(s, v);
+        }
+        // At the limit: held as long as its braking point lies more than the lead's run ahead.
+        return v <= limit + EPS_SPEED && !nearMovingBrakingPoint(s, v);
+    }
+
+    /**
      * Whether a follower whose lead is set ({@link Course#setMovingLeadS}) is on the curve of its lead: running
      * on at its speed for the lead brings it to its braking point, no sooner. It holds that speed.
      */
