@@ -22,8 +22,11 @@ public final class TrackRoute {
     private final double lengthM;
     private final double startDistanceM;
     private final double endDistanceM;
-    /** The legs on each track, built when first asked for (the route itself never changes). */
-    private Map<RailwayTrack, int[]> legsByTrack;
+    /**
+     * The legs on each track, built when first asked for (the route itself never changes); volatile, so that a
+     * route shared by simulations on several threads only ever shows a whole map.
+     */
+    private volatile Map<RailwayTrack, int[]> legsByTrack;
     private static final int[] NO_LEGS = new int[0];
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM) {
@@ -143,11 +146,12 @@ public final class TrackRoute {
      * The legs that run on a track, in route order (one, or more on a route that comes back to it).
      *
      * @param track a track
-     * @return their indices, ascending; empty if the route does not run on it (a shared array: not to be changed)
+     * @return their indices, ascending; empty if the route does not run on it (the route's own array: read only)
      */
-    public int[] legsOn(RailwayTrack track) {
-        if (legsByTrack == null) {
-            Map<RailwayTrack, int[]> map = new IdentityHashMap<>();
+    int[] legsOn(RailwayTrack track) {
+        Map<RailwayTrack, int[]> map = legsByTrack;
+        if (map == null) {
+            map = new IdentityHashMap<>();
             for (Leg l : legs) {
                 int[] before = map.get(l.track);
                 int[] now = before == null ? new int[1] : Arrays.copyOf(before, before.length + 1);
@@ -156,7 +160,7 @@ public final class TrackRoute {
             }
             legsByTrack = map;
         }
-        int[] found = legsByTrack.get(track);
+        int[] found = map.get(track);
         return found == null ? NO_LEGS : found;
     }
 
