@@ -743,8 +743,10 @@ public final class TrainDynamics {
      * holds exactly that speed on the same course with the same required speed, the period ends before
      * the cruise could end, and its stop point and stop target have come no nearer (they only move
      * away, as a train ahead runs on or an authority grows; what moves them nearer ends the hold). Its
-     * plan would then be the same cruise again, so it keeps the motion it has. The state of the last
-     * calculation is brought up to now, as a calculation would leave it.
+     * plan would then be the same cruise again, so it keeps the motion it has. A follower holding on the curve
+     * of its lead holds on as long as the driver finds that a plan would give it that cruise through the period
+     * ({@link Driver#holdsOnMovingLeadCurve}). The state of the last calculation is brought up to now, as a
+     * calculation would leave it.
      */
     private boolean stillHolds(TrainState st, double time, double horizonS) {
         if (!st.holding) {

@@ -24,14 +24,9 @@ public final class Interlocking {
 
     private final RailwayNetwork network;
     private final NetworkOccupancy occupancy;
-    private final Map<Object, Holder> holders = new IdentityHashMap<>();
-    private final Map<RailwayTrack, TrackReservations> byTrack = new IdentityHashMap<>();
+    private final IdentityRecords<Object, Holder> holders = new IdentityRecords<>();
+    private final IdentityRecords<RailwayTrack, TrackReservations> byTrack = new IdentityRecords<>();
     private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
-    /** The owner and the track last looked up, with their records (see {@link #existingHolder}). */
-    private Object cachedOwner;
-    private Holder cachedHolder;
-    private RailwayTrack cachedTrack;
-    private TrackReservations cachedReservations;
     /** Notes what {@link #isFree} meets, reused (it holds nothing). */
     private final Holder probe = new Holder(this);
 
@@ -145,42 +140,7 @@ public final class Interlocking {
     }
 
     private Holder holder(Object owner) {
-        if (owner == cachedOwner && owner != null) {
-            return cachedHolder;
-        }
-        Holder h = holders.computeIfAbsent(Objects.requireNonNull(owner, "owner"), Holder::new);
-        cachedOwner = owner;
-        cachedHolder = h;
-        return h;
-    }
-
-    /**
-     * The record of an owner, or null: the last one asked for is kept at hand, since a train asks for itself
-     * several times in a row (release behind, reserve ahead, look for conflicts).
-     */
-    private Holder existingHolder(Object owner) {
-        if (owner == cachedOwner && owner != null) {
-            return cachedHolder;
-        }
-        Holder h = holders.get(owner);
-        if (h != null) {
-            cachedOwner = owner;
-            cachedHolder = h;
-        }
-        return h;
-    }
-
-    /** The reservations on a track, or null if none was ever made there (records of tracks are never removed). */
-    private TrackReservations reservationsOn(RailwayTrack track) {
-        if (track == cachedTrack && track != null) {
-            return cachedReservations;
-        }
-        TrackReservations on = byTrack.get(track);
-        if (on != null) {
-            cachedTrack = track;
-            cachedReservations = on;
-        }
-        return on;
+        return holders.computeIfAbsent(Objects.requireNonNull(owner, "owner"), Holder::new);
     }
 
     // ---------------------------------------------------------------- requests
@@ -237,7 +197,7 @@ public final class Interlocking {
      * @return true if free for it
      */
     public boolean isFree(Object owner, TrackRoute route, double fromM, double toM, boolean exclusive) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         // Findings go to a probe, so that asking changes nothing of what the owner's last request met.
         probe.clearRefusal();
         return firstConflict(probe, route, fromM, toM, exclusive, h == null ? probe : h) >= toM - TOLERANCE_M;
@@ -280,7 +240,7 @@ public final class Interlocking {
             }
             double a = Math.max(fromM, leg.startM());
             double b = Math.min(toM, leg.endM());
-            TrackReservations on = reservationsOn(leg.track());
+            TrackReservations on = byTrack.get(leg.track());
             if (b - a > TOLERANCE_M && on != null) {
                 double lo = Math.min(leg.offsetAt(a), leg.offsetAt(b));
                 double hi = Math.max(leg.offsetAt(a), leg.offsetAt(b));
@@ -422,7 +382,7 @@ public final class Interlocking {
      * @return true if anything was released
      */
     public boolean retainAhead(Object owner, TrackRoute route, double rearM) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         if (h == null) {
             return false;
         }
@@ -486,10 +446,6 @@ public final class Interlocking {
      */
     public void releaseAll(Object owner) {
         Holder h = holders.remove(owner);
-        if (owner == cachedOwner) {
-            cachedOwner = null;
-            cachedHolder = null;
-        }
         if (h == null) {
             return;
         }
@@ -513,7 +469,7 @@ public final class Interlocking {
      * @return the end of the reserved stretch, metres along the route ({@code fromM} if nothing is)
      */
     public double reservedUpTo(Object owner, TrackRoute route, double fromM) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         if (h == null) {
             return fromM;
         }
@@ -554,7 +510,7 @@ public final class Interlocking {
      * @param out receives them, each once
      */
     public void blockersOf(Object owner, Set<Object> out) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         if (h != null) {
             for (Object b : h.blockers) {
                 out.add(b);
@@ -567,7 +523,7 @@ public final class Interlocking {
      * @return how many owners were in the way of its last refused (or cut short) request, as {@link #blockersOf}
      */
     public int blockerCount(Object owner) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         return h == null ? 0 : h.blockers.size();
     }
 
@@ -577,7 +533,7 @@ public final class Interlocking {
      * @return the owner that was in the way
      */
     public Object blocker(Object owner, int i) {
-        return existingHolder(owner).blockers.get(i);
+        return holders.get(owner).blockers.get(i);
     }
 
     /**
@@ -587,7 +543,7 @@ public final class Interlocking {
      * @return e.g. {@code "L1 200.0-500.0 m (train 'b')"}, or empty
      */
     public String refusalOf(Object owner) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         return h == null ? "" : h.refusal();
     }
 
@@ -598,7 +554,7 @@ public final class Interlocking {
      * @return true if it holds a reservation
      */
     public boolean holdsAny(Object owner) {
-        Holder h = existingHolder(owner);
+        Holder h = holders.get(owner);
         return h != null && !h.pieces.isEmpty();
     }
 
@@ -611,7 +567,7 @@ public final class Interlocking {
      */
     public List<double[]> reservationsOn(RailwayTrack track, List<Object> owners) {
         List<double[]> out = new ArrayList<>();
-        TrackReservations on = reservationsOn(track);
+        TrackReservations on = byTrack.get(track);
         if (on != null) {
             for (SortedIntervals<Piece> list : List.of(on.blocks, on.forward, on.backward)) {
                 for (int i = 0; i < list.size(); i++) {

@@ -2,10 +2,8 @@ package org.traindyn.network;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.Objects;
 import java.util.function.Consumer;
 
@@ -23,14 +21,9 @@ public final class NetworkOccupancy {
     public static final double OVERLAP_TOLERANCE_M = 1e-6;
 
     private final RailwayNetwork network;
-    private final Map<Object, Occupant> byOwner = new IdentityHashMap<>();
-    private final Map<RailwayTrack, Slots> byTrack = new IdentityHashMap<>();
+    private final IdentityRecords<Object, Occupant> byOwner = new IdentityRecords<>();
+    private final IdentityRecords<RailwayTrack, Slots> byTrack = new IdentityRecords<>();
     private Object lastAhead;
-    private Object cachedOwner;
-    private Occupant cachedOccupant;
-    /** The track last looked up, with its record (see {@link #slotsOn}). */
-    private RailwayTrack cachedTrack;
-    private Slots cachedSlots;
     private Consumer<Collision> collisionHandler = c -> {
         throw new CollisionException(c);
     };
@@ -138,10 +131,6 @@ public final class NetworkOccupancy {
         if (occ == null) {
             throw new IllegalArgumentException(occupant + " does not occupy the network; nothing to release");
         }
-        if (cachedOwner == occupant) {
-            cachedOwner = null;
-            cachedOccupant = null;
-        }
         occ.clear();
     }
 
@@ -218,7 +207,7 @@ public final class NetworkOccupancy {
             if (l.startM() > limit) {
                 break;
             }
-            Slots s = slotsOn(l.track());
+            Slots s = byTrack.get(l.track());
             if (s == null || s.list.size() == 0) {
                 continue;
             }
@@ -322,7 +311,7 @@ public final class NetworkOccupancy {
      * @return true if nobody else covers more than {@link #OVERLAP_TOLERANCE_M} of it
      */
     public boolean isFree(RailwayTrack track, double fromOffsetM, double toOffsetM, Object ignored) {
-        Slots s = slotsOn(track);
+        Slots s = byTrack.get(track);
         if (s == null) {
             return true;
         }
@@ -346,7 +335,7 @@ public final class NetworkOccupancy {
      */
     public List<Object> occupantsOn(RailwayTrack track) {
         List<Object> list = new ArrayList<>();
-        Slots s = slotsOn(track);
+        Slots s = byTrack.get(track);
         for (int j = 0; s != null && j < s.list.size(); j++) {
             Object o = s.list.get(j).occupant.owner;
             if (!containsIdentity(list, o)) {
@@ -364,7 +353,7 @@ public final class NetworkOccupancy {
     public List<Collision> collisions() {
         List<Collision> list = new ArrayList<>();
         for (RailwayTrack t : network.tracks()) {
-            Slots s = slotsOn(t);
+            Slots s = byTrack.get(t);
             for (int i = 0; s != null && i < s.list.size(); i++) {
                 // Sorted by lower end: only the pieces that begin before this one ends can overlap it.
                 Piece a = s.list.get(i);
@@ -407,20 +396,9 @@ public final class NetworkOccupancy {
         return false;
     }
 
-    /**
-     * The record of an occupant, or null: the last one asked for is kept at hand, since a train asks for
-     * itself several times in a row (move, then look ahead).
-     */
+    /** The record of an occupant, or null. */
     private Occupant lookUp(Object occupant) {
-        if (occupant == cachedOwner) {
-            return cachedOccupant;
-        }
-        Occupant occ = byOwner.get(occupant);
-        if (occ != null) {
-            cachedOwner = occupant;
-            cachedOccupant = occ;
-        }
-        return occ;
+        return byOwner.get(occupant);
     }
 
     private Occupant get(Object occupant) {
@@ -432,28 +410,7 @@ public final class NetworkOccupancy {
     }
 
     private Slots slots(RailwayTrack track) {
-        Slots s = slotsOn(track);
-        if (s == null) {
-            s = new Slots(track);
-            byTrack.put(track, s);
-        }
-        return s;
-    }
-
-    /**
-     * The occupants' pieces on a track, or null if nobody was ever there (records of tracks are never removed):
-     * the track last asked for is kept at hand, since the trains of a line ask for the same one in turn.
-     */
-    private Slots slotsOn(RailwayTrack track) {
-        if (track == cachedTrack && track != null) {
-            return cachedSlots;
-        }
-        Slots s = byTrack.get(track);
-        if (s != null) {
-            cachedTrack = track;
-            cachedSlots = s;
-        }
-        return s;
+        return byTrack.computeIfAbsent(track, Slots::new);
     }
 
     /** One occupant's record, with a pool of pieces reused from move to move. */

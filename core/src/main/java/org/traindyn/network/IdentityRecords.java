@@ -1,0 +1,66 @@
+package org.traindyn.network;
+
+import java.util.IdentityHashMap;
+import java.util.Map;
+import java.util.function.Function;
+
+/**
+ * Records kept by identity of their owner (a train, a track), the one found last kept at hand: a train asks for
+ * its own record several times in a row (move, look ahead, reserve, release), and the trains of a line for the
+ * same track in turn. Not thread-safe, as the interlocking and the occupancy that use it.
+ *
+ * @param <K> the owner
+ * @param <V> its record
+ */
+final class IdentityRecords<K, V> {
+
+    private final Map<K, V> map = new IdentityHashMap<>();
+    private K lastKey;
+    private V lastValue;
+
+    /** @return the record of an owner, or null */
+    V get(K key) {
+        if (key == lastKey && key != null) {
+            return lastValue;
+        }
+        V v = map.get(key);
+        if (v != null) {
+            lastKey = key;
+            lastValue = v;
+        }
+        return v;
+    }
+
+    /** @return the record of an owner, made by {@code make} if it has none */
+    V computeIfAbsent(K key, Function<? super K, ? extends V> make) {
+        V v = get(key);
+        if (v == null) {
+            v = make.apply(key);
+            put(key, v);
+        }
+        return v;
+    }
+
+    void put(K key, V value) {
+        map.put(key, value);
+        lastKey = key;
+        lastValue = value;
+    }
+
+    /** @return the record removed, or null */
+    V remove(K key) {
+        if (key == lastKey) {
+            lastKey = null;
+            lastValue = null;
+        }
+        return map.remove(key);
+    }
+
+    boolean containsKey(K key) {
+        return map.containsKey(key);
+    }
+
+    int size() {
+        return map.size();
+    }
+}
