@@ -206,7 +206,7 @@ public final class Driver {
         }
         if (c.isLanding() && v > 0.0) {
             // The last piece to the stop goes on at the deceleration it began with (the same v²/(2·d)).
-            return land(y, v * v / (2.0 * (stop - s)), maxDurationS);
+            return land(y, landingOnFrom(c, s, v, stop), maxDurationS);
         }
         if (c.committedTo() == Course.BRAKING_FOR_STOP) {
             if (v > 0.0 && stillBrakingForStop(s, v)) {
@@ -1092,6 +1092,19 @@ public final class Driver {
      * The last piece to the stop at the constant deceleration v²/(2·d) that stands the train exactly at
      * the stop point, to the last bit: never more than the brakes give along it (see {@link #brakeForStop}).
      */
+    /**
+     * The deceleration of a landing under way: the one that stands the train at the stop, v²/(2·d), unless it asks
+     * the brakes for more than they give by no more than the rounding of the distance left (a millimetre to go at
+     * 6.5 km is known to a part in 10⁹; an ulp of position was 1.2e-9 m/s² too much at 2 cm/s): then what they give,
+     * and the piece still ends at the stop.
+     */
+    private static double landingOnFrom(Course c, double s, double v, double stop) {
+        double d = stop - s;
+        double landing = v * v / (2.0 * d);
+        double brakes = Math.min(-c.brakingAccelerationMps2(s, v), -c.brakingAccelerationMps2(s, 0.0));
+        return landing > brakes && landing <= brakes * (1.0 + 4.0 * Course.rounding(stop) / d) ? brakes : landing;
+    }
+
     private Piece land(double[] y, double decelerationMps2, double maxDurationS) {
         double s = y[MotionIntegrator.POSITION];
         double v = y[MotionIntegrator.SPEED];

@@ -222,13 +222,24 @@ public final class MotionEvent {
      * @return g, in m/s or m
      */
     public double g(double[] y) {
+        return g(y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]);
+    }
+
+    /**
+     * The switching function at a position and speed.
+     *
+     * @param positionM head position, m
+     * @param speedMps speed, m/s
+     * @return g, in m/s or m
+     */
+    double g(double positionM, double speedMps) {
         switch (kind) {
             case SPEED:
-                return y[MotionIntegrator.SPEED] - value;
+                return speedMps - value;
             case POSITION:
-                return y[MotionIntegrator.POSITION] - value;
+                return positionM - value;
             default:
-                return function.g(y[MotionIntegrator.POSITION], y[MotionIntegrator.SPEED]);
+                return function.g(positionM, speedMps);
         }
     }
 

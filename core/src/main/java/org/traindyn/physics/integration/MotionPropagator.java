@@ -20,12 +20,17 @@ import org.traindyn.physics.MotionEquation;
 public final class MotionPropagator {
 
     private static final double TIME_ACCURACY_S = 1e-10;
+    /** A guess corrected by less than this is taken: a tenth of Brent's accuracy, since the slope is approximate. */
+    private static final double QUARTIC_ACCURACY_S = 0.1 * TIME_ACCURACY_S;
     private static final int MAX_EVALUATIONS = 200;
     private static final int MAX_EVENTS = 16;
 
     private final MotionIntegrator integrator;
     private final BrentRootFinder solver = new BrentRootFinder(TIME_ACCURACY_S);
     private final PartialStep partial = new PartialStep();
+    private final Quartic quartic = new Quartic();
+    /** Finds the guess on the quartic, where evaluations cost no forces, to well within the step's accuracy. */
+    private final BrentRootFinder guessSolver = new BrentRootFinder(1e-3 * TIME_ACCURACY_S);
     private final double[] start = new double[MotionIntegrator.STATE_SIZE];
     private final double[] crossingS = new double[MAX_EVENTS + 1];
     private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
@@ -359,7 +364,58 @@ public final class MotionPropagator {
                 return t;
             }
         }
-        return solver.solve(MAX_EVALUATIONS, partial, 0.0, end);
+        double t = fromQuartic(event, end);
+        return !Double.isNaN(t) ? t : solver.solve(MAX_EVALUATIONS, partial, 0.0, end);
+    }
+
+    /**
+     * A crossing without a rate, from a guess and a few exact partial steps: the guess is where the function
+     * crosses zero along a quartic in time through the step's ends (position, speed and acceleration at the
+     * start, position and speed at the end: O(h⁵), no forces evaluated), and each exact partial step is corrected
+     * by the function's slope along the quartic. Two or three partial steps instead of Brent's half-dozen; NaN if
+     * the correction does not settle within three, or leaves the bracket, and Brent takes over.
+     */
+    private double fromQuartic(MotionEvent event, double end) {
+        if (end != heldS) {
+            return Double.NaN;
+        }
+        double g0 = startG(event);
+        double g1 = event.g(held);
+        if (g0 == 0.0 || g1 == 0.0 || (g0 < 0.0) == (g1 < 0.0)) {
+            return Double.NaN;
+        }
+        quartic.fit(event, end, g1);
+        double t;
+        try {
+            t = guessSolver.solve(MAX_EVALUATIONS, quartic, 0.0, end);
+        } catch (IllegalArgumentException | IllegalStateException e) {
+            return Double.NaN;
+        }
+        double lo = 0.0;
+        double hi = end;
+        for (int k = 0; k < 3; k++) {
+            if (!(t > lo && t < hi)) {
+                return Double.NaN;
+            }
+            double g = partial.value(t);
+            if (g == 0.0) {
+                return t;
+            }
+            if ((g < 0.0) == (g0 < 0.0)) {
+                lo = t;
+            } else {
+                hi = t;
+            }
+            double correction = g / quartic.slope(t);
+            if (!(Math.abs(correction) < end)) {
+                return Double.NaN;
+            }
+            if (Math.abs(correction) <= QUARTIC_ACCURACY_S) {
+                return t;
+            }
+            t -= correction;
+        }
+        return Double.NaN;
     }
 
     /**
@@ -416,6 +472,53 @@ public final class MotionPropagator {
             }
         }
         heldS = duration;
+    }
+
+    /**
+     * The switching function along the quartic in time that has the start's position, speed and acceleration and
+     * the end's position and speed: a guess of the state within the step that costs no evaluation of the forces.
+     */
+    private final class Quartic implements UnivariateFunction {
+        private MotionEvent event;
+        private double h;
+        private double gEnd;
+        private double s0;
+        private double v0;
+        private double a0;
+        private double c3;
+        private double c4;
+
+        void fit(MotionEvent newEvent, double end, double gAtEnd) {
+            this.event = newEvent;
+            this.h = end;
+            this.gEnd = gAtEnd;
+            s0 = start[MotionIntegrator.POSITION];
+            v0 = start[MotionIntegrator.SPEED];
+            a0 = startAccelerationMps2;
+            // s(h) = s1 and s'(h) = v1 give the two highest coefficients.
+            double r1 = held[MotionIntegrator.POSITION] - s0 - h * (v0 + 0.5 * a0 * h);
+            double r2 = held[MotionIntegrator.SPEED] - v0 - a0 * h;
+            c4 = (r2 - 3.0 * r1 / h) / (h * h * h);
+            c3 = r1 / (h * h * h) - c4 * h;
+        }
+
+        @Override
+        public double value(double t) {
+            // At the end exactly the end's own value, so that the bracket is the one the exact steps have.
+            return t == h ? gEnd : g(t);
+        }
+
+        private double g(double t) {
+            double s = s0 + t * (v0 + t * (0.5 * a0 + t * (c3 + t * c4)));
+            double v = v0 + t * (a0 + t * (3.0 * c3 + 4.0 * c4 * t));
+            return event.g(s, v);
+        }
+
+        /** dg/dt along the quartic, by a central difference (a guess's correction needs no more). */
+        double slope(double t) {
+            double d = 1e-6 * h;
+            return (g(t + d) - g(t - d)) / (2.0 * d);
+        }
     }
 
     /**

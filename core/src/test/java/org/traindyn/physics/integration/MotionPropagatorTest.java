@@ -16,6 +16,7 @@ import org.traindyn.physics.MassModel;
 import org.traindyn.physics.MotionEquation;
 import org.traindyn.physics.TestTrains;
 import org.traindyn.physics.TrackProfile;
+import org.traindyn.physics.TractiveEffort;
 
 /** Exact events: halts at 0 m/s where v²/(2b) says, target speeds hit exactly, speed never negative. */
 class MotionPropagatorTest {
@@ -211,5 +212,57 @@ class MotionPropagatorTest {
         runUntilEvent(p, eq, DrivingMode.BRAKING, y, 2.0);
         assertEquals(MotionEvent.HALT, p.lastEvent());
         assertEquals(0.0, y[MotionIntegrator.SPEED], 0.0);
+    }
+    @Test
+    void aCrossingWithoutARateIsLocatedOnTheExactPartialStepWithFewEvaluationsOfTheForces() {
+        // Accelerating against linear resistance until the speed meets a braking curve to 0 at 2,000 m
+        // (g = v − √(2·b·(2000 − s)), no rate given): the crossing is that of the RK4 partial step from the step's
+        // start, found here by bisection to 1e-14 s. Brent's method took 5.8 partial steps of three evaluations per
+        // crossing in the SUMO scenario; the guess from the quartic through the step's ends takes one or two.
+        long[] evaluations = {0};
+        TractiveEffort counted = v -> {
+            evaluations[0]++;
+            return 300_000.0;
+        };
+        MotionEquation eq = TestTrains.onLevelTrack(TestTrains.train(counted, new DavisResistance(0.0, 10_000.0, 0.0),
+                BRAKING_MPS2));
+        MotionEvent curve = MotionEvent.when("braking curve",
+                (s, v) -> v - Math.sqrt(2.0 * BRAKING_MPS2 * Math.max(0.0, 2000.0 - s)));
+        RungeKutta4Integrator rk4 = new RungeKutta4Integrator();
+        MotionPropagator p = new MotionPropagator(rk4);
+        double[] y = {0.0, 0.0, 0.0};
+        double[] before = new double[3];
+        for (int i = 0; i < 1000; i++) {
+            System.arraycopy(y, 0, before, 0, 3);
+            long n = evaluations[0];
+            double dt = p.advance(eq, DrivingMode.ACCELERATING, y, 1.0, curve);
+            if (p.lastEvent() == null) {
+                continue;
+            }
+            assertEquals(curve, p.lastEvent());
+            // One evaluation at the start, three for the step, three for each exact partial step.
+            assertTrue(evaluations[0] - n <= 1 + 3 + 2 * 3, "evaluations for the step and its crossing: "
+                    + (evaluations[0] - n));
+            double lo = 0.0;
+            double hi = 1.0;
+            while (hi - lo > 1e-14) {
+                double mid = 0.5 * (lo + hi);
+                double[] z = before.clone();
+                rk4.step(eq, DrivingMode.ACCELERATING, z, mid);
+                if (curve.g(z) < 0.0) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            // Located to a tenth of the propagator's 1e-10 s (the slope along the quartic is a close guess).
+            assertEquals(lo, dt, 2e-11, "crossing time within the step");
+            double[] z = before.clone();
+            rk4.step(eq, DrivingMode.ACCELERATING, z, dt);
+            assertEquals(z[MotionIntegrator.POSITION], y[MotionIntegrator.POSITION], 0.0, "the state of that partial step");
+            assertEquals(z[MotionIntegrator.SPEED], y[MotionIntegrator.SPEED], 0.0);
+            return;
+        }
+        throw new AssertionError("the braking curve was never met");
     }
 }
