@@ -7,6 +7,7 @@ import java.util.Objects;
 import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.Interlocking;
 import org.traindyn.network.Direction;
+import org.traindyn.network.NetworkOccupancy;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.TrackPosition;
@@ -58,6 +59,8 @@ public class Train {
     private boolean authorityFixed = true;
     /** The route distances of the signals on the route, for its direction; empty on moving block. */
     private double[] signalsM = new double[0];
+    /** The last answer of {@link #distanceToStopM()} and what it was found from. */
+    private final StopQuery stopQuery = new StopQuery();
     /** True while the authority falls short of what the train needs because track ahead is taken. */
     private boolean waitingForRoute;
     /** Since when the train has stood waiting for a route, s (NaN while it is not). */
@@ -455,6 +458,32 @@ public class Train {
         if (!onNetwork) {
             return 0.0;
         }
+        NetworkOccupancy occupancy = model.occupancy();
+        Interlocking il = model.interlocking();
+        double now = model.time();
+        // Asked again at the same instant with nothing recorded or reserved anywhere since, the answer is the same:
+        // the calculation and a re-plan asked for at the supervision both ask at each second on moving block.
+        if (now == stopQuery.timeS && occupancy.changes() == stopQuery.occupancyChanges
+                && il.changes() == stopQuery.interlockingChanges && route == stopQuery.route
+                && stopTargetM == stopQuery.targetM && authorityM == stopQuery.authorityM
+                && authorityFixed == stopQuery.authorityFixed && model.safetyMarginM() == stopQuery.marginM) {
+            return stopQuery.distanceM;
+        }
+        double d = findDistanceToStopM();
+        stopQuery.timeS = now;
+        stopQuery.occupancyChanges = occupancy.changes();
+        stopQuery.interlockingChanges = il.changes();
+        stopQuery.route = route;
+        stopQuery.targetM = stopTargetM;
+        stopQuery.authorityM = authorityM;
+        stopQuery.authorityFixed = authorityFixed;
+        stopQuery.marginM = model.safetyMarginM();
+        stopQuery.distanceM = d;
+        return d;
+    }
+
+    /** What {@link #distanceToStopM()} finds: its records brought up to now, the authority extended. */
+    private double findDistanceToStopM() {
         updateOccupancy();
         double s = headAt(model.time());
         double free = model.occupancy().freeDistanceAhead(this, Double.POSITIVE_INFINITY);
@@ -756,5 +785,18 @@ public class Train {
     @Override
     public String toString() {
         return "train '" + name + "'";
+    }
+
+    /** An answer of {@link #distanceToStopM()} and the state it holds for: the instant, the records' counts, the route. */
+    private static final class StopQuery {
+        double timeS = Double.NaN;
+        long occupancyChanges;
+        long interlockingChanges;
+        TrackRoute route;
+        double targetM;
+        double authorityM;
+        boolean authorityFixed;
+        double marginM;
+        double distanceM;
     }
 }

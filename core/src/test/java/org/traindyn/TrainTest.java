@@ -145,4 +145,30 @@ class TrainTest {
         assertEquals(3000.0, t.getOffset(), 1e-9);
         assertTrue(model.occupancy().occupantsOn(in).isEmpty());
     }
+    @Test
+    void theDistanceToTheStopAskedAgainAtTheSameInstantFollowsWhatChangedMeanwhile() {
+        // The answer is kept for the instant while nothing is recorded or reserved anywhere (a calculation and a
+        // re-plan ask for it at the same second); a train leaving and another entering closer within the instant
+        // change it at once.
+        Simulation sim = new Simulation(3);
+        RailModel model = RailModel.create(sim, straightNetwork(10_000));
+        RailwayTrack line = model.network().track("line");
+        Train leader = new Train(model, "leader", 300);
+        Train follower = new Train(model, "follower", 200);
+        leader.enter(TrackPosition.of(line, 1300, Direction.FORWARD), 0.0);
+        follower.enter(TrackPosition.of(line, 500, Direction.FORWARD), 0.0);
+        follower.startMove(follower.routeTo(line, 9000), 30.0, true, () -> { });
+        double margin = RailModel.DEFAULT_SAFETY_MARGIN_M;
+        assertEquals(1300.0 - 300.0 - margin - 500.0, follower.distanceToStopM(), 1e-9, "behind the leader's rear");
+        assertEquals(1300.0 - 300.0 - margin - 500.0, follower.distanceToStopM(), 1e-9, "asked again");
+        leader.leave();
+        Train closer = new Train(model, "closer", 300);
+        closer.enter(TrackPosition.of(line, 1100, Direction.FORWARD), 0.0);
+        assertEquals(1100.0 - 300.0 - margin - 500.0, follower.distanceToStopM(), 1e-9, "behind the new rear, nearer");
+        closer.leave();
+        follower.updateAuthority();
+        assertEquals(follower.getAuthorityDistanceM() - 500.0, follower.distanceToStopM(), 1e-9,
+                "nothing ahead: the end of its authority");
+        assertTrue(follower.getAuthorityDistanceM() > 1300.0, "which has grown past where the leader was");
+    }
 }

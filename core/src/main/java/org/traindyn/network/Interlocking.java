@@ -29,6 +29,8 @@ public final class Interlocking {
     private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
     /** Notes what {@link #isFree} meets, reused (it holds nothing). */
     private final Holder probe = new Holder(this);
+    /** See {@link #changes()}. */
+    private long changes;
 
     /**
      * @param network the network whose tracks are reserved
@@ -319,6 +321,7 @@ public final class Interlocking {
     }
 
     private void add(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
+        changes++;
         int firstLeg = route.legIndexAt(clampToRoute(route, fromM - TOLERANCE_M));
         for (int i = firstLeg; i < route.legCount(); i++) {
             TrackRoute.Leg leg = route.leg(i);
@@ -420,7 +423,20 @@ public final class Interlocking {
                 released = true;
             }
         }
+        if (released) {
+            changes++;
+        }
         return released;
+    }
+
+    /**
+     * A count of the changes of the reservations: it grows whenever anything is reserved or released, so that a
+     * query repeated with the count unchanged may reuse its answer.
+     *
+     * @return the number of changes so far
+     */
+    public long changes() {
+        return changes;
     }
 
     /** Whether a locked passage through a switch lies ahead of the rear on the route. */
@@ -449,6 +465,7 @@ public final class Interlocking {
         if (h == null) {
             return;
         }
+        changes++;
         for (int k = h.pieces.size() - 1; k >= 0; k--) {
             remove(h, k);
         }

@@ -23,6 +23,8 @@ public final class NetworkOccupancy {
     private final RailwayNetwork network;
     private final IdentityRecords<Object, Occupant> byOwner = new IdentityRecords<>();
     private final IdentityRecords<RailwayTrack, Slots> byTrack = new IdentityRecords<>();
+    /** See {@link #changes()}. */
+    private long changes;
     private Object lastAhead;
     private Consumer<Collision> collisionHandler = c -> {
         throw new CollisionException(c);
@@ -97,6 +99,7 @@ public final class NetworkOccupancy {
             occ = new Occupant(occupant);
             byOwner.put(occupant, occ);
         }
+        changes++;
         occ.route = route;
         occ.headM = head;
         occ.lengthM = lengthM;
@@ -131,7 +134,18 @@ public final class NetworkOccupancy {
         if (occ == null) {
             throw new IllegalArgumentException(occupant + " does not occupy the network; nothing to release");
         }
+        changes++;
         occ.clear();
+    }
+
+    /**
+     * A count of the changes of the records: it grows whenever an occupant is recorded anew, moves or is
+     * released, so that a query repeated with the count unchanged may reuse its answer.
+     *
+     * @return the number of changes so far
+     */
+    public long changes() {
+        return changes;
     }
 
     /**
