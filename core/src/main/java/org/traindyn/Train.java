@@ -10,6 +10,8 @@ import org.traindyn.network.Direction;
 import org.traindyn.network.NetworkOccupancy;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
+import org.traindyn.network.RecordKeeper;
+import org.traindyn.network.RecordSlots;
 import org.traindyn.network.TrackPosition;
 import org.traindyn.network.TrackRoute;
 
@@ -23,7 +25,7 @@ import org.traindyn.network.TrackRoute;
  * <p>The train lies on its route from head to tail and occupies those tracks in its model's
  * {@link org.traindyn.network.NetworkOccupancy}. Units: metres, seconds, m/s, m/s².
  */
-public class Train {
+public class Train implements RecordKeeper {
 
     /** A train standing this close to a stop target has arrived, m. */
     public static final double ARRIVAL_TOLERANCE_M = 0.5;
@@ -59,6 +61,8 @@ public class Train {
     private boolean authorityFixed = true;
     /** The route distances of the signals on the route, for its direction; empty on moving block. */
     private double[] signalsM = new double[0];
+    /** The occupancy's and the interlocking's records of this train (see {@link #networkRecords()}). */
+    private final RecordSlots networkRecords = new RecordSlots();
     /** The last answer of {@link #distanceToStopM()} and what it was found from. */
     private final StopQuery stopQuery = new StopQuery();
     /** True while the authority falls short of what the train needs because track ahead is taken. */
@@ -82,6 +86,17 @@ public class Train {
     }
 
     // ---------------------------------------------------------------- settings
+
+    /**
+     * Where the network's occupancy and interlocking keep their records of this train, so that they find them
+     * without a lookup (a train asks for them several times a second). For those two; a model has no use for it.
+     *
+     * @return the train's own slots
+     */
+    @Override
+    public RecordSlots networkRecords() {
+        return networkRecords;
+    }
 
     /** @return the name */
     public String getName() {

@@ -7,7 +7,7 @@ import java.util.function.Function;
 /**
  * Records kept by identity of their owner (a train, a track), the one found last kept at hand: a train asks for
  * its own record several times in a row (move, look ahead, reserve, release), and the trains of a line for the
- * same track in turn. Not thread-safe, as the interlocking and the occupancy that use it.
+ * same track in turn; an owner that keeps {@link RecordSlots} has its record found there, without a lookup. Not thread-safe, as the interlocking and the occupancy that use it.
  *
  * @param <K> the owner
  * @param <V> its record
@@ -19,11 +19,19 @@ final class IdentityRecords<K, V> {
     private V lastValue;
 
     /** @return the record of an owner, or null */
+    @SuppressWarnings("unchecked")
     V get(K key) {
         if (key == lastKey && key != null) {
             return lastValue;
         }
-        V v = map.get(key);
+        RecordSlots slots = RecordSlots.of(key);
+        V v = slots == null ? null : (V) slots.get(this);
+        if (v == null) {
+            v = map.get(key);
+            if (v != null && slots != null) {
+                slots.put(this, v);
+            }
+        }
         if (v != null) {
             lastKey = key;
             lastValue = v;
@@ -43,6 +51,10 @@ final class IdentityRecords<K, V> {
 
     void put(K key, V value) {
         map.put(key, value);
+        RecordSlots slots = RecordSlots.of(key);
+        if (slots != null) {
+            slots.put(this, value);
+        }
         lastKey = key;
         lastValue = value;
     }
@@ -53,11 +65,15 @@ final class IdentityRecords<K, V> {
             lastKey = null;
             lastValue = null;
         }
+        RecordSlots slots = RecordSlots.of(key);
+        if (slots != null) {
+            slots.remove(this);
+        }
         return map.remove(key);
     }
 
     boolean containsKey(K key) {
-        return map.containsKey(key);
+        return get(key) != null;
     }
 
     int size() {

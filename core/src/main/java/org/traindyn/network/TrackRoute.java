@@ -26,7 +26,7 @@ public final class TrackRoute {
      * The legs on each track, built when first asked for (the route itself never changes); volatile, so that a
      * route shared by simulations on several threads only ever shows a whole map.
      */
-    private volatile Map<RailwayTrack, int[]> legsByTrack;
+    private volatile LegsByTrack legsByTrack;
     private static final int[] NO_LEGS = new int[0];
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM) {
@@ -149,19 +149,47 @@ public final class TrackRoute {
      * @return their indices, ascending; empty if the route does not run on it (the route's own array: read only)
      */
     int[] legsOn(RailwayTrack track) {
-        Map<RailwayTrack, int[]> map = legsByTrack;
-        if (map == null) {
-            map = new IdentityHashMap<>();
+        LegsByTrack index = legsByTrack;
+        if (index == null) {
+            index = new LegsByTrack(legs);
+            legsByTrack = index;
+        }
+        return index.on(track);
+    }
+
+    /** Which legs run on each track: by a scan of the few tracks of a short route, by identity on a long one. */
+    private static final class LegsByTrack {
+        private static final int SCANNED = 8;
+        private final RailwayTrack[] tracks;
+        private final int[][] legsOf;
+        private final Map<RailwayTrack, int[]> map = new IdentityHashMap<>();
+
+        LegsByTrack(List<Leg> legs) {
             for (Leg l : legs) {
                 int[] before = map.get(l.track);
                 int[] now = before == null ? new int[1] : Arrays.copyOf(before, before.length + 1);
                 now[now.length - 1] = l.index;
                 map.put(l.track, now);
             }
-            legsByTrack = map;
+            tracks = map.keySet().toArray(new RailwayTrack[0]);
+            legsOf = new int[tracks.length][];
+            for (int i = 0; i < tracks.length; i++) {
+                legsOf[i] = map.get(tracks[i]);
+            }
         }
-        int[] found = map.get(track);
-        return found == null ? NO_LEGS : found;
+
+        int[] on(RailwayTrack track) {
+            if (tracks.length <= SCANNED) {
+                for (int i = 0; i < tracks.length; i++) {
+                    if (tracks[i] == track) {
+                        return legsOf[i];
+                    }
+                }
+                return NO_LEGS;
+            }
+            int[] found = map.get(track);
+            return found == null ? NO_LEGS : found;
+        }
     }
 
     /** @return the first leg */
