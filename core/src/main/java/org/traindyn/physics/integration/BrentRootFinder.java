@@ -74,6 +74,32 @@ public final class BrentRootFinder {
                 fMiddle));
     }
 
+    /**
+     * A root of a function on an interval whose ends' values are known and of opposite signs: Brent's procedure
+     * from them, without evaluating the ends or the middle first (for a function that is cheap but not free, such
+     * as a guess along an interpolant).
+     *
+     * @param maxEvaluations the most evaluations of f allowed
+     * @param f              the function
+     * @param lo             the lower end of the interval
+     * @param hi             the upper end
+     * @param fLo            f(lo), not 0
+     * @param fHi            f(hi), not 0, of the other sign
+     * @return a root of f in [lo, hi]
+     * @throws IllegalArgumentException if the interval is empty or the values do not bracket a root
+     * @throws IllegalStateException    if more than maxEvaluations evaluations are needed
+     */
+    public double solveBracketed(int maxEvaluations, UnivariateFunction f, double lo, double hi, double fLo,
+                                 double fHi) {
+        if (!(lo < hi) || !((fLo < 0.0 && fHi > 0.0) || (fLo > 0.0 && fHi < 0.0))) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "no root bracketed in [%s, %s]: f = %s, %s at its ends", lo, hi, fLo, fHi));
+        }
+        this.maxEvaluations = maxEvaluations;
+        this.evaluations = 0;
+        return zero(f, lo, hi, fLo, fHi);
+    }
+
     private double value(UnivariateFunction f, double x) {
         if (++evaluations > maxEvaluations) {
             throw new IllegalStateException("root finding took more than " + maxEvaluations + " evaluations");

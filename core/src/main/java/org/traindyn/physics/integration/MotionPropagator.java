@@ -20,8 +20,8 @@ import org.traindyn.physics.MotionEquation;
 public final class MotionPropagator {
 
     private static final double TIME_ACCURACY_S = 1e-10;
-    /** A guess corrected by less than this is taken: a tenth of Brent's accuracy, since the slope is approximate. */
-    private static final double QUARTIC_ACCURACY_S = 0.1 * TIME_ACCURACY_S;
+    /** A guess corrected by less than this is taken: it is then as close to the crossing as Brent would find it. */
+    private static final double QUARTIC_ACCURACY_S = TIME_ACCURACY_S;
     private static final int MAX_EVALUATIONS = 200;
     private static final int MAX_EVENTS = 16;
 
@@ -30,7 +30,7 @@ public final class MotionPropagator {
     private final PartialStep partial = new PartialStep();
     private final Quartic quartic = new Quartic();
     /** Finds the guess on the quartic, where evaluations cost no forces, to well within the step's accuracy. */
-    private final BrentRootFinder guessSolver = new BrentRootFinder(1e-3 * TIME_ACCURACY_S);
+    private final BrentRootFinder guessSolver = new BrentRootFinder(1e-2 * TIME_ACCURACY_S);
     private final double[] start = new double[MotionIntegrator.STATE_SIZE];
     private final double[] crossingS = new double[MAX_EVENTS + 1];
     private final MotionEvent[] crossed = new MotionEvent[MAX_EVENTS + 1];
@@ -387,12 +387,14 @@ public final class MotionPropagator {
         quartic.fit(event, end, g1);
         double t;
         try {
-            t = guessSolver.solve(MAX_EVALUATIONS, quartic, 0.0, end);
+            t = guessSolver.solveBracketed(MAX_EVALUATIONS, quartic, 0.0, end, g0, g1);
         } catch (IllegalArgumentException | IllegalStateException e) {
             return Double.NaN;
         }
         double lo = 0.0;
         double hi = end;
+        // The slope at the guess serves every correction: they move the time by far less than it changes over.
+        double slope = quartic.slope(t);
         for (int k = 0; k < 3; k++) {
             if (!(t > lo && t < hi)) {
                 return Double.NaN;
@@ -406,7 +408,7 @@ public final class MotionPropagator {
             } else {
                 hi = t;
             }
-            double correction = g / quartic.slope(t);
+            double correction = g / slope;
             if (!(Math.abs(correction) < end)) {
                 return Double.NaN;
             }

@@ -255,7 +255,7 @@ class MotionPropagatorTest {
                     hi = mid;
                 }
             }
-            // Located to a tenth of the propagator's 1e-10 s (the slope along the quartic is a close guess).
+            // The propagator locates crossings to 1e-10 s; this one, a guess from the quartic and a correction, to 2e-11 s.
             assertEquals(lo, dt, 2e-11, "crossing time within the step");
             double[] z = before.clone();
             rk4.step(eq, DrivingMode.ACCELERATING, z, dt);
