@@ -202,6 +202,11 @@ public final class RailModel {
             round = new Train[Math.max(n, 2 * round.length)];
         }
         trains.toArray(round);
+        // Then every release behind a rear, so that what one train releases is free for all in this round,
+        // whatever their order.
+        for (int i = 0; i < n; i++) {
+            round[i].releaseBehindRear();
+        }
         for (int i = 0; i < n; i++) {
             Train t = round[i];
             round[i] = null;

@@ -63,6 +63,11 @@ public class Train implements RecordKeeper {
     private double[] signalsM = new double[0];
     /** The occupancy's and the interlocking's records of this train (see {@link #networkRecords()}). */
     private final RecordSlots networkRecords = new RecordSlots();
+    /** Where the rear was, on which route, when what lay behind it was last released. */
+    private double retainedRearM = Double.NaN;
+    private TrackRoute retainedRoute;
+    /** The last request for authority and what it met (see {@link #updateAuthority()}). */
+    private final AuthorityRequest request = new AuthorityRequest();
     /** The last answer of {@link #distanceToStopM()} and what it was found from. */
     private final StopQuery stopQuery = new StopQuery();
     /** True while the authority falls short of what the train needs because track ahead is taken. */
@@ -297,6 +302,7 @@ public class Train implements RecordKeeper {
         motion = Motion.standing(model.time(), headAt(model.time()));
         model.occupancy().release(this);
         model.interlocking().releaseAll(this);
+        retainedRoute = null;
         milestone.cancel();
         release.cancel();
         waitingForRoute = false;
@@ -404,6 +410,7 @@ public class Train implements RecordKeeper {
         // What is reserved ahead on the new route stays the train's; whatever lies off it is released.
         double rear = Math.max(0.0, newHead - lengthM);
         model.interlocking().retainAhead(this, newRoute, rear);
+        retainedRoute = null;
         authorityM = Math.max(newHead, model.interlocking().reservedUpTo(this, newRoute, rear));
         authorityFixed = true;
         updateOccupancy();
@@ -530,12 +537,20 @@ public class Train implements RecordKeeper {
             return false;
         }
         Interlocking il = model.interlocking();
-        double s = headAt(model.time());
-        il.retainAhead(this, route, Math.max(0.0, s - lengthM));
+        double now = model.time();
+        double s = headAt(now);
+        releaseBehindRear();
         double before = authorityM;
         // A train needs its route up to where its (last) move stops it, or to the route's end.
         double needed = stopsAtTarget && !Double.isNaN(targetM) ? targetM : route.length();
         double horizon = Math.min(needed, s + approachDistanceM());
+        if (request.sameAs(this, now, horizon)) {
+            // Asked already at this instant, nothing released or moved anywhere since: the same answer (the
+            // supervision asks, then the calculation at the same second).
+            waitingForRoute = request.blocked;
+            scheduleRelease();
+            return false;
+        }
         boolean blocked = false;
         for (int guard = 0; authorityM < horizon - EPS_M && guard < 100_000; guard++) {
             if (signalsM.length == 0) {
@@ -555,6 +570,7 @@ public class Train implements RecordKeeper {
             authorityFixed = true;
         }
         waitingForRoute = blocked;
+        request.remember(this, now, horizon, blocked);
         if (!blocked || motion.speedAt(model.time()) > 0.0) {
             waitingSinceS = Double.NaN;
         } else if (Double.isNaN(waitingSinceS)) {
@@ -627,10 +643,30 @@ public class Train implements RecordKeeper {
             return;
         }
         updateOccupancy();
-        if (model.interlocking().retainAhead(this, route, Math.max(0.0, headAt(model.time()) - lengthM))) {
+        if (releaseBehindRear()) {
             model.routesReleased();
         }
         scheduleRelease();
+    }
+
+    /**
+     * Releases what the train holds behind its rear (the supervision does it for every train before any asks for
+     * more, so that what one releases is free for all in the same round); the same rear on the same route releases
+     * nothing more.
+     *
+     * @return true if anything was released
+     */
+    boolean releaseBehindRear() {
+        if (!onNetwork) {
+            return false;
+        }
+        double rear = Math.max(0.0, headAt(model.time()) - lengthM);
+        if (rear == retainedRearM && route == retainedRoute) {
+            return false;
+        }
+        retainedRearM = rear;
+        retainedRoute = route;
+        return model.interlocking().retainAhead(this, route, rear);
     }
 
     /** @return true while the train's authority falls short of what it needs because track ahead is taken */
@@ -813,5 +849,39 @@ public class Train implements RecordKeeper {
         boolean authorityFixed;
         double marginM;
         double distanceM;
+    }
+
+    /**
+     * A request for authority and what it met: asked again at the same instant, with the same authority and horizon,
+     * and with nothing moved or released anywhere since (what others reserve meanwhile can only refuse more), it
+     * meets the same.
+     */
+    private static final class AuthorityRequest {
+        double timeS = Double.NaN;
+        double horizonM;
+        double authorityM;
+        boolean authorityFixed;
+        TrackRoute route;
+        long occupancyChanges;
+        long releases;
+        boolean blocked;
+
+        boolean sameAs(Train t, double now, double horizon) {
+            return now == timeS && horizon == horizonM && t.authorityM == authorityM
+                    && t.authorityFixed == authorityFixed && t.route == route
+                    && t.model.occupancy().changes() == occupancyChanges
+                    && t.model.interlocking().releases() == releases;
+        }
+
+        void remember(Train t, double now, double horizon, boolean wasBlocked) {
+            timeS = now;
+            horizonM = horizon;
+            authorityM = t.authorityM;
+            authorityFixed = t.authorityFixed;
+            route = t.route;
+            occupancyChanges = t.model.occupancy().changes();
+            releases = t.model.interlocking().releases();
+            blocked = wasBlocked;
+        }
     }
 }

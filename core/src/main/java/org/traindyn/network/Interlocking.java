@@ -31,6 +31,8 @@ public final class Interlocking {
     private final Holder probe = new Holder(this);
     /** See {@link #changes()}. */
     private long changes;
+    /** See {@link #releases()}. */
+    private long releases;
 
     /**
      * @param network the network whose tracks are reserved
@@ -425,8 +427,19 @@ public final class Interlocking {
         }
         if (released) {
             changes++;
+            releases++;
         }
         return released;
+    }
+
+    /**
+     * A count of the releases: it grows whenever anything reserved is released (behind a rear, or all of an owner's),
+     * so that a refused request asked again with the count unchanged is refused again.
+     *
+     * @return the number of releases so far
+     */
+    public long releases() {
+        return releases;
     }
 
     /**
@@ -466,6 +479,7 @@ public final class Interlocking {
             return;
         }
         changes++;
+        releases++;
         for (int k = h.pieces.size() - 1; k >= 0; k--) {
             remove(h, k);
         }
