@@ -160,26 +160,36 @@ public final class TrackRoute {
     /** Which legs run on each track: by a scan of the few tracks of a short route, by identity on a long one. */
     private static final class LegsByTrack {
         private static final int SCANNED = 8;
+        /** A short route's tracks and the legs on each; null on a long route. */
         private final RailwayTrack[] tracks;
         private final int[][] legsOf;
-        private final Map<RailwayTrack, int[]> map = new IdentityHashMap<>();
+        /** A long route's legs by track; null on a short route. */
+        private final Map<RailwayTrack, int[]> map;
 
         LegsByTrack(List<Leg> legs) {
+            Map<RailwayTrack, int[]> byTrack = new IdentityHashMap<>();
             for (Leg l : legs) {
-                int[] before = map.get(l.track);
+                int[] before = byTrack.get(l.track);
                 int[] now = before == null ? new int[1] : Arrays.copyOf(before, before.length + 1);
                 now[now.length - 1] = l.index;
-                map.put(l.track, now);
+                byTrack.put(l.track, now);
             }
-            tracks = map.keySet().toArray(new RailwayTrack[0]);
+            if (byTrack.size() > SCANNED) {
+                tracks = null;
+                legsOf = null;
+                map = byTrack;
+                return;
+            }
+            tracks = byTrack.keySet().toArray(new RailwayTrack[0]);
             legsOf = new int[tracks.length][];
             for (int i = 0; i < tracks.length; i++) {
-                legsOf[i] = map.get(tracks[i]);
+                legsOf[i] = byTrack.get(tracks[i]);
             }
+            map = null;
         }
 
         int[] on(RailwayTrack track) {
-            if (tracks.length <= SCANNED) {
+            if (map == null) {
                 for (int i = 0; i < tracks.length; i++) {
                     if (tracks[i] == track) {
                         return legsOf[i];
