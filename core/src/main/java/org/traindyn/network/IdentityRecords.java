@@ -7,7 +7,7 @@ import java.util.function.Function;
 /**
  * Records kept by identity of their owner (a train, a track), the one found last kept at hand: a train asks for
  * its own record several times in a row (move, look ahead, reserve, release), and the trains of a line for the
- * same track in turn; an owner that keeps {@link RecordSlots} has its record found there, without a lookup. Not thread-safe, as the interlocking and the occupancy that use it.
+ * same track in turn; an owner that keeps {@link RecordSlots} (a train) has its record found there, without a lookup. Not thread-safe, as the interlocking and the occupancy that use it.
  *
  * @param <K> the owner
  * @param <V> its record

@@ -16,8 +16,6 @@ public final class RailwayTrack {
     private final TrackEndpoint start;
     private final TrackEndpoint end;
     private final Speed speedLimit;
-    /** The occupancy's and the interlocking's records of this track, at hand. */
-    private final RecordSlots recordSlots = new RecordSlots();
 
     /**
      * Creates a track without a speed limit of its own.
@@ -115,10 +113,5 @@ public final class RailwayTrack {
     @Override
     public String toString() {
         return "track '" + id + "'";
-    }
-
-    /** @return where the occupancy and the interlocking keep their records of this track */
-    RecordSlots recordSlots() {
-        return recordSlots;
     }
 }

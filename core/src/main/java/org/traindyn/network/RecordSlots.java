@@ -1,12 +1,12 @@
 package org.traindyn.network;
 
 /**
- * The records that the occupancy and the interlocking hold of one object (a train, a track), kept with the object so
- * that they are found without a lookup by identity: a train asks for its own several times a second, and among
- * thousands of trains and tracks the lookups of a hash table were a tenth of a simulation's time. A cache: a
- * registry whose entry is not here looks it up as before, and puts it here again. Holds the entries of two
- * registries (one simulation's occupancy and interlocking); a third (a network reused by the next replication)
- * takes the place of the oldest. Not thread-safe, as the registries.
+ * The records that the occupancy and the interlocking hold of one object (a train), kept with the object so that
+ * they are found without a lookup by identity: a train asks for its own several times a second, and among
+ * hundreds of trains the lookups of a hash table were a tenth of a simulation's time. A cache: a registry whose
+ * entry is not here looks it up as before, and puts it here again. Holds the entries of two registries (its
+ * simulation's occupancy and interlocking); a third takes the place of the oldest. Not thread-safe, as the
+ * registries: the object belongs to one simulation.
  */
 public final class RecordSlots {
 
@@ -49,11 +49,11 @@ public final class RecordSlots {
         }
     }
 
-    /** @return the slots an object keeps: a keeper's, a track's, or null */
+    /**
+     * The slots an object keeps, or null. Only a keeper's: a track is shared by the replications that run on one
+     * network in parallel, and slots of its own would be written by all of their threads.
+     */
     static RecordSlots of(Object owner) {
-        if (owner instanceof RecordKeeper) {
-            return ((RecordKeeper) owner).networkRecords();
-        }
-        return owner instanceof RailwayTrack ? ((RailwayTrack) owner).recordSlots() : null;
+        return owner instanceof RecordKeeper ? ((RecordKeeper) owner).networkRecords() : null;
     }
 }
