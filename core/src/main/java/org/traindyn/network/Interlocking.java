@@ -49,7 +49,11 @@ public final class Interlocking {
         final Object owner;
         final List<Piece> pieces = new ArrayList<>();
         final List<Lock> locks = new ArrayList<>();
-        final List<Object> blockers = new ArrayList<>();
+        /**
+         * The owners in the way of the last refused request after the first ({@link #refusedBy}), made when a
+         * second is met: a follower on moving block meets only the train ahead, once a period.
+         */
+        List<Object> moreBlockers;
         /** What the last refused request met first, kept as parts and put into words only when asked. */
         RailwayTrack refusedTrack;
         RailwaySwitch refusedSwitch;
@@ -64,7 +68,9 @@ public final class Interlocking {
         }
 
         void clearRefusal() {
-            blockers.clear();
+            if (moreBlockers != null) {
+                moreBlockers.clear();
+            }
             refusedTrack = null;
             refusedSwitch = null;
             refusedBy = null;
@@ -312,12 +318,17 @@ public final class Interlocking {
 
     /** Notes a blocker; true if it is the first thing the request met (the one its refusal names). */
     private static boolean note(Holder h, Object blocker) {
-        if (!containsIdentity(h.blockers, blocker)) {
-            h.blockers.add(blocker);
-        }
         if (h.refusedBy == null) {
             h.refusedBy = blocker;
             return true;
+        }
+        if (blocker != h.refusedBy) {
+            if (h.moreBlockers == null) {
+                h.moreBlockers = new ArrayList<>();
+            }
+            if (!containsIdentity(h.moreBlockers, blocker)) {
+                h.moreBlockers.add(blocker);
+            }
         }
         return false;
     }
@@ -542,9 +553,10 @@ public final class Interlocking {
      */
     public void blockersOf(Object owner, Set<Object> out) {
         Holder h = holders.get(owner);
-        if (h != null) {
-            for (Object b : h.blockers) {
-                out.add(b);
+        if (h != null && h.refusedBy != null) {
+            out.add(h.refusedBy);
+            for (int i = 0; h.moreBlockers != null && i < h.moreBlockers.size(); i++) {
+                out.add(h.moreBlockers.get(i));
             }
         }
     }
@@ -555,7 +567,7 @@ public final class Interlocking {
      */
     public int blockerCount(Object owner) {
         Holder h = holders.get(owner);
-        return h == null ? 0 : h.blockers.size();
+        return h == null || h.refusedBy == null ? 0 : 1 + (h.moreBlockers == null ? 0 : h.moreBlockers.size());
     }
 
     /**
@@ -564,7 +576,11 @@ public final class Interlocking {
      * @return the owner that was in the way
      */
     public Object blocker(Object owner, int i) {
-        return holders.get(owner).blockers.get(i);
+        Holder h = holders.get(owner);
+        if (h == null || i < 0 || i >= blockerCount(owner)) {
+            throw new IndexOutOfBoundsException("blocker " + i + " of " + blockerCount(owner) + " of " + owner);
+        }
+        return i == 0 ? h.refusedBy : h.moreBlockers.get(i - 1);
     }
 
     /**
