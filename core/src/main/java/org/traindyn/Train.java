@@ -631,7 +631,13 @@ public class Train implements RecordKeeper {
         if (Double.isFinite(point)) {
             double t = motion.timeAtPosition(point + lengthM + EPS_M);
             if (Double.isFinite(t)) {
-                release.rescheduleAt(Math.max(t, model.time()));
+                // Asked at every supervision and every new motion piece, mostly for the same instant: moving the
+                // event within a heap of thousands costs its depth in cache misses. At the clock itself it is moved
+                // all the same, behind the events due now, as before.
+                double at = Math.max(t, model.time());
+                if (!(release.isScheduled() && release.time() == at && at > model.time())) {
+                    release.rescheduleAt(at);
+                }
                 return;
             }
         }
@@ -794,7 +800,10 @@ public class Train implements RecordKeeper {
             }
         }
         if (Double.isFinite(next)) {
-            milestone.rescheduleAt(next);
+            // Already due then (a new piece that leaves the milestone where it was): left in its place in the heap.
+            if (!(milestone.isScheduled() && milestone.time() == next && next > now)) {
+                milestone.rescheduleAt(next);
+            }
         } else {
             milestone.cancel();
         }

@@ -27,6 +27,8 @@ public final class TrackRoute {
      * route shared by simulations on several threads only ever shows a whole map.
      */
     private volatile LegsByTrack legsByTrack;
+    /** The leg {@link #legIndexAt} found last: a hint, checked before use. */
+    private int legHint;
     private static final int[] NO_LEGS = new int[0];
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM) {
@@ -257,6 +259,19 @@ public final class TrackRoute {
      */
     public int legIndexAt(double routeDistanceM) {
         checkDistance(routeDistanceM);
+        // A train asks about the same few legs, period after period: the last answer first. Only a hint, checked
+        // before it is used (a route shared by simulations on several threads may see another's).
+        int h = legHint;
+        if (h < legStartM.length && legStartM[h] <= routeDistanceM
+                && (h + 1 == legStartM.length || legStartM[h + 1] > routeDistanceM)) {
+            return h;
+        }
+        int i = searchLeg(routeDistanceM);
+        legHint = i;
+        return i;
+    }
+
+    private int searchLeg(double routeDistanceM) {
         int lo = 0;
         int hi = legStartM.length - 1;
         while (lo < hi) {
