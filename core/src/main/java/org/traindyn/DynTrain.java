@@ -20,6 +20,8 @@ public class DynTrain extends Train implements DynamicTrain {
     private TrainCharacteristics characteristics;
     /** The re-plan the dynamics asked for: one event, scheduled again for each request. */
     private final TimeoutEvent recalculation;
+    /** Its state in the dynamics that moves it while registered there (see {@link TrainDynamics}), else null. */
+    Object dynamicsState;
     private double accelerationSetS = Double.NaN;
     private double pendingAccelerationMps2;
 

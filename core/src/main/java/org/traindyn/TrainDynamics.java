@@ -310,6 +310,9 @@ public final class TrainDynamics {
         }
         TrainState st = new TrainState(train);
         states.put(train, st);
+        if (train instanceof DynTrain) {
+            ((DynTrain) train).dynamicsState = st;
+        }
         order.add(train);
         stateList.add(st);
     }
@@ -324,6 +327,9 @@ public final class TrainDynamics {
         TrainState st = states.remove(train);
         if (st != null) {
             st.registered = false;
+            if (train instanceof DynTrain && ((DynTrain) train).dynamicsState == st) {
+                ((DynTrain) train).dynamicsState = null;
+            }
         }
         if (st == null) {
             throw new IllegalArgumentException("removeTrain: " + train + " is not moved by this TrainDynamics"
@@ -350,7 +356,7 @@ public final class TrainDynamics {
      * @param train the train (ignored if not registered)
      */
     void authorityGrew(TrainHost train) {
-        TrainState st = states.get(train);
+        TrainState st = stateOf(train);
         // A follower holding on the curve of its lead keeps its plan to the next calculation as well: a rear ahead
         // that has run on only leaves it more room, and it is planned against the rear once a period.
         if (st != null && !(st.holding && (st.leadHold || lastCalculationS + periodS <= st.holdUntilS - 1e-9))) {
@@ -433,8 +439,19 @@ public final class TrainDynamics {
         return state(train, "requiredSpeed").requiredMps;
     }
 
+    /** A registered train's state: kept by a DynTrain of ours (it belongs to this dynamics), else looked up. */
+    private TrainState stateOf(TrainHost train) {
+        if (train instanceof DynTrain) {
+            Object kept = ((DynTrain) train).dynamicsState;
+            if (kept != null) {
+                return (TrainState) kept;
+            }
+        }
+        return states.get(train);
+    }
+
     private TrainState state(TrainHost train, String operation) {
-        TrainState st = states.get(train);
+        TrainState st = stateOf(train);
         if (st == null) {
             throw new IllegalArgumentException(operation + ": " + train + " is not moved by this TrainDynamics;"
                     + " call addTrain first");
@@ -504,7 +521,7 @@ public final class TrainDynamics {
      * @param time model time now, s
      */
     public void recalculate(TrainHost train, double time) {
-        TrainState st = states.get(train);
+        TrainState st = stateOf(train);
         if (st == null) {
             return;
         }
