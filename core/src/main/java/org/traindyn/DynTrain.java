@@ -173,7 +173,7 @@ public class DynTrain extends Train implements DynamicTrain {
 
     @Override
     void authorityGrew() {
-        dynamics().authorityGrew(this);
+        dynamics().authorityGrew(this, getModel().simulation().time());
     }
 
     @Override

@@ -351,17 +351,29 @@ public final class TrainDynamics {
     /**
      * Asks for a re-plan of a registered train whose movement authority has grown, unless it holds its speed on a
      * cruise that nothing can end before the next calculation, or holds as a follower on the curve of its lead: a
-     * stop point further away only lengthens such a cruise, and the next calculation checks the hold again.
+     * stop point further away only lengthens such a cruise, and the next calculation checks the hold again; or
+     * unless the regular calculation of this instant is still to come, which plans it anyway.
      *
      * @param train the train (ignored if not registered)
+     * @param timeS model time now, s
      */
-    void authorityGrew(TrainHost train) {
+    void authorityGrew(TrainHost train, double timeS) {
         TrainState st = stateOf(train);
         // A follower holding on the curve of its lead keeps its plan to the next calculation as well: a rear ahead
         // that has run on only leaves it more room, and it is planned against the rear once a period.
-        if (st != null && !(st.holding && (st.leadHold || lastCalculationS + periodS <= st.holdUntilS - 1e-9))) {
+        if (st != null && !(st.holding && (st.leadHold || lastCalculationS + periodS <= st.holdUntilS - 1e-9))
+                && !calculationDueAt(timeS)) {
             train.requestReplanS(0.0);
         }
+    }
+
+    /**
+     * Whether the regular calculation of this instant is still to come (the supervision runs before it): it plans
+     * the train from what a re-plan asked for now would, and the re-plan would then find nothing to do.
+     */
+    private boolean calculationDueAt(double timeS) {
+        return periodKnown && !Double.isNaN(lastCalculationS) && lastCalculationS < timeS - 1e-9
+                && Math.abs(lastCalculationS + periodS - timeS) <= 1e-9 * Math.max(1.0, Math.abs(timeS));
     }
 
     /**
