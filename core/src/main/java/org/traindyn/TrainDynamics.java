@@ -308,7 +308,7 @@ public final class TrainDynamics {
                     + " TrainDynamics moves it; call addTrain inside that simulation (Simulation.runAsCurrent), or"
                     + " on TrainDynamics.getInstance() there");
         }
-        TrainState st = new TrainState(train);
+        TrainState st = new TrainState(train, this);
         states.put(train, st);
         if (train instanceof DynTrain) {
             ((DynTrain) train).dynamicsState = st;
@@ -451,11 +451,12 @@ public final class TrainDynamics {
         return state(train, "requiredSpeed").requiredMps;
     }
 
-    /** A registered train's state: kept by a DynTrain of ours (it belongs to this dynamics), else looked up. */
+    /** A registered train's state: the one a DynTrain keeps if this instance moves it, else looked up. */
     private TrainState stateOf(TrainHost train) {
         if (train instanceof DynTrain) {
             Object kept = ((DynTrain) train).dynamicsState;
-            if (kept != null) {
+            // Asked of another instance, the train is not moved by it: looked up, and not found there.
+            if (kept != null && ((TrainState) kept).dynamics == this) {
                 return (TrainState) kept;
             }
         }
@@ -1004,6 +1005,8 @@ public final class TrainDynamics {
     /** Per-train state: the driver's command, the train's course and what the last calculation found. */
     private static final class TrainState {
         final TrainHost train;
+        /** The instance that moves it. */
+        final TrainDynamics dynamics;
         double requiredMps;
         DrivingMode mode = DrivingMode.STOPPED;
         double positionAtCalculation;
@@ -1047,8 +1050,9 @@ public final class TrainDynamics {
         double plannedToStopM;
         double plannedToTargetM;
 
-        TrainState(TrainHost train) {
+        TrainState(TrainHost train, TrainDynamics dynamics) {
             this.train = train;
+            this.dynamics = dynamics;
             this.capabilities = train.hostCapabilities();
             this.replannable = capabilities.learnsReplanning() ? null : capabilities.replanningWithinPeriod();
             this.requiredMps = Math.max(0.0, train.speedMps());

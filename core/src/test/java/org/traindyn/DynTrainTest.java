@@ -177,7 +177,13 @@ class DynTrainTest {
             assertTrue(e.getMessage().contains("NaN"), e.getMessage());
             assertEquals(20.0, td.requiredSpeed(t), 1e-12);
             assertSame(t, td.trains().get(0));
+            // The train keeps its state in the dynamics that moves it; another instance does not move it.
+            TrainDynamics other = new TrainDynamics();
+            e = assertThrows(IllegalArgumentException.class, () -> other.requiredSpeed(t));
+            assertTrue(e.getMessage().contains("addTrain"), e.getMessage());
             td.removeTrain(t);
+            e = assertThrows(IllegalArgumentException.class, () -> td.requiredSpeed(t));
+            assertTrue(e.getMessage().contains("addTrain"), e.getMessage());
             e = assertThrows(IllegalArgumentException.class, () -> td.removeTrain(t));
             assertTrue(e.getMessage().contains("removed already") && e.getMessage().contains("dyn"), e.getMessage());
             assertEquals(0, td.trains().size());
