@@ -7,7 +7,6 @@ import java.util.Objects;
 import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.Interlocking;
 import org.traindyn.network.Direction;
-import org.traindyn.network.NetworkOccupancy;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.RecordKeeper;
@@ -480,27 +479,14 @@ public class Train implements RecordKeeper {
         if (!onNetwork) {
             return 0.0;
         }
-        NetworkOccupancy occupancy = model.occupancy();
-        Interlocking il = model.interlocking();
         double now = model.time();
         // Asked again at the same instant with nothing recorded or reserved anywhere since, the answer is the same:
         // the calculation and a re-plan asked for at the supervision both ask at each second on moving block.
-        if (now == stopQuery.timeS && occupancy.changes() == stopQuery.occupancyChanges
-                && il.changes() == stopQuery.interlockingChanges && route == stopQuery.route
-                && stopTargetM == stopQuery.targetM && authorityM == stopQuery.authorityM
-                && authorityFixed == stopQuery.authorityFixed && model.safetyMarginM() == stopQuery.marginM) {
+        if (stopQuery.sameAs(this, now)) {
             return stopQuery.distanceM;
         }
         double d = findDistanceToStopM();
-        stopQuery.timeS = now;
-        stopQuery.occupancyChanges = occupancy.changes();
-        stopQuery.interlockingChanges = il.changes();
-        stopQuery.route = route;
-        stopQuery.targetM = stopTargetM;
-        stopQuery.authorityM = authorityM;
-        stopQuery.authorityFixed = authorityFixed;
-        stopQuery.marginM = model.safetyMarginM();
-        stopQuery.distanceM = d;
+        stopQuery.remember(this, now, d);
         return d;
     }
 
@@ -858,6 +844,25 @@ public class Train implements RecordKeeper {
         boolean authorityFixed;
         double marginM;
         double distanceM;
+
+        boolean sameAs(Train t, double now) {
+            return now == timeS && t.model.occupancy().changes() == occupancyChanges
+                    && t.model.interlocking().changes() == interlockingChanges && t.route == route
+                    && t.stopTargetM == targetM && t.authorityM == authorityM && t.authorityFixed == authorityFixed
+                    && t.model.safetyMarginM() == marginM;
+        }
+
+        void remember(Train t, double now, double distance) {
+            timeS = now;
+            occupancyChanges = t.model.occupancy().changes();
+            interlockingChanges = t.model.interlocking().changes();
+            route = t.route;
+            targetM = t.stopTargetM;
+            authorityM = t.authorityM;
+            authorityFixed = t.authorityFixed;
+            marginM = t.model.safetyMarginM();
+            distanceM = distance;
+        }
     }
 
     /**
