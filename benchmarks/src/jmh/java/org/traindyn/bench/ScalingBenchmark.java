@@ -64,6 +64,13 @@ public class ScalingBenchmark {
         private static final double SPACING_M = 4_000.0;
         private static final double SEGMENT_M = 50_000.0;
         private static final int LINES = 10;
+        /**
+         * Train-steps simulated before the first iteration, whatever the size: the JIT has then compiled the same
+         * code for every size. A warm-up of whole iterations does not do that: with {@code -wi 1} a model of 10
+         * trains ran 3,000 train-steps before it was measured, one of 10,000 three million, and the small models
+         * were measured in the interpreter and at the first tiers (8–10 µs per train-step, 1 µs once warm).
+         */
+        static final long WARM_UP_TRAIN_STEPS = 3_000_000L;
 
         /** Trains on the network. */
         @Param({"10", "100", "1000", "10000"})
@@ -79,6 +86,17 @@ public class ScalingBenchmark {
         private long startBytes;
         private long startCpuNanos;
         private boolean memoryPrinted;
+
+        /** Runs fresh models of this size until {@link #WARM_UP_TRAIN_STEPS} train-steps have been simulated. */
+        @Setup(Level.Trial)
+        public void warmUp() {
+            for (long steps = 0; steps < WARM_UP_TRAIN_STEPS; steps += (long) trains * SECONDS) {
+                build();
+                sim.runUntil(1.0 + SECONDS);
+            }
+            sim = null;
+            all.clear();
+        }
 
         /** Builds a fresh model with every train running, then starts the counters. */
         @Setup(Level.Iteration)
