@@ -477,7 +477,7 @@ public final class Driver {
         if (toCorner > 0.0 && toCorner < Double.POSITIVE_INFINITY) {
             h = Math.min(h, CORNER_REACH * toCorner / Math.abs(a));
         }
-        double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit, a);
+        double dt = integrateUnderTraction(DrivingMode.ACCELERATING, y, h, toLimit, limit, a, traction, rate);
         if (propagator.lastEvent() == MotionEvent.HALT) {
             piece.ending = Piece.Ending.STALL;
         }
@@ -494,7 +494,8 @@ public final class Driver {
      * 26118: 2.45 m/s at a limit of 1.87, halts mid-leg).
      */
     private double integrateUnderTraction(DrivingMode mode, double[] y, double h, MotionEvent[] events,
-                                          double limit, double startAccelerationMps2) {
+                                          double limit, double startAccelerationMps2, double startTractionN,
+                                          double startRatePerS) {
         System.arraycopy(y, 0, retry, 0, retry.length);
         Piece.Ending ending = piece.ending;
         double step = h;
@@ -505,7 +506,9 @@ public final class Driver {
         boolean autonomous = !course.forcesChangeAlongPieces() && startAccelerationMps2 != 0.0
                 && !Double.isNaN(startAccelerationMps2);
         for (int attempt = 0; ; attempt++) {
-            double dt = integrate(mode, y, step, events);
+            // Every attempt starts from the same state: the forces found there serve each one.
+            double dt = Double.isNaN(startAccelerationMps2) ? integrate(mode, y, step, events)
+                    : integrateFrom(mode, y, step, events, startAccelerationMps2, startTractionN, startRatePerS);
             boolean over = y[MotionIntegrator.SPEED] > limit + EPS_SPEED;
             // At rest by the halt, or by the tractive effort's first corner when the table starts at 0 km/h.
             boolean atRest = propagator.lastEvent() == MotionEvent.HALT || y[MotionIntegrator.SPEED] <= 0.0;
@@ -552,7 +555,8 @@ public final class Driver {
         boolean balanced = eq.acceleration(DrivingMode.CRUISING, endCheck, limit) == 0.0;
         course.limitTrackTo(Double.POSITIVE_INFINITY);
         if (!balanced) {
-            double dt = integrateUnderTraction(DrivingMode.CRUISING, y, h, watchCurves, limit, Double.NaN);
+            double dt = integrateUnderTraction(DrivingMode.CRUISING, y, h, watchCurves, limit, Double.NaN, Double.NaN,
+                    Double.NaN);
             if (y[MotionIntegrator.SPEED] > limit + EPS_SPEED) {
                 piece.ending = Piece.Ending.LIMIT_NOT_HELD;
             } else if (propagator.lastEvent() == MotionEvent.HALT) {
@@ -1153,6 +1157,26 @@ public final class Driver {
     }
 
     /**
+     * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known: its
+     * acceleration, the tractive effort with it and ∂a/∂v ({@link #speedRate}); the step is capped with them, and
+     * they start it (the same step, four evaluations of the forces fewer).
+     */
+    private double integrateFrom(DrivingMode mode, double[] y, double h, MotionEvent[] events, double a,
+                                 double traction, double rate) {
+        course.limitTrackTo(nextM);
+        try {
+            MotionEquation eq = course.equation();
+            double s = y[MotionIntegrator.POSITION];
+            double v = y[MotionIntegrator.SPEED];
+            double capped = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v,
+                    course.forcesChangeAlongPieces() ? nextM : Double.NaN, a, rate));
+            return propagator.advance(eq, mode, y, capped, a, traction, events);
+        } finally {
+            course.limitTrackTo(Double.POSITIVE_INFINITY);
+        }
+    }
+
+    /**
      * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known (the
      * acceleration, NaN if not, and the tractive effort): the step is then already capped.
      */
@@ -1194,7 +1218,13 @@ public final class Driver {
     public static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
                                   double speedMps, double nextBreakpointM) {
         double a = eq.acceleration(mode, positionM, speedMps);
-        double rate = speedRate(eq, mode, positionM, speedMps, a);
+        return stepCapS(integrator, eq, mode, positionM, speedMps, nextBreakpointM, a,
+                speedRate(eq, mode, positionM, speedMps, a));
+    }
+
+    /** As {@link #stepCapS(MotionIntegrator, MotionEquation, DrivingMode, double, double, double)}, a and ∂a/∂v known. */
+    private static double stepCapS(MotionIntegrator integrator, MotionEquation eq, DrivingMode mode, double positionM,
+                                   double speedMps, double nextBreakpointM, double a, double rate) {
         double tau = rate != 0.0 ? 1.0 / Math.abs(rate) : Double.POSITIVE_INFINITY;
         double ds = Math.min(POSITION_DIFFERENCE_M, 0.5 * (nextBreakpointM - positionM));
         if (speedMps > 0.0 && ds > 1e3 * Course.rounding(positionM)) {
