@@ -13,7 +13,6 @@ public abstract class Event {
     private final Simulation simulation;
     // Maintained by EventList; NaN until first scheduled.
     double timeS = Double.NaN;
-    long order;
     int heapIndex = -1;
 
     /**

@@ -4,11 +4,16 @@ import java.util.Arrays;
 
 /**
  * Binary heap of pending events ordered by time, ties by insertion order. Each event keeps its heap
- * slot so that cancelling is O(log n) instead of a linear search.
+ * slot so that cancelling is O(log n) instead of a linear search. The heap keeps each slot's time and
+ * insertion number in arrays of its own beside the events: a sift compares along them without reading
+ * the events (with ten thousand trains and their events the events are no longer in the caches, and
+ * each level of a sift waited for one or two of them).
  */
 final class EventList {
 
     private Event[] heap = new Event[16];
+    private double[] times = new double[16];
+    private long[] orders = new long[16];
     private int size;
     private long insertions;
 
@@ -22,14 +27,17 @@ final class EventList {
 
     void add(Event e, double timeS) {
         e.timeS = timeS;
-        e.order = insertions++;
         if (size == heap.length) {
             heap = Arrays.copyOf(heap, size * 2);
+            times = Arrays.copyOf(times, size * 2);
+            orders = Arrays.copyOf(orders, size * 2);
         }
-        heap[size] = e;
-        e.heapIndex = size;
-        size++;
-        siftUp(size - 1);
+        int i = size++;
+        heap[i] = e;
+        times[i] = timeS;
+        orders[i] = insertions++;
+        e.heapIndex = i;
+        siftUp(i);
     }
 
     /**
@@ -38,8 +46,9 @@ final class EventList {
      */
     void update(Event e, double timeS) {
         e.timeS = timeS;
-        e.order = insertions++;
         int i = e.heapIndex;
+        times[i] = timeS;
+        orders[i] = insertions++;
         siftDown(i);
         if (heap[i] == e) {
             siftUp(i);
@@ -66,8 +75,7 @@ final class EventList {
         heap[size] = null;
         removed.heapIndex = -1;
         if (i < size) {
-            heap[i] = last;
-            last.heapIndex = i;
+            put(i, last, times[size], orders[size]);
             siftDown(i);
             if (heap[i] == last) {
                 siftUp(i);
@@ -75,44 +83,52 @@ final class EventList {
         }
     }
 
-    private static boolean before(Event a, Event b) {
-        return a.timeS < b.timeS || (a.timeS == b.timeS && a.order < b.order);
+    /** Whether slot i comes before slot j: earlier, or as early and added before. */
+    private boolean before(int i, int j) {
+        return times[i] < times[j] || (times[i] == times[j] && orders[i] < orders[j]);
+    }
+
+    private void put(int i, Event e, double timeS, long order) {
+        heap[i] = e;
+        times[i] = timeS;
+        orders[i] = order;
+        e.heapIndex = i;
     }
 
     private void siftUp(int i) {
         Event e = heap[i];
+        double t = times[i];
+        long o = orders[i];
         while (i > 0) {
             int parent = (i - 1) >>> 1;
-            Event p = heap[parent];
-            if (!before(e, p)) {
+            double tp = times[parent];
+            if (!(t < tp || (t == tp && o < orders[parent]))) {
                 break;
             }
-            heap[i] = p;
-            p.heapIndex = i;
+            put(i, heap[parent], tp, orders[parent]);
             i = parent;
         }
-        heap[i] = e;
-        e.heapIndex = i;
+        put(i, e, t, o);
     }
 
     private void siftDown(int i) {
         Event e = heap[i];
+        double t = times[i];
+        long o = orders[i];
         int half = size >>> 1;
         while (i < half) {
             int child = 2 * i + 1;
             int right = child + 1;
-            if (right < size && before(heap[right], heap[child])) {
+            if (right < size && before(right, child)) {
                 child = right;
             }
-            Event c = heap[child];
-            if (!before(c, e)) {
+            double tc = times[child];
+            if (!(tc < t || (tc == t && orders[child] < o))) {
                 break;
             }
-            heap[i] = c;
-            c.heapIndex = i;
+            put(i, heap[child], tc, orders[child]);
             i = child;
         }
-        heap[i] = e;
-        e.heapIndex = i;
+        put(i, e, t, o);
     }
 }
