@@ -409,7 +409,7 @@ public final class Interlocking {
             double keepLo = Double.POSITIVE_INFINITY;
             double keepHi = Double.NEGATIVE_INFINITY;
             // Only the legs on the piece's track, from the rear on: a long route has many others.
-            for (int i : route.legsOn(p.track)) {
+            for (int i : route.legsOn(p.track, fromLeg)) {
                 if (i < fromLeg) {
                     continue;
                 }

@@ -159,6 +159,24 @@ public final class TrackRoute {
         return index.on(track);
     }
 
+    /**
+     * As {@link #legsOn(RailwayTrack)}, looked for first among the legs near one: a train asks about the tracks
+     * under and just ahead of it, and on a long route of tracks it runs on once each the scan of a few legs
+     * there finds the answer without a lookup by identity.
+     *
+     * @param track a track
+     * @param nearLeg a leg index where the track is likely to be
+     * @return its legs, as {@link #legsOn(RailwayTrack)} gives them
+     */
+    int[] legsOn(RailwayTrack track, int nearLeg) {
+        LegsByTrack index = legsByTrack;
+        if (index == null) {
+            index = new LegsByTrack(legs);
+            legsByTrack = index;
+        }
+        return index.near(track, nearLeg);
+    }
+
     /** Which legs run on each track: by a scan of the few tracks of a short route, by identity on a long one. */
     private static final class LegsByTrack {
         private static final int SCANNED = 8;
@@ -167,6 +185,9 @@ public final class TrackRoute {
         private final int[][] legsOf;
         /** A long route's legs by track; null on a short route. */
         private final Map<RailwayTrack, int[]> map;
+        /** A long route that runs on each of its tracks once: the track of each leg, and the leg alone; else null. */
+        private final RailwayTrack[] trackOfLeg;
+        private final int[][] leg;
 
         LegsByTrack(List<Leg> legs) {
             Map<RailwayTrack, int[]> byTrack = new IdentityHashMap<>();
@@ -180,8 +201,17 @@ public final class TrackRoute {
                 tracks = null;
                 legsOf = null;
                 map = byTrack;
+                boolean once = byTrack.size() == legs.size();
+                trackOfLeg = once ? new RailwayTrack[legs.size()] : null;
+                leg = once ? new int[legs.size()][] : null;
+                for (int i = 0; once && i < legs.size(); i++) {
+                    trackOfLeg[i] = legs.get(i).track;
+                    leg[i] = byTrack.get(legs.get(i).track);
+                }
                 return;
             }
+            trackOfLeg = null;
+            leg = null;
             tracks = byTrack.keySet().toArray(new RailwayTrack[0]);
             legsOf = new int[tracks.length][];
             for (int i = 0; i < tracks.length; i++) {
@@ -201,6 +231,19 @@ public final class TrackRoute {
             }
             int[] found = map.get(track);
             return found == null ? NO_LEGS : found;
+        }
+
+        int[] near(RailwayTrack track, int nearLeg) {
+            if (trackOfLeg != null) {
+                int from = Math.max(0, nearLeg - SCANNED);
+                int to = Math.min(trackOfLeg.length, nearLeg + SCANNED + 1);
+                for (int i = from; i < to; i++) {
+                    if (trackOfLeg[i] == track) {
+                        return leg[i];
+                    }
+                }
+            }
+            return on(track);
         }
     }
 

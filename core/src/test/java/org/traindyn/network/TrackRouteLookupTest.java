@@ -69,9 +69,15 @@ class TrackRouteLookupTest {
             TrackRoute route = line(r, tracks);
             for (int i = 0; i < route.legCount(); i++) {
                 assertArrayEquals(new int[] {i}, route.legsOn(route.leg(i).track()), tracks + " tracks, leg " + i);
+                // Looked for near any leg, far from it or beyond the route's ends: the same answer.
+                for (int near = -3; near < route.legCount() + 3; near++) {
+                    assertArrayEquals(new int[] {i}, route.legsOn(route.leg(i).track(), near),
+                            tracks + " tracks, leg " + i + " looked for near leg " + near);
+                }
             }
             RailwayTrack elsewhere = new RailwayNetwork().addTrack("elsewhere", ShapePolyLine.of(0, 0, 10, 0));
             assertEquals(0, route.legsOn(elsewhere).length, "a track off the route");
+            assertEquals(0, route.legsOn(elsewhere, route.legCount() / 2).length, "a track off the route, near a leg");
         }
     }
 }
