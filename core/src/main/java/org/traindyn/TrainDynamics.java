@@ -345,7 +345,8 @@ public final class TrainDynamics {
      * @return true if it is moved by this instance
      */
     public boolean contains(TrainHost train) {
-        return states.containsKey(train);
+        // The state a DynTrain keeps answers without a lookup (each supervision asks, for every train).
+        return stateOf(train) != null;
     }
 
     /**
