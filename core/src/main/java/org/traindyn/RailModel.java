@@ -192,19 +192,18 @@ public final class RailModel {
     }
 
     private void supervise() {
-        // Every occupancy first, so that each train then sees the others where they are now.
-        for (int i = 0; i < trains.size(); i++) {
-            trains.get(i).updateOccupancy();
-        }
         // A copy, so that a train leaving in its supervision skips nobody; kept, so that this allocates nothing.
         int n = trains.size();
         if (round.length < n) {
             round = new Train[Math.max(n, 2 * round.length)];
         }
         trains.toArray(round);
-        // Then every release behind a rear, so that what one train releases is free for all in this round,
-        // whatever their order.
+        // Every occupancy and every release behind a rear first, so that each train then sees the others where
+        // they are now, and what one train releases is free for all in this round, whatever their order. The two
+        // touch different records (the occupancy, the reservations), so each train does both while its own data
+        // is at hand: with ten thousand trains a second pass over them found none of it in the caches.
         for (int i = 0; i < n; i++) {
+            round[i].updateOccupancy();
             round[i].releaseBehindRear();
         }
         for (int i = 0; i < n; i++) {
