@@ -15,8 +15,23 @@ import java.util.function.Function;
 final class IdentityRecords<K, V> {
 
     private final Map<K, V> map = new IdentityHashMap<>();
+    /** Whether owners may keep their record in their own slots (trains); false for tracks, which never do. */
+    private final boolean slotted;
     private K lastKey;
     private V lastValue;
+
+    /**
+     * @param slotted whether owners may keep their records in slots of their own ({@link RecordKeeper}s); false
+     *                where they never do (tracks), so that those lookups never ask: an owner of another class at the
+     *                same check made the JIT throw away the code it had compiled around it, supervision and all
+     */
+    IdentityRecords(boolean slotted) {
+        this.slotted = slotted;
+    }
+
+    private RecordSlots slots(K key) {
+        return slotted ? RecordSlots.of(key) : null;
+    }
 
     /** @return the record of an owner, or null */
     @SuppressWarnings("unchecked")
@@ -24,7 +39,7 @@ final class IdentityRecords<K, V> {
         if (key == lastKey && key != null) {
             return lastValue;
         }
-        RecordSlots slots = RecordSlots.of(key);
+        RecordSlots slots = slots(key);
         V v = slots == null ? null : (V) slots.get(this);
         if (v == null) {
             v = map.get(key);
@@ -51,7 +66,7 @@ final class IdentityRecords<K, V> {
 
     void put(K key, V value) {
         map.put(key, value);
-        RecordSlots slots = RecordSlots.of(key);
+        RecordSlots slots = slots(key);
         if (slots != null) {
             slots.put(this, value);
         }
@@ -65,7 +80,7 @@ final class IdentityRecords<K, V> {
             lastKey = null;
             lastValue = null;
         }
-        RecordSlots slots = RecordSlots.of(key);
+        RecordSlots slots = slots(key);
         if (slots != null) {
             slots.remove(this);
         }

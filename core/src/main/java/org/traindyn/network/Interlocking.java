@@ -24,8 +24,8 @@ public final class Interlocking {
 
     private final RailwayNetwork network;
     private final NetworkOccupancy occupancy;
-    private final IdentityRecords<Object, Holder> holders = new IdentityRecords<>();
-    private final IdentityRecords<RailwayTrack, TrackReservations> byTrack = new IdentityRecords<>();
+    private final IdentityRecords<Object, Holder> holders = new IdentityRecords<>(true);
+    private final IdentityRecords<RailwayTrack, TrackReservations> byTrack = new IdentityRecords<>(false);
     private final Map<RailwaySwitch, List<Lock>> locks = new IdentityHashMap<>();
     /** Notes what {@link #isFree} meets, reused (it holds nothing). */
     private final Holder probe = new Holder(this);

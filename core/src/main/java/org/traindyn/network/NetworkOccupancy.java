@@ -21,8 +21,8 @@ public final class NetworkOccupancy {
     public static final double OVERLAP_TOLERANCE_M = 1e-6;
 
     private final RailwayNetwork network;
-    private final IdentityRecords<Object, Occupant> byOwner = new IdentityRecords<>();
-    private final IdentityRecords<RailwayTrack, Slots> byTrack = new IdentityRecords<>();
+    private final IdentityRecords<Object, Occupant> byOwner = new IdentityRecords<>(true);
+    private final IdentityRecords<RailwayTrack, Slots> byTrack = new IdentityRecords<>(false);
     /** See {@link #changes()}. */
     private long changes;
     private Object lastAhead;
