@@ -198,14 +198,32 @@ public final class RailModel {
             round = new Train[Math.max(n, 2 * round.length)];
         }
         trains.toArray(round);
-        // Every occupancy and every release behind a rear first, so that each train then sees the others where
-        // they are now, and what one train releases is free for all in this round, whatever their order. The two
-        // touch different records (the occupancy, the reservations), so each train does both while its own data
-        // is at hand: with ten thousand trains a second pass over them found none of it in the caches.
+        // Each pass over the trains is a method of its own: the JIT compiles a loop that has run long while it runs
+        // (on stack), and with everything after it; three loops in one method were compiled three times over, each
+        // time with all that the trains do inlined (50 kB of code and 0.4 s of the compiler a time, in a run of 3 s).
+        occupyAndRelease(n);
+        superviseEach(n);
+        for (int i = 0; i < supervisionHooks.size(); i++) {
+            supervisionHooks.get(i).run();
+        }
+        findDeadlock();
+    }
+
+    /**
+     * Every occupancy and every release behind a rear first, so that each train then sees the others where they
+     * are now, and what one train releases is free for all in this round, whatever their order. The two touch
+     * different records (the occupancy, the reservations), so each train does both while its own data is at hand:
+     * with ten thousand trains a second pass over them found none of it in the caches.
+     */
+    private void occupyAndRelease(int n) {
         for (int i = 0; i < n; i++) {
             round[i].updateOccupancy();
             round[i].releaseBehindRear();
         }
+    }
+
+    /** Then each train's own supervision, in turn. */
+    private void superviseEach(int n) {
         for (int i = 0; i < n; i++) {
             Train t = round[i];
             round[i] = null;
@@ -213,10 +231,6 @@ public final class RailModel {
                 t.supervise();
             }
         }
-        for (int i = 0; i < supervisionHooks.size(); i++) {
-            supervisionHooks.get(i).run();
-        }
-        findDeadlock();
     }
 
     /**
