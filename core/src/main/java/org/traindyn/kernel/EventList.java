@@ -83,9 +83,14 @@ final class EventList {
         }
     }
 
-    /** Whether slot i comes before slot j: earlier, or as early and added before. */
+    /** Whether slot i comes before slot j. */
     private boolean before(int i, int j) {
-        return times[i] < times[j] || (times[i] == times[j] && orders[i] < orders[j]);
+        return precedes(times[i], orders[i], times[j], orders[j]);
+    }
+
+    /** Whether an entry (time a, insertion number a) comes before another: earlier, or as early and added before. */
+    private static boolean precedes(double timeA, long orderA, double timeB, long orderB) {
+        return timeA < timeB || (timeA == timeB && orderA < orderB);
     }
 
     private void put(int i, Event e, double timeS, long order) {
@@ -101,11 +106,10 @@ final class EventList {
         long o = orders[i];
         while (i > 0) {
             int parent = (i - 1) >>> 1;
-            double tp = times[parent];
-            if (!(t < tp || (t == tp && o < orders[parent]))) {
+            if (!precedes(t, o, times[parent], orders[parent])) {
                 break;
             }
-            put(i, heap[parent], tp, orders[parent]);
+            put(i, heap[parent], times[parent], orders[parent]);
             i = parent;
         }
         put(i, e, t, o);
@@ -122,11 +126,10 @@ final class EventList {
             if (right < size && before(right, child)) {
                 child = right;
             }
-            double tc = times[child];
-            if (!(tc < t || (tc == t && orders[child] < o))) {
+            if (!precedes(times[child], orders[child], t, o)) {
                 break;
             }
-            put(i, heap[child], tc, orders[child]);
+            put(i, heap[child], times[child], orders[child]);
             i = child;
         }
         put(i, e, t, o);

@@ -185,9 +185,12 @@ public final class TrackRoute {
         private final int[][] legsOf;
         /** A long route's legs by track; null on a short route. */
         private final Map<RailwayTrack, int[]> map;
-        /** A long route that runs on each of its tracks once: the track of each leg, and the leg alone; else null. */
+        /**
+         * A long route that runs on each of its tracks once: the track of each leg, and that leg alone as
+         * {@link #on} gives it; else null.
+         */
         private final RailwayTrack[] trackOfLeg;
-        private final int[][] leg;
+        private final int[][] legAlone;
 
         LegsByTrack(List<Leg> legs) {
             Map<RailwayTrack, int[]> byTrack = new IdentityHashMap<>();
@@ -203,15 +206,15 @@ public final class TrackRoute {
                 map = byTrack;
                 boolean once = byTrack.size() == legs.size();
                 trackOfLeg = once ? new RailwayTrack[legs.size()] : null;
-                leg = once ? new int[legs.size()][] : null;
+                legAlone = once ? new int[legs.size()][] : null;
                 for (int i = 0; once && i < legs.size(); i++) {
                     trackOfLeg[i] = legs.get(i).track;
-                    leg[i] = byTrack.get(legs.get(i).track);
+                    legAlone[i] = byTrack.get(legs.get(i).track);
                 }
                 return;
             }
             trackOfLeg = null;
-            leg = null;
+            legAlone = null;
             tracks = byTrack.keySet().toArray(new RailwayTrack[0]);
             legsOf = new int[tracks.length][];
             for (int i = 0; i < tracks.length; i++) {
@@ -239,7 +242,7 @@ public final class TrackRoute {
                 int to = Math.min(trackOfLeg.length, nearLeg + SCANNED + 1);
                 for (int i = from; i < to; i++) {
                     if (trackOfLeg[i] == track) {
-                        return leg[i];
+                        return legAlone[i];
                     }
                 }
             }
