@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
+import org.traindyn.kernel.Event;
 import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.Interlocking;
 import org.traindyn.network.Direction;
@@ -617,13 +618,8 @@ public class Train implements RecordKeeper {
         if (Double.isFinite(point)) {
             double t = motion.timeAtPosition(point + lengthM + EPS_M);
             if (Double.isFinite(t)) {
-                // Asked at every supervision and every new motion piece, mostly for the same instant: moving the
-                // event within a heap of thousands costs its depth in cache misses. At the clock itself it is moved
-                // all the same, behind the events due now, as before.
-                double at = Math.max(t, model.time());
-                if (!(release.isScheduled() && release.time() == at && at > model.time())) {
-                    release.rescheduleAt(at);
-                }
+                // Asked at every supervision and every new motion piece, mostly for the same instant.
+                moveUnlessDueThen(release, Math.max(t, model.time()));
                 return;
             }
         }
@@ -659,6 +655,17 @@ public class Train implements RecordKeeper {
         retainedRearM = rear;
         retainedRoute = route;
         return model.interlocking().retainAhead(this, route, rear);
+    }
+
+    /**
+     * Schedules one of the train's own events at a time, leaving it in its place in the heap if it is due then
+     * already (moving it within a heap of thousands costs its depth in cache misses). At the clock itself it is
+     * moved all the same, behind the events due now, as {@link Event#rescheduleAt} does.
+     */
+    private void moveUnlessDueThen(Event e, double timeS) {
+        if (!(e.isScheduled() && e.time() == timeS && timeS > model.time())) {
+            e.rescheduleAt(timeS);
+        }
     }
 
     /** @return true while the train's authority falls short of what it needs because track ahead is taken */
@@ -786,10 +793,8 @@ public class Train implements RecordKeeper {
             }
         }
         if (Double.isFinite(next)) {
-            // Already due then (a new piece that leaves the milestone where it was): left in its place in the heap.
-            if (!(milestone.isScheduled() && milestone.time() == next && next > now)) {
-                milestone.rescheduleAt(next);
-            }
+            // Already due then after a new piece that leaves the milestone where it was.
+            moveUnlessDueThen(milestone, next);
         } else {
             milestone.cancel();
         }

@@ -507,8 +507,7 @@ public final class Driver {
                 && !Double.isNaN(startAccelerationMps2);
         for (int attempt = 0; ; attempt++) {
             // Every attempt starts from the same state: the forces found there serve each one.
-            double dt = Double.isNaN(startAccelerationMps2) ? integrate(mode, y, step, events)
-                    : integrateFrom(mode, y, step, events, startAccelerationMps2, startTractionN, startRatePerS);
+            double dt = integrateFrom(mode, y, step, events, startAccelerationMps2, startTractionN, startRatePerS);
             boolean over = y[MotionIntegrator.SPEED] > limit + EPS_SPEED;
             // At rest by the halt, or by the tractive effort's first corner when the table starts at 0 km/h.
             boolean atRest = propagator.lastEvent() == MotionEvent.HALT || y[MotionIntegrator.SPEED] <= 0.0;
@@ -1153,13 +1152,13 @@ public final class Driver {
      * (below zero, or on the far side of several points of a tractive-effort table).
      */
     private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events) {
-        return integrate(mode, y, h, events, Double.NaN, Double.NaN);
+        return integrateFrom(mode, y, h, events, Double.NaN, Double.NaN, Double.NaN);
     }
 
     /**
-     * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known: its
-     * acceleration, the tractive effort with it and ∂a/∂v ({@link #speedRate}); the step is capped with them, and
-     * they start it (the same step, four evaluations of the forces fewer).
+     * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known if the
+     * caller has just found them (NaN if not: found here): its acceleration, the tractive effort with it and ∂a/∂v
+     * ({@link #speedRate}). They cap the step and start it, so that each is evaluated once.
      */
     private double integrateFrom(DrivingMode mode, double[] y, double h, MotionEvent[] events, double a,
                                  double traction, double rate) {
@@ -1168,30 +1167,14 @@ public final class Driver {
             MotionEquation eq = course.equation();
             double s = y[MotionIntegrator.POSITION];
             double v = y[MotionIntegrator.SPEED];
+            if (Double.isNaN(a)) {
+                a = eq.acceleration(mode, s, v);
+                traction = eq.lastTractionN();
+                rate = speedRate(eq, mode, s, v, a);
+            }
             double capped = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v,
                     course.forcesChangeAlongPieces() ? nextM : Double.NaN, a, rate));
             return propagator.advance(eq, mode, y, capped, a, traction, events);
-        } finally {
-            course.limitTrackTo(Double.POSITIVE_INFINITY);
-        }
-    }
-
-    /**
-     * As {@link #integrate(DrivingMode, double[], double, MotionEvent[])}, the forces at the state known (the
-     * acceleration, NaN if not, and the tractive effort): the step is then already capped.
-     */
-    private double integrate(DrivingMode mode, double[] y, double h, MotionEvent[] events, double a, double traction) {
-        boolean cap = Double.isNaN(a);
-        course.limitTrackTo(nextM);
-        try {
-            MotionEquation eq = course.equation();
-            double s = y[MotionIntegrator.POSITION];
-            double v = y[MotionIntegrator.SPEED];
-            if (cap) {
-                h = Math.min(h, stepCapS(propagator.integrator(), eq, mode, s, v,
-                        course.forcesChangeAlongPieces() ? nextM : Double.NaN));
-            }
-            return propagator.advance(eq, mode, y, h, a, traction, events);
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
         }
