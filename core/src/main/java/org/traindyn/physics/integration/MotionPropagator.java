@@ -139,22 +139,8 @@ public final class MotionPropagator {
         Arrays.fill(startRate, 0, events.length + 1, Double.NaN);
         // Each round ends the interval at a strictly earlier crossing; a few rounds are the most real steps take.
         for (int round = 0; round < 8 * (MAX_EVENTS + 1); round++) {
-            endAccelerationKnown = false;
             int before = n;
-            for (int k = 0; k <= events.length; k++) {
-                if (found[k]) {
-                    continue;
-                }
-                MotionEvent e = k < events.length ? events[k] : MotionEvent.HALT;
-                current = k;
-                double t = k < events.length ? crossing(e, end, y) : haltCrossing(end, y);
-                if (t <= end) {
-                    crossingS[n] = t;
-                    crossedIndex[n] = k;
-                    crossed[n++] = e;
-                    found[k] = true;
-                }
-            }
+            n = findCrossings(events, end, y, n);
             if (n == before) {
                 break;
             }
@@ -209,6 +195,40 @@ public final class MotionPropagator {
         Arrays.fill(crossed, 0, n, null);
         replay(equation, mode, y, stepS);
         return stepS;
+    }
+
+    /**
+     * Looks for the first crossing within [0, end] of each event not found yet (and of the halt), adding those
+     * found to the crossings; a method of its own so that the JIT compiles this loop apart from the rounds.
+     *
+     * @return the number of crossings now
+     */
+    private int findCrossings(MotionEvent[] events, double end, double[] y, int n) {
+        endAccelerationKnown = false;
+        int count = n;
+        for (int k = 0; k < events.length; k++) {
+            if (!found[k]) {
+                current = k;
+                count = addIfWithin(crossing(events[k], end, y), end, k, events[k], count);
+            }
+        }
+        int halt = events.length;
+        if (!found[halt]) {
+            current = halt;
+            count = addIfWithin(haltCrossing(end, y), end, halt, MotionEvent.HALT, count);
+        }
+        return count;
+    }
+
+    private int addIfWithin(double t, double end, int k, MotionEvent e, int n) {
+        if (!(t <= end)) {
+            return n;
+        }
+        crossingS[n] = t;
+        crossedIndex[n] = k;
+        crossed[n] = e;
+        found[k] = true;
+        return n + 1;
     }
 
     /** @return the event that ended the last step ({@link MotionEvent#HALT} for a halt), or null if none did */
