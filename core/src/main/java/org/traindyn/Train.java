@@ -569,12 +569,29 @@ public class Train implements RecordKeeper {
 
     /** The next signal beyond a route distance, or the route's end: where the block from there ends. */
     private double nextSignalAfter(double d) {
-        for (double x : signalsM) {
-            if (x > d + EPS_M) {
-                return Math.min(x, route.length());
+        int i = firstSignalBeyond(d);
+        return i < signalsM.length ? Math.min(signalsM[i], route.length()) : route.length();
+    }
+
+    /**
+     * The first signal more than {@link #EPS_M} beyond a route distance, found by bisection (the signals are in
+     * order along the route; asked at every supervision, a scan would cost a route's signals each time).
+     *
+     * @return its index in the route's signals, or their number if there is none
+     */
+    private int firstSignalBeyond(double d) {
+        double bound = d + EPS_M;
+        int lo = 0;
+        int hi = signalsM.length;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (signalsM[mid] > bound) {
+                hi = mid;
+            } else {
+                lo = mid + 1;
             }
         }
-        return route.length();
+        return lo;
     }
 
     /**
@@ -604,13 +621,8 @@ public class Train implements RecordKeeper {
      */
     private void scheduleRelease() {
         double rear = headAt(model.time()) - lengthM;
-        double point = Double.POSITIVE_INFINITY;
-        for (double x : signalsM) {
-            if (x > rear + EPS_M) {
-                point = x;
-                break;
-            }
-        }
+        int next = firstSignalBeyond(rear);
+        double point = next < signalsM.length ? signalsM[next] : Double.POSITIVE_INFINITY;
         int leg = route.legIndexAt(Math.max(0.0, Math.min(rear, route.length())));
         if (leg + 1 < route.legCount()) {
             point = Math.min(point, route.leg(leg).endM());
