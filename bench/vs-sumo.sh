@@ -21,7 +21,9 @@ java -version 2>&1 | sed -n 1p
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # Our side: the examples JAR with the scenario (org.traindyn.examples.sumo.SumoLineScenario).
-mvn -q -B -ntp package -DskipTests -Dmaven.javadoc.skip=true -pl core,examples
+# (Maven's colour codes, stripped, would run into SUMO's line below; its errors still show.)
+mvn -q -B -ntp -Dstyle.color=never package -DskipTests -Dmaven.javadoc.skip=true -pl core,examples 2>&1 | sed 's/\x1b\[[0-9;]*m//g'
+
 CP="examples/target/traindyn-examples.jar:examples/target/lib/*"
 
 tmp=$(mktemp -d)
