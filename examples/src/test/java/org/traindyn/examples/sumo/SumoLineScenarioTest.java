@@ -30,4 +30,47 @@ class SumoLineScenarioTest {
         // Followers are planned about once a period (issue 11: 1.97 plans per train-step before 21 December).
         assertTrue(r.plans() < 1.1 * r.trainSteps(), r.plans() + " plans for " + r.trainSteps() + " train-steps");
     }
+
+    /**
+     * The leader, alone, at full power from rest on level track to 250 km/h, then at 250 km/h to the end. Its
+     * motion has a closed form: between two points of SUMO's traction table the effort is linear in the speed and
+     * the resistance is quadratic, so the equation of motion is M dv/dt = p + q v + r v² there, and the time and
+     * the distance over a segment are integrals of 1/(p + q v + r v²) and v/(p + q v + r v²): logarithms, by
+     * partial fractions over the quadratic's two real roots. Ours (integrated, the events located) gives
+     * 1,580.1778287358 s, the closed form 1,580.1778287347 s: 1.1 ns apart.
+     */
+    @Test
+    void theLeaderRunsAsTheClosedFormOfFullPowerOnLevelTrack() {
+        // Issue 11: SUMO's ICE1 traction in kN at 0, 10, ... 250 km/h, its resistance fitted as
+        // 10.7 kN + 0.1536 kN/(km/h)·v + 0.001184 kN/(km/h)²·v², 876 t with ρ 1.1.
+        double[] tractionKn = {400, 394, 388, 382, 377, 372, 369, 366, 363, 361, 349, 317, 290, 268, 249, 232, 217,
+            205, 193, 183, 174, 165, 158, 151, 145, 139};
+        double massKg = 876_000.0 * 1.1;
+        double kmh = 1.0 / 3.6;
+        double a0 = 10_700.0;
+        double a1 = 153.6 * 3.6;
+        double a2 = 1.184 * 3.6 * 3.6;
+        double timeS = 0.0;
+        double distanceM = 0.0;
+        for (int i = 0; i + 1 < tractionKn.length; i++) {
+            double lo = 10.0 * i * kmh;
+            double hi = 10.0 * (i + 1) * kmh;
+            double slope = 1000.0 * (tractionKn[i + 1] - tractionKn[i]) / (hi - lo);
+            double p = 1000.0 * tractionKn[i] - slope * lo - a0;
+            double q = slope - a1;
+            double r = -a2;
+            double root = Math.sqrt(q * q - 4.0 * p * r);
+            double v1 = (-q - root) / (2.0 * r);
+            double v2 = (-q + root) / (2.0 * r);
+            double k = massKg / (r * (v1 - v2));
+            timeS += k * (Math.log(Math.abs((hi - v1) / (hi - v2))) - Math.log(Math.abs((lo - v1) / (lo - v2))));
+            distanceM += k * (v1 * Math.log(Math.abs((hi - v1) / (lo - v1)))
+                    - v2 * Math.log(Math.abs((hi - v2) / (lo - v2))));
+        }
+        double vMax = 250.0 * kmh;
+        double closedForm = timeS + (SumoLineScenario.LINE_M - SumoLineScenario.ENTRY_HEAD_M - distanceM) / vMax;
+        double[] exits = SumoLineScenario.build(1, 0.0).run().exitTimesS();
+        assertEquals(closedForm, exits[0], 5e-9, "the leader's exit, s");
+        assertEquals(1580.1778287347, closedForm, 1e-9, "the closed form itself");
+    }
 }
