@@ -12,7 +12,6 @@ import org.traindyn.physics.TractiveEffort;
 import org.traindyn.physics.TrainModel;
 import org.traindyn.physics.VehicleResistance;
 import org.traindyn.physics.integration.MotionIntegrator;
-import org.traindyn.physics.integration.RungeKutta4Integrator;
 import org.traindyn.network.TrackRoute;
 
 /**
@@ -29,7 +28,8 @@ final class ConstantRateDriver {
     /** Constant rates are integrated exactly by any step; an hour keeps positions exact to rounding. */
     private static final double STEP_S = 3600.0;
 
-    private final Driver driver = new Driver(new RungeKutta4Integrator());
+    /** The rail model's one driver of constant-rate trains (see {@link RailModel#constantRateDriving()}). */
+    private final Driver driver;
     private final double[] y = new double[MotionIntegrator.STATE_SIZE];
     private Course course;
     private Object courseKey;
@@ -41,6 +41,11 @@ final class ConstantRateDriver {
     Motion motion;
     /** When to plan again, s (+∞ if only an outside change can alter the plan). */
     double replanAtS;
+
+    /** @param driver the driving strategy, shared by the trains of a rail model (it keeps nothing between plans) */
+    ConstantRateDriver(Driver driver) {
+        this.driver = driver;
+    }
 
     /**
      * Plans the next piece.

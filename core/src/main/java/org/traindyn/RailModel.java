@@ -8,11 +8,13 @@ import java.util.function.Consumer;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
+import org.traindyn.driving.Driver;
 import org.traindyn.kernel.CyclicEvent;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Interlocking;
 import org.traindyn.network.NetworkOccupancy;
 import org.traindyn.network.RailwayNetwork;
+import org.traindyn.physics.integration.RungeKutta4Integrator;
 
 /**
  * The rail part of one simulation: its network, who occupies it, the trains on it, and a cyclic
@@ -43,6 +45,8 @@ public final class RailModel {
     private static final int DONE = 2;
     /** The trains of the supervision under way. */
     private Train[] round = new Train[16];
+    /** The driver of the trains planned at constant rates, made when the first is. */
+    private Driver constantRateDriving;
     private final List<Runnable> supervisionHooks = new ArrayList<>();
     private final CyclicEvent supervision;
     private double safetyMarginM = DEFAULT_SAFETY_MARGIN_M;
@@ -181,6 +185,18 @@ public final class RailModel {
      */
     public void onSupervision(Runnable hook) {
         supervisionHooks.add(Objects.requireNonNull(hook, "hook"));
+    }
+
+    /**
+     * The one driver of this model's trains that are planned at constant rates (a driving strategy written once:
+     * each train keeping one of its own cost a kilobyte a train, and a train moved by the dynamics is planned so
+     * only until it is registered).
+     */
+    Driver constantRateDriving() {
+        if (constantRateDriving == null) {
+            constantRateDriving = new Driver(new RungeKutta4Integrator());
+        }
+        return constantRateDriving;
     }
 
     void added(Train train) {

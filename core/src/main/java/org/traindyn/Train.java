@@ -50,7 +50,8 @@ public class Train implements RecordKeeper {
     private double targetM = Double.NaN;
     private boolean stopsAtTarget;
     private Runnable onArrival;
-    private final ConstantRateDriver driver = new ConstantRateDriver();
+    /** Made when the train is first planned at constant rates: a train moved by the dynamics never is. */
+    private ConstantRateDriver driver;
     private final TimeoutEvent milestone;
     /** When the rear passes the next place where a reservation behind it can be released. */
     private final TimeoutEvent release;
@@ -772,6 +773,14 @@ public class Train implements RecordKeeper {
         }
     }
 
+    /**
+     * Lets go of what planning at constant rates keeps (its course along the route, a kilobyte or more): the train
+     * is moved by the dynamics from now on, and is planned so again only if it leaves them.
+     */
+    void forgetConstantRatePlanning() {
+        driver = null;
+    }
+
     private void replan() {
         double now = model.time();
         // Without a move under way a train never speeds up: it stands, or rolls on to where it must stop.
@@ -781,6 +790,9 @@ public class Train implements RecordKeeper {
         double stop = distanceToStopM();
         boolean moves = stop < distanceToStopTargetM() - 1e-6;
         TrainDynamics td = model.simulation().attachmentOrNull(TrainDynamics.class);
+        if (driver == null) {
+            driver = new ConstantRateDriver(model.constantRateDriving());
+        }
         driver.plan(now, route, s, v, stop, moves, cruise, accelerationMps2, decelerationMps2, lengthM,
                 td == null ? null : td.lineLimits(route, Double.MAX_VALUE, lengthM), td == null ? 0 : td.featuresVersion());
         motion = driver.motion;

@@ -312,6 +312,7 @@ public final class TrainDynamics {
         states.put(train, st);
         if (train instanceof DynTrain) {
             ((DynTrain) train).dynamicsState = st;
+            ((DynTrain) train).forgetConstantRatePlanning();
         }
         order.add(train);
         stateList.add(st);

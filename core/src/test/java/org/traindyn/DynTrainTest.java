@@ -195,6 +195,45 @@ class DynTrainTest {
         });
     }
 
+    /**
+     * A train the dynamics let go of moves again as a plain train: the planning at constant rates it did before it
+     * was registered is dropped then (its course along the route is a kilobyte or more) and made anew. Expected,
+     * with the plain train's 1 m/s² both ways: down from its speed to the cruise of 15 m/s, on at 15 m/s, and
+     * braking from 15 m/s over 112.5 m to stand at the target.
+     */
+    @Test
+    void aTrainTheDynamicsLetGoOfMovesAgainAtConstantRates() {
+        Simulation sim = new Simulation(9);
+        DynTrain t = onStraightTrack(sim, 10_000);
+        double[] removed = new double[3];
+        double[] arrival = {Double.NaN};
+        sim.runAsCurrent(() -> {
+            TrainDynamics td = TrainDynamics.getInstance();
+            td.addTrain(t);
+            t.accelerate(20.0);
+            sim.scheduleCyclic(0.0, 1.0, () -> {
+                if (td.trains().contains(t)) {
+                    td.calculateSpeeds(sim.time());
+                }
+            });
+            sim.scheduleAt(100.0, () -> {
+                td.removeTrain(t);
+                removed[0] = sim.time();
+                removed[1] = t.getHeadPosition().offsetM();
+                removed[2] = t.getSpeed();
+                t.startMove(t.routeTo(t.getTrack(), 5000.0), 15.0, true, () -> arrival[0] = sim.time());
+            });
+            sim.runUntil(1000.0);
+        });
+        double v = removed[2];
+        assertTrue(v > 15.0, "running faster than the cruise when let go: " + v + " m/s");
+        double slowing = v - 15.0;
+        double cruiseM = 5000.0 - removed[1] - (v * v - 15.0 * 15.0) / 2.0 - 112.5;
+        assertEquals(removed[0] + slowing + cruiseM / 15.0 + 15.0, arrival[0], 1e-11, "arrival, s");
+        assertEquals(5000.0, t.getHeadPosition().offsetM(), 1e-12, "head at the target, m");
+        assertEquals(0.0, t.getSpeed(), 0.0);
+    }
+
     @ParameterizedTest
     @ValueSource(doubles = {0.1, 1.0, 2.0, 5.0})
     void stopsAtItsTargetWithinAMicrometreWithoutCreeping(double period) {
