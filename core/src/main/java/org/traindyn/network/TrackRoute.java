@@ -180,36 +180,45 @@ public final class TrackRoute {
     /** Which legs run on each track: by a scan of the few tracks of a short route, by identity on a long one. */
     private static final class LegsByTrack {
         private static final int SCANNED = 8;
+        /** Leg i alone, as a route that runs on each of its tracks once gives it (shared by such routes: read only). */
+        private static final int[][] ALONE = new int[256][];
+
+        static {
+            for (int i = 0; i < ALONE.length; i++) {
+                ALONE[i] = new int[] {i};
+            }
+        }
+
+        private final List<Leg> legs;
         /** A short route's tracks and the legs on each; null on a long route. */
         private final RailwayTrack[] tracks;
         private final int[][] legsOf;
-        /** A long route's legs by track; null on a short route. */
-        private final Map<RailwayTrack, int[]> map;
         /**
-         * A long route that runs on each of its tracks once: the track of each leg, and that leg alone as
-         * {@link #on} gives it; else null.
+         * A long route's legs by track; null on a short route. A long route that runs on each of its tracks once
+         * makes it only when it is asked for a track far from the leg it is told of: a map is kilobytes a route,
+         * and there is a route a train.
          */
+        private volatile Map<RailwayTrack, int[]> map;
+        /** A long route that runs on each of its tracks once: the track of each leg; else null. */
         private final RailwayTrack[] trackOfLeg;
+        /** Such a route's legs alone, where it has more than {@link #ALONE} holds; else null. */
         private final int[][] legAlone;
 
         LegsByTrack(List<Leg> legs) {
-            Map<RailwayTrack, int[]> byTrack = new IdentityHashMap<>();
-            for (Leg l : legs) {
-                int[] before = byTrack.get(l.track);
-                int[] now = before == null ? new int[1] : Arrays.copyOf(before, before.length + 1);
-                now[now.length - 1] = l.index;
-                byTrack.put(l.track, now);
-            }
+            this.legs = legs;
+            Map<RailwayTrack, int[]> byTrack = byTrack(legs);
             if (byTrack.size() > SCANNED) {
                 tracks = null;
                 legsOf = null;
-                map = byTrack;
                 boolean once = byTrack.size() == legs.size();
+                map = once ? null : byTrack;
                 trackOfLeg = once ? new RailwayTrack[legs.size()] : null;
-                legAlone = once ? new int[legs.size()][] : null;
+                legAlone = once && legs.size() > ALONE.length ? new int[legs.size()][] : null;
                 for (int i = 0; once && i < legs.size(); i++) {
                     trackOfLeg[i] = legs.get(i).track;
-                    legAlone[i] = byTrack.get(legs.get(i).track);
+                    if (legAlone != null) {
+                        legAlone[i] = byTrack.get(legs.get(i).track);
+                    }
                 }
                 return;
             }
@@ -223,8 +232,19 @@ public final class TrackRoute {
             map = null;
         }
 
+        private static Map<RailwayTrack, int[]> byTrack(List<Leg> legs) {
+            Map<RailwayTrack, int[]> byTrack = new IdentityHashMap<>();
+            for (Leg l : legs) {
+                int[] before = byTrack.get(l.track);
+                int[] now = before == null ? new int[1] : Arrays.copyOf(before, before.length + 1);
+                now[now.length - 1] = l.index;
+                byTrack.put(l.track, now);
+            }
+            return byTrack;
+        }
+
         int[] on(RailwayTrack track) {
-            if (map == null) {
+            if (tracks != null) {
                 for (int i = 0; i < tracks.length; i++) {
                     if (tracks[i] == track) {
                         return legsOf[i];
@@ -232,7 +252,13 @@ public final class TrackRoute {
                 }
                 return NO_LEGS;
             }
-            int[] found = map.get(track);
+            Map<RailwayTrack, int[]> m = map;
+            if (m == null) {
+                // Routes are shared by simulations on several threads: each may make the map, each sees a whole one.
+                m = byTrack(legs);
+                map = m;
+            }
+            int[] found = m.get(track);
             return found == null ? NO_LEGS : found;
         }
 
@@ -242,7 +268,7 @@ public final class TrackRoute {
                 int to = Math.min(trackOfLeg.length, nearLeg + SCANNED + 1);
                 for (int i = from; i < to; i++) {
                     if (trackOfLeg[i] == track) {
-                        return legAlone[i];
+                        return legAlone != null ? legAlone[i] : ALONE[i];
                     }
                 }
             }

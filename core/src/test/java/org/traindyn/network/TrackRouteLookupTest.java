@@ -65,15 +65,17 @@ class TrackRouteLookupTest {
     @Test
     void theLegsOnATrackAreTheRoutesOwnOnShortAndLongRoutes() {
         Random r = new Random(12);
-        for (int tracks : new int[] {1, 3, 8, 9, 40}) {
+        // 300: more legs than the shared arrays of one leg alone (256); a long route's map by track is made only when
+        // a track is looked for far from the leg given, here by the first look far away.
+        for (int tracks : new int[] {1, 3, 8, 9, 40, 300}) {
             TrackRoute route = line(r, tracks);
             for (int i = 0; i < route.legCount(); i++) {
-                assertArrayEquals(new int[] {i}, route.legsOn(route.leg(i).track()), tracks + " tracks, leg " + i);
                 // Looked for near any leg, far from it or beyond the route's ends: the same answer.
                 for (int near = -3; near < route.legCount() + 3; near++) {
                     assertArrayEquals(new int[] {i}, route.legsOn(route.leg(i).track(), near),
                             tracks + " tracks, leg " + i + " looked for near leg " + near);
                 }
+                assertArrayEquals(new int[] {i}, route.legsOn(route.leg(i).track()), tracks + " tracks, leg " + i);
             }
             RailwayTrack elsewhere = new RailwayNetwork().addTrack("elsewhere", ShapePolyLine.of(0, 0, 10, 0));
             assertEquals(0, route.legsOn(elsewhere).length, "a track off the route");
