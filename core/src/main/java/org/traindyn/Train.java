@@ -50,7 +50,10 @@ public class Train implements RecordKeeper {
     private double targetM = Double.NaN;
     private boolean stopsAtTarget;
     private Runnable onArrival;
-    /** Made when the train is first planned at constant rates: a train moved by the dynamics never is. */
+    /**
+     * Made when the train is first planned at constant rates (a DynTrain is, once, as it enters), let go of when the
+     * dynamics take it over ({@link #forgetConstantRatePlanning()}).
+     */
     private ConstantRateDriver driver;
     private final TimeoutEvent milestone;
     /** When the rear passes the next place where a reservation behind it can be released. */
