@@ -32,8 +32,7 @@ public final class HostCapabilities {
     private static final HostCapabilities PAPER = new HostCapabilities(true, false, false, Double.NaN, false,
             DEFAULT_CRAWL_SPEED_MPS, false);
     /** What {@link #kernelTrain()} gives: one for all trains (every DynTrain asks for it as it is registered). */
-    private static final HostCapabilities KERNEL = new HostCapabilities(true, true, false, Double.NaN, false,
-            DEFAULT_CRAWL_SPEED_MPS, false);
+    private static final HostCapabilities KERNEL = PAPER.withReplanningWithinPeriod(true);
     /** The older {@link DynamicTrain} hosts: whether they can be planned again is learnt from their answers. */
     static final HostCapabilities LEARNT_FROM_REQUESTS = new HostCapabilities(true, false, false, Double.NaN,
             false, DEFAULT_CRAWL_SPEED_MPS, true);

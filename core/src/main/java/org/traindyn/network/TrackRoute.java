@@ -151,12 +151,7 @@ public final class TrackRoute {
      * @return their indices, ascending; empty if the route does not run on it (the route's own array: read only)
      */
     int[] legsOn(RailwayTrack track) {
-        LegsByTrack index = legsByTrack;
-        if (index == null) {
-            index = new LegsByTrack(legs);
-            legsByTrack = index;
-        }
-        return index.on(track);
+        return legsByTrack().on(track);
     }
 
     /**
@@ -169,12 +164,17 @@ public final class TrackRoute {
      * @return its legs, as {@link #legsOn(RailwayTrack)} gives them
      */
     int[] legsOn(RailwayTrack track, int nearLeg) {
+        return legsByTrack().near(track, nearLeg);
+    }
+
+    /** The legs by track, made when first asked for (each of several threads may make it; each sees a whole one). */
+    private LegsByTrack legsByTrack() {
         LegsByTrack index = legsByTrack;
         if (index == null) {
             index = new LegsByTrack(legs);
             legsByTrack = index;
         }
-        return index.near(track, nearLeg);
+        return index;
     }
 
     /** Which legs run on each track: by a scan of the few tracks of a short route, by identity on a long one. */
