@@ -820,7 +820,7 @@ case(A + "step-61", "args", "--step", "was 61.0 s", args=RT + " --step 61")
 case(A + "step-nan", "args", "--step", "was NaN s", args=RT + " --step NaN")
 case(A + "step-infinity", "args", "--step", "was Infinity s", args=RT + " --step Infinity")
 case(A + "step-word", "args", "--step", "--step must be a number of seconds, was 'fast'", args=RT + " --step fast")
-case(A + "integrator-unknown", "args", "--integrator", "--integrator must be rk4, euler or dp, was 'rk45'",
+case(A + "integrator-unknown", "args", "--integrator", "--integrator must be exact, rk4, euler or dp, was 'rk45'",
      args=RT + " --integrator rk45")
 case(A + "mass-model-unknown", "args", "--mass-model", "--mass-model must be point or strip, was 'heavy'",
      args=RT + " --mass-model heavy")

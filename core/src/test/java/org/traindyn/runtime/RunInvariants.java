@@ -501,6 +501,11 @@ public final class RunInvariants {
             double slope = Math.abs(equation.acceleration(mode, s1, v1)) / Math.max(v1, 1e-3);
             tolV += 2 * (Math.abs(one[MotionIntegrator.SPEED] - y[MotionIntegrator.SPEED])
                     + slope * Math.abs(one[MotionIntegrator.POSITION] - y[MotionIntegrator.POSITION])) + 1e-5 * v1;
+            if (integrator.equals("exact")) {
+                // In closed form the train brakes exactly and is put back on the curve by the curve's own error alone
+                // (no integration error to measure): the speed by that, the position by it over the interval.
+                tolS += (1e-5 * v1 + dV) * dt;
+            }
         }
         if (!halt && (dS > tolS || dV > tolV)) {
             fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s"

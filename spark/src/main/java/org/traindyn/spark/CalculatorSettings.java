@@ -54,8 +54,9 @@ final class CalculatorSettings implements Serializable {
             }
         }
         String integrator = args.optional("--integrator");
-        if (integrator != null && !integrator.equals("rk4") && !integrator.equals("euler") && !integrator.equals("dp")) {
-            throw new BadUsageException("--integrator must be rk4, euler or dp, was '"
+        if (integrator != null && !integrator.equals("exact") && !integrator.equals("rk4") && !integrator.equals("euler")
+                && !integrator.equals("dp")) {
+            throw new BadUsageException("--integrator must be exact, rk4, euler or dp, was '"
                     + Arguments.abbreviated(integrator) + "'");
         }
         return new CalculatorSettings(model, h, integrator);
@@ -78,8 +79,11 @@ final class CalculatorSettings implements Serializable {
                 case "dp":
                     calc = calc.withIntegrator(DormandPrinceIntegrator::new);
                     break;
-                default:
+                case "rk4":
                     calc = calc.withIntegrator(RungeKutta4Integrator::new);
+                    break;
+                default:
+                    // exact: the default calculation's own
             }
         }
         return calc;

@@ -69,7 +69,7 @@ final class RuntimesJob {
     static void usage(PrintStream out) {
         out.println("usage: traindyn-spark runtimes --pairs FILE [--out DIR] [--parquet DIR] [--master URL]");
         out.println("                               [--per-task K] [--mass-model point|strip] [--step SECONDS]");
-        out.println("                               [--integrator rk4|euler|dp]");
+        out.println("                               [--integrator exact|rk4|euler|dp]");
         out.println("  --pairs FILE       CSV: a header line 'train,path', then one pair a line; a train is a train file");
         out.println("                     (TrainDyn JSON, railtoolkit YAML, OSRD rolling stock) or a catalogue name");
         out.println("                     (traindyn trains), a path a TrainDyn route JSON or railtoolkit running-path");
