@@ -41,14 +41,26 @@ final class Cab {
     /** Braking to a halt. */
     final MotionEvent[] onlyBreakpoints;
 
+    /**
+     * Braking in closed form where the forces have one, for a driver that follows the closed forms
+     * ({@link Driver#followingClosedForms}); null otherwise: the regimes then integrate, step by step.
+     */
+    final ClosedFormBraking exactBraking;
+
     /** The course of the piece under way. */
     Course course;
     /** The next breakpoint of the course ahead of where the piece began, m: every step ends there at the latest. */
     double nextM;
+    /** Whether the last advance (a step, or a piece in closed form) ended at a halt. */
+    private boolean halted;
 
-    /** @param integrator the numerical method for the speeds */
-    Cab(MotionIntegrator integrator) {
+    /**
+     * @param integrator the numerical method for the speeds
+     * @param closedForms whether the regimes follow the closed forms where the forces have them
+     */
+    Cab(MotionIntegrator integrator, boolean closedForms) {
         this.propagator = new MotionPropagator(integrator);
+        this.exactBraking = closedForms ? new ClosedFormBraking(this) : null;
         ReachTargetSpeed reachCorner = new ReachTargetSpeed(piece, Piece.Ending.EFFORT_CORNER);
         this.cornerBelow = new TargetSpeedDetector("tractive-effort corner below", reachCorner);
         this.cornerAbove = new TargetSpeedDetector("tractive-effort corner above", reachCorner);
@@ -76,9 +88,50 @@ final class Cab {
         leadBrakingPoint.rearm(c);
     }
 
-    /** @return whether the last step ended at a halt */
+    /** @return whether the last step (or piece in closed form) ended at a halt */
     boolean halted() {
-        return propagator.lastEvent() == MotionEvent.HALT;
+        return halted;
+    }
+
+    /** Records whether a piece followed in closed form ended at a halt. */
+    void haltedInClosedForm(boolean atRest) {
+        halted = atRest;
+    }
+
+    /** @return whether the regimes follow the closed forms themselves where the forces have them */
+    boolean exact() {
+        return exactBraking != null;
+    }
+
+    /**
+     * Full service braking until the speed reaches a target (from above), the next breakpoint, a halt or the time
+     * allowed: in closed form where it has one ({@link ClosedFormBraking}), else one integration step with the
+     * events given (the limit-reached detector re-armed with the target).
+     *
+     * @param y state, advanced in place
+     * @param targetMps the speed to brake to, m/s (NaN: none; +∞ never reached)
+     * @param maxDurationS the longest the piece may last, s
+     * @param h the integration step, s
+     * @param events what the integration watches (the breakpoint, and the limit reached if a target is given)
+     * @param curve the braking curve the train brakes along, or null: along a curve integrated in distance (the
+     *              braking model's own shape) a piece in closed form lasts one step at most, so that putting the
+     *              train back on the curve ({@link Braking#keepOnCurve}) moves it by the curve's own error over one
+     *              step, as after an integration step
+     * @return the time advanced, s
+     */
+    double brake(double[] y, double targetMps, double maxDurationS, double h, MotionEvent[] events,
+                 BrakingCurve curve) {
+        if (exactBraking != null) {
+            boolean numeric = curve != null && !(curve instanceof BrakingCurve.Analytic);
+            double dt = exactBraking.brake(y, targetMps, numeric ? Math.min(maxDurationS, h) : maxDurationS, h);
+            if (!Double.isNaN(dt)) {
+                return dt;
+            }
+        }
+        if (!Double.isNaN(targetMps)) {
+            limitReached.rearm(targetMps);
+        }
+        return integrate(DrivingMode.BRAKING, y, h, events);
     }
 
     /**
@@ -114,7 +167,9 @@ final class Cab {
             }
             double capped = Math.min(h, StepCap.stepCapS(propagator.integrator(), eq, mode, s, v,
                     course.forcesChangeAlongPieces() ? nextM : Double.NaN, a, rate));
-            return propagator.advance(eq, mode, y, capped, a, traction, events);
+            double dt = propagator.advance(eq, mode, y, capped, a, traction, events);
+            halted = propagator.lastEvent() == MotionEvent.HALT;
+            return dt;
         } finally {
             course.limitTrackTo(Double.POSITIVE_INFINITY);
         }
