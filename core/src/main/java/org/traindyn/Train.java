@@ -688,5 +688,14 @@ public class Train implements DispatchedTrain {
         public void authorityGrewOnRetry() {
             planning.authorityGrewOnRetry(Train.this);
         }
+
+        @Override
+        public void rerouted(TrackRoute r) {
+            // The same route up to beyond the head: the motion's distances hold; the target moved with the route.
+            route = r;
+            targetM = r.endDistanceM();
+            stopTargetM = onArrival == null ? r.length() : stopsAtTarget ? targetM : Double.POSITIVE_INFINITY;
+            scheduleMilestone(Double.POSITIVE_INFINITY);
+        }
     }
 }

@@ -215,7 +215,10 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         }
     }
 
-    /** No train on the place, and none of it reserved for another train (or for one coming the other way). */
+    /**
+     * No train on the place, none of it reserved for another train (or for one coming the other way), and none of it
+     * locked by dispatching for a train coming the other way.
+     */
     private boolean placeIsFree(T train) {
         if (entryRoute != null) {
             double s = entryRoute.endDistanceM();
@@ -233,7 +236,8 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
                     }
                 }
             }
-            return model().interlocking().isFree(train, entryRoute, s - train.getLengthM(), s, false);
+            return model().interlocking().isFree(train, entryRoute, s - train.getLengthM(), s, false)
+                    && model().interlocking().lockedAgainst(train, entryRoute, s - train.getLengthM(), s, null).isEmpty();
         }
         int sign = entry.direction().sign();
         double head = entry.offsetM() + sign * model().safetyMarginM();
@@ -243,7 +247,9 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         }
         TrackRoute r = model().network().route(entry.direction(), List.of(entry.track()));
         double s = entry.direction() == Direction.FORWARD ? entry.offsetM() : entry.track().length() - entry.offsetM();
-        return model().interlocking().isFree(train, r, s - train.getLengthM(), s, false);
+        // Nor locked for a train coming the other way (it heads for this track to end there).
+        return model().interlocking().isFree(train, r, s - train.getLengthM(), s, false)
+                && model().interlocking().lockedAgainst(train, r, s - train.getLengthM(), s, null).isEmpty();
     }
 
     /** @return trains made so far */

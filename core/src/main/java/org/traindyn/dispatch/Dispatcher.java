@@ -20,6 +20,7 @@ public final class Dispatcher {
     private final NetworkOccupancy occupancy;
     private final Interlocking interlocking;
     private final DeadlockSearch deadlocks;
+    private final Disposition disposition;
     /** The trains on the network, in the order they entered: the rail model's own list, read here. */
     private final List<? extends DispatchedTrain> trains;
     private Consumer<Deadlock> deadlockHandler = d -> {
@@ -46,6 +47,7 @@ public final class Dispatcher {
         this.occupancy = new NetworkOccupancy(network);
         this.interlocking = new Interlocking(network, occupancy);
         this.deadlocks = new DeadlockSearch(interlocking);
+        this.disposition = new Disposition(this);
         setSafetyMarginM(safetyMarginM);
     }
 
@@ -72,6 +74,39 @@ public final class Dispatcher {
     /** @return the route reservations */
     public Interlocking interlocking() {
         return interlocking;
+    }
+
+    /** @return the answers to trains asking for single line (direction locks, passing places, order) */
+    Disposition disposition() {
+        return disposition;
+    }
+
+    /** @return the trains on the network, in the order they entered */
+    List<? extends DispatchedTrain> trains() {
+        return trains;
+    }
+
+    /** @param rules the order in which trains wanting the same single line get it (first come, first served by default) */
+    public void setRules(DispatchingRules rules) {
+        disposition.setRules(Objects.requireNonNull(rules, "rules"));
+    }
+
+    /** @return the order in which trains wanting the same single line get it */
+    public DispatchingRules rules() {
+        return disposition.rules();
+    }
+
+    /**
+     * Sets a train's priority and planned time, which {@link DispatchingRules.Order#PRIORITIES} orders trains by.
+     *
+     * @param train the train
+     * @param priority its priority, higher first (0 unless set)
+     * @param plannedS its planned time at the single line it asks for next, model time s (NaN: none; the timetable's
+     *     order among trains of equal priority)
+     */
+    public void setPriority(DispatchedTrain train, int priority, double plannedS) {
+        disposition.setPriority(Objects.requireNonNull(train, "train"), priority);
+        disposition.setPlannedS(train, plannedS);
     }
 
     /** @return the distance trains keep to the tail of the train ahead, m */

@@ -68,6 +68,8 @@ public final class Interlocking {
         DispatchedTrain refusedBy;
         /** The request met the rear of the train ahead on moving block (at refusedLo on refusedTrack). */
         boolean refusedByTrainAhead;
+        /** What dispatching refused the train, in words (a direction lock, a place), or null. */
+        String refusedText;
 
         Holder(DispatchedTrain owner) {
             this.owner = owner;
@@ -81,11 +83,15 @@ public final class Interlocking {
             refusedSwitch = null;
             refusedBy = null;
             refusedByTrainAhead = false;
+            refusedText = null;
         }
 
         String refusal() {
             if (refusedBy == null) {
                 return "";
+            }
+            if (refusedText != null) {
+                return refusedText;
             }
             if (refusedByTrainAhead) {
                 return String.format(Locale.ROOT, "%s %.1f m, where the train ahead stands (%s)", refusedTrack.id(),
@@ -108,8 +114,14 @@ public final class Interlocking {
         final SortedIntervals<Piece> blocks = new SortedIntervals<>();
         final SortedIntervals<Piece> forward = new SortedIntervals<>();
         final SortedIntervals<Piece> backward = new SortedIntervals<>();
+        /** Direction locks (see {@link #lock}): shared by trains of one direction, closed to the other. */
+        final SortedIntervals<Piece> lockedForward = new SortedIntervals<>();
+        final SortedIntervals<Piece> lockedBackward = new SortedIntervals<>();
 
-        SortedIntervals<Piece> listOf(boolean exclusive, Direction direction) {
+        SortedIntervals<Piece> listOf(boolean exclusive, boolean lock, Direction direction) {
+            if (lock) {
+                return direction == Direction.FORWARD ? lockedForward : lockedBackward;
+            }
             return exclusive ? blocks : direction == Direction.FORWARD ? forward : backward;
         }
     }
@@ -120,16 +132,19 @@ public final class Interlocking {
         final RailwayTrack track;
         final Direction direction;
         final boolean exclusive;
+        /** A direction lock, not a reservation of track to run on. */
+        final boolean lock;
         final SortedIntervals<Piece> list;
 
         Piece(Holder holder, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive,
-              SortedIntervals<Piece> list) {
+              boolean lock, SortedIntervals<Piece> list) {
             this.holder = holder;
             this.track = track;
             this.lo = lo;
             this.hi = hi;
             this.direction = direction;
             this.exclusive = exclusive;
+            this.lock = lock;
             this.list = list;
         }
     }
@@ -200,6 +215,150 @@ public final class Interlocking {
             add(h, route, fromM, reach, false);
         }
         return reach;
+    }
+
+    /**
+     * Locks a stretch of a route for the owner's direction of travel, as a dispatcher sets the direction of a single
+     * line: shared with trains locking it the same way, refused where another train has locked any of it the other
+     * way. All or nothing. A lock reserves no track to run on (the owner still reserves its blocks or moving-block
+     * stretches inside it); it is released behind the owner's rear as its reservations are.
+     *
+     * @param owner the train
+     * @param route its route
+     * @param fromM where the stretch begins, metres along the route
+     * @param toM where it ends
+     * @return true if it is now locked for the owner
+     */
+    public boolean lock(DispatchedTrain owner, TrackRoute route, double fromM, double toM) {
+        if (!lockedAgainst(owner, route, fromM, toM, null).isEmpty()) {
+            return false;
+        }
+        Holder h = holder(owner);
+        changes++;
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
+        for (int i = firstLeg; i < route.legCount(); i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            if (leg.startM() >= toM - TOLERANCE_M) {
+                break;
+            }
+            double a = Math.max(fromM, leg.startM());
+            double b = Math.min(toM, leg.endM());
+            if (b - a > TOLERANCE_M) {
+                double lo = Math.max(0.0, Math.min(leg.offsetAt(a), leg.offsetAt(b)));
+                double hi = Math.min(leg.length(), Math.max(leg.offsetAt(a), leg.offsetAt(b)));
+                addPiece(h, leg.track(), lo, hi, leg.direction(), false, true);
+            }
+        }
+        return true;
+    }
+
+    /**
+     * The trains whose direction locks run against a stretch of a route (see {@link #lock}).
+     *
+     * @param owner the train asking (its own locks never count)
+     * @param route its route
+     * @param fromM where the stretch begins, metres along the route
+     * @param toM where it ends
+     * @param ignored a direction whose locks are not counted, as the track runs, or null: the locks of the owner's
+     *     own direction never conflict; this asks the other way round (would it be free of trains of that direction)
+     * @return the trains in the way, each once, in the order met along the route (empty if none)
+     */
+    public List<DispatchedTrain> lockedAgainst(DispatchedTrain owner, TrackRoute route, double fromM, double toM,
+                                               List<DispatchedTrain> ignored) {
+        List<DispatchedTrain> out = new ArrayList<>();
+        if (!(toM > fromM)) {
+            return out;
+        }
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM));
+        for (int i = firstLeg; i < route.legCount(); i++) {
+            TrackRoute.Leg leg = route.leg(i);
+            if (leg.startM() >= toM - TOLERANCE_M) {
+                break;
+            }
+            double a = Math.max(fromM, leg.startM());
+            double b = Math.min(toM, leg.endM());
+            TrackReservations on = byTrack.get(leg.track());
+            if (on == null || !(b - a > TOLERANCE_M)) {
+                continue;
+            }
+            double lo = Math.min(leg.offsetAt(a), leg.offsetAt(b));
+            double hi = Math.max(leg.offsetAt(a), leg.offsetAt(b));
+            SortedIntervals<Piece> against = leg.direction() == Direction.FORWARD ? on.lockedBackward : on.lockedForward;
+            for (int k = against.firstThatMayReach(lo); k < against.size(); k++) {
+                Piece p = against.get(k);
+                if (p.lo >= hi) {
+                    break;
+                }
+                DispatchedTrain o = p.holder.owner;
+                if (o != owner && Math.min(hi, p.hi) - Math.max(lo, p.lo) > TOLERANCE_M && !containsIdentity(out, o)
+                        && (ignored == null || !containsIdentity(ignored, o))) {
+                    out.add(o);
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The directions other trains have locked a track in (see {@link #lock}), anywhere on it.
+     *
+     * @param track the track
+     * @param except a train whose locks do not count, or null
+     * @return 0 if none, 1 if some run towards its END (forward), 2 towards its START, 3 both
+     */
+    public int lockDirections(RailwayTrack track, DispatchedTrain except) {
+        TrackReservations on = byTrack.get(track);
+        if (on == null) {
+            return 0;
+        }
+        return (hasOther(on.lockedForward, except) ? 1 : 0) | (hasOther(on.lockedBackward, except) ? 2 : 0);
+    }
+
+    private static boolean hasOther(SortedIntervals<Piece> list, DispatchedTrain except) {
+        for (int i = 0; i < list.size(); i++) {
+            if (list.get(i).holder.owner != except) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * The trains holding direction locks on a track, for pictures and reports.
+     *
+     * @param track the track
+     * @param owners receives the owner of each lock, in the same order
+     * @return {lo, hi} offset pairs, m
+     */
+    public List<double[]> locksOn(RailwayTrack track, List<DispatchedTrain> owners) {
+        List<double[]> out = new ArrayList<>();
+        TrackReservations on = byTrack.get(track);
+        if (on != null) {
+            for (SortedIntervals<Piece> list : List.of(on.lockedForward, on.lockedBackward)) {
+                for (int i = 0; i < list.size(); i++) {
+                    out.add(new double[] {list.get(i).lo, list.get(i).hi});
+                    owners.add(list.get(i).holder.owner);
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Records why dispatching refused an owner's request (a direction lock, a place to stand), so that its wait and
+     * its blockers read as those of a refused reservation ({@link #refusalOf}, {@link #blockersOf}, deadlocks).
+     *
+     * @param owner the train
+     * @param blockers the trains in the way, the first named first; at least one
+     * @param what the refusal in words, e.g. {@code "line 2, locked the other way (train 'b')"}
+     */
+    public void noteRefusal(DispatchedTrain owner, List<DispatchedTrain> blockers, String what) {
+        Holder h = holder(owner);
+        h.clearRefusal();
+        for (DispatchedTrain b : blockers) {
+            note(h, b);
+        }
+        h.refusedText = what;
     }
 
     /**
@@ -352,7 +511,7 @@ public final class Interlocking {
             if (b - a > TOLERANCE_M) {
                 double lo = Math.max(0.0, Math.min(leg.offsetAt(a), leg.offsetAt(b)));
                 double hi = Math.min(leg.length(), Math.max(leg.offsetAt(a), leg.offsetAt(b)));
-                addPiece(h, leg.track(), lo, hi, leg.direction(), exclusive);
+                addPiece(h, leg.track(), lo, hi, leg.direction(), exclusive, false);
             }
             if (i + 1 < route.legCount() && leg.endM() >= fromM - TOLERANCE_M && leg.endM() < toM - TOLERANCE_M) {
                 TrackEndpoint out = leg.track().endpoint(leg.direction().exitEnd());
@@ -372,18 +531,19 @@ public final class Interlocking {
      * on the track (same direction and kind), so that a train reserving a little more every second
      * holds one stretch per track, not one per request.
      */
-    private void addPiece(Holder h, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive) {
+    private void addPiece(Holder h, RailwayTrack track, double lo, double hi, Direction direction, boolean exclusive,
+                          boolean lock) {
         for (int k = 0; k < h.pieces.size(); k++) {
             Piece p = h.pieces.get(k);
-            if (p.track == track && p.direction == direction && p.exclusive == exclusive
+            if (p.track == track && p.direction == direction && p.exclusive == exclusive && p.lock == lock
                     && p.lo <= hi + TOLERANCE_M && p.hi >= lo - TOLERANCE_M) {
                 p.list.move(p, Math.min(p.lo, lo), Math.max(p.hi, hi));
                 return;
             }
         }
         TrackReservations on = byTrack.computeIfAbsent(track, t -> new TrackReservations());
-        SortedIntervals<Piece> list = on.listOf(exclusive, direction);
-        Piece p = new Piece(h, track, lo, hi, direction, exclusive, list);
+        SortedIntervals<Piece> list = on.listOf(exclusive, lock, direction);
+        Piece p = new Piece(h, track, lo, hi, direction, exclusive, lock, list);
         h.pieces.add(p);
         list.add(p);
     }
@@ -517,6 +677,22 @@ public final class Interlocking {
      * @return the end of the reserved stretch, metres along the route ({@code fromM} if nothing is)
      */
     public double reservedUpTo(DispatchedTrain owner, TrackRoute route, double fromM) {
+        return heldUpTo(owner, route, fromM, false);
+    }
+
+    /**
+     * How far an owner holds direction locks along the route from a point on, without a gap (see {@link #lock}).
+     *
+     * @param owner the train
+     * @param route its route
+     * @param fromM where to start, metres along the route
+     * @return the end of the locked stretch, metres along the route ({@code fromM} if nothing is)
+     */
+    public double lockedUpTo(DispatchedTrain owner, TrackRoute route, double fromM) {
+        return heldUpTo(owner, route, fromM, true);
+    }
+
+    private double heldUpTo(DispatchedTrain owner, TrackRoute route, double fromM, boolean locks) {
         Holder h = holders.get(owner);
         if (h == null) {
             return fromM;
@@ -532,7 +708,7 @@ public final class Interlocking {
             while (grew) {
                 grew = false;
                 for (Piece p : h.pieces) {
-                    if (p.track != leg.track() || p.direction != leg.direction()) {
+                    if (p.track != leg.track() || p.direction != leg.direction() || p.lock != locks) {
                         continue;
                     }
                     double a = leg.distanceAt(leg.direction() == Direction.FORWARD ? p.lo : p.hi);

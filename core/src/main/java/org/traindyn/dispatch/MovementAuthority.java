@@ -72,6 +72,7 @@ public final class MovementAuthority {
             return why;
         }
         dispatcher.occupancy().occupy(train, route, headM, running.lengthM());
+        dispatcher.disposition().enter(this, route, headM);
         signalsM = dispatcher.network().signalDistancesAlong(route);
         authorityM = headM;
         authorityFixed = true;
@@ -102,6 +103,17 @@ public final class MovementAuthority {
         retainedRoute = null;
         release.cancel();
         waitingForRoute = false;
+        dispatcher.disposition().forget(train);
+    }
+
+    /**
+     * Dispatching gave the train another track of a passing place ahead: the train takes the new route (the same up
+     * to beyond its authority), and the authority reads its signals.
+     */
+    void reroute(TrackRoute route) {
+        running.rerouted(route);
+        signalsM = dispatcher.network().signalDistancesAlong(route);
+        retainedRoute = null;
     }
 
     // ---------------------------------------------------------------- the supervision
@@ -124,6 +136,17 @@ public final class MovementAuthority {
      * @return true if the authority grew
      */
     public boolean update() {
+        return update(true);
+    }
+
+    /**
+     * As {@link #update()}.
+     *
+     * @param mayReroute whether dispatching may give the train another track of a passing place now (not while its
+     *     motion is being planned)
+     * @return true if the authority grew or the route changed
+     */
+    boolean update(boolean mayReroute) {
         if (!running.isOnNetwork()) {
             return false;
         }
@@ -141,23 +164,41 @@ public final class MovementAuthority {
             scheduleRelease();
             return false;
         }
+        // Single line ahead is entered only as far as dispatching has locked it for the train.
+        Disposition disposition = dispatcher.disposition();
+        double gate = disposition.gate(this, s, horizon, mayReroute);
+        boolean rerouted = running.route() != route;
+        route = running.route();
         boolean blocked = false;
+        boolean byGate = false;
         for (int guard = 0; authorityM < horizon - EPS_M && guard < 100_000; guard++) {
             if (signalsM.length == 0) {
-                double reach = il.reserveAsFarAsFree(train, route, authorityM, horizon);
-                blocked = reach < horizon - EPS_M;
+                double upTo = Math.min(horizon, gate);
+                double reach = upTo > authorityM + EPS_M ? il.reserveAsFarAsFree(train, route, authorityM, upTo)
+                        : authorityM;
+                boolean cut = reach < upTo - EPS_M;
+                byGate = !cut && upTo < horizon - EPS_M;
+                blocked = cut || byGate;
                 // Cut short by another train's reservation, the end is that train's and may move.
-                authorityFixed = !blocked;
+                authorityFixed = !cut;
                 authorityM = Math.max(authorityM, reach);
                 break;
             }
             double next = nextSignalAfter(route, authorityM);
+            if (next > gate + EPS_M) {
+                blocked = true;
+                byGate = true;
+                break;
+            }
             if (!il.reserveBlock(train, route, authorityM, next)) {
                 blocked = true;
                 break;
             }
             authorityM = next;
             authorityFixed = true;
+        }
+        if (byGate) {
+            disposition.noteRefusal(this);
         }
         waitingForRoute = blocked;
         request.remember(this, route, now, horizon, blocked);
@@ -167,7 +208,7 @@ public final class MovementAuthority {
             waitingSinceS = dispatcher.time();
         }
         scheduleRelease();
-        return authorityM > before + EPS_M;
+        return authorityM > before + EPS_M || rerouted;
     }
 
     /** The next signal beyond a route distance, or the route's end: where the block from there ends. */
@@ -304,7 +345,7 @@ public final class MovementAuthority {
                 free = occupancy.freeDistanceAhead(train, Double.POSITIVE_INFINITY);
             }
             if (!authorityFixed && signalsM.length == 0) {
-                update();
+                update(false);
             }
         }
         return Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - dispatcher.safetyMarginM());
@@ -362,6 +403,16 @@ public final class MovementAuthority {
     /** @return the train it is the authority of */
     public DispatchedTrain train() {
         return train;
+    }
+
+    /** @return what the authority reads of the train's motion */
+    RunningTrain running() {
+        return running;
+    }
+
+    /** @return the model time now, s */
+    double dispatcherTime() {
+        return dispatcher.time();
     }
 
     @Override

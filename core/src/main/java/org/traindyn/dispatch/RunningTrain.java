@@ -55,4 +55,13 @@ public interface RunningTrain {
 
     /** The train was waiting for a route, and other trains' releases let its authority grow. */
     void authorityGrewOnRetry();
+
+    /**
+     * Dispatching gave the train another track of a passing place ahead (its route was found automatically): the train
+     * runs on the new route from now on. It is the same route up to beyond the train's authority, with the same
+     * start mark; its end mark (the target) has moved by the difference in length.
+     *
+     * @param route the new route
+     */
+    void rerouted(TrackRoute route);
 }

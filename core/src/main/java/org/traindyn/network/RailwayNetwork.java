@@ -30,6 +30,7 @@ public final class RailwayNetwork {
     private final List<Signal> signals = new ArrayList<>();
     // switchByNode[2 * trackIndex + end.ordinal()]: the switch joining that track end, or null
     private final List<RailwaySwitch> switchByNode = new ArrayList<>();
+    private final Map<RailwayTrack, TrackUse> preferredUse = new IdentityHashMap<>();
 
     /**
      * Adds a track.
@@ -452,7 +453,74 @@ public final class RailwayNetwork {
         double end = lastStart + (hasOffset
                 ? (d.get(d.size() - 1) == Direction.FORWARD ? offsetM : last.length() - offsetM)
                 : last.length());
-        return new TrackRoute(t, d, startMark, end);
+        return new TrackRoute(t, d, startMark, end, true);
+    }
+
+    /**
+     * The same route with some of its legs replaced by other tracks (another track of a passing place): the start
+     * mark stays, the end mark moves by the difference in length, and a route found automatically stays so.
+     *
+     * @param route the route
+     * @param from the first leg replaced, after the leg of the start mark
+     * @param to one past the last leg replaced, before the leg of the end mark
+     * @param tracks the tracks that take their place, joined to the legs before and after them
+     * @return the new route
+     * @throws NoRouteException if the tracks do not join the route where they are put
+     */
+    public TrackRoute replaceLegs(TrackRoute route, int from, int to, List<RailwayTrack> tracks) {
+        Objects.requireNonNull(route, "route");
+        if (from < 1 || to >= route.legCount() || from > to || tracks.isEmpty()) {
+            throw new IllegalArgumentException("replaceLegs(" + from + ", " + to + ") of route " + route.trackNames()
+                    + " with " + tracks + ": the legs replaced must lie between its first and its last");
+        }
+        if (route.startDistanceM() > route.leg(from).startM() || route.endDistanceM() < route.leg(to).startM()) {
+            throw new IllegalArgumentException("replaceLegs: the start and end marks of " + route
+                    + " must lie outside the legs replaced");
+        }
+        List<RailwayTrack> list = new ArrayList<>();
+        for (int i = 0; i < from; i++) {
+            list.add(route.leg(i).track());
+        }
+        list.addAll(tracks);
+        for (int i = to; i < route.legCount(); i++) {
+            list.add(route.leg(i).track());
+        }
+        TrackRoute whole = route(route.firstLeg().direction(), list);
+        double removed = route.leg(to).startM() - route.leg(from).startM();
+        double added = 0.0;
+        for (RailwayTrack t : tracks) {
+            added += t.length();
+        }
+        List<Direction> d = new ArrayList<>();
+        for (TrackRoute.Leg l : whole.legs()) {
+            d.add(l.direction());
+        }
+        double end = Math.min(route.endDistanceM() + added - removed, whole.length());
+        return new TrackRoute(whole.tracks(), d, route.startDistanceM(), end, route.isFound());
+    }
+
+    /**
+     * Says which trains a track of a passing place or station is meant for; dispatching gives a train choosing
+     * among the place's tracks one meant for it first.
+     *
+     * @param track a track of this network
+     * @param use its use, or null for none
+     */
+    public void setPreferredUse(RailwayTrack track, TrackUse use) {
+        checkInNetwork(Objects.requireNonNull(track, "track"));
+        if (use == null) {
+            preferredUse.remove(track);
+        } else {
+            preferredUse.put(track, use);
+        }
+    }
+
+    /**
+     * @param track a track of this network
+     * @return which trains it is meant for, or empty
+     */
+    public Optional<TrackUse> preferredUse(RailwayTrack track) {
+        return Optional.ofNullable(preferredUse.get(track));
     }
 
     /**
@@ -558,7 +626,7 @@ public final class RailwayNetwork {
             d.add(second.leg(i).direction());
         }
         double shift = shared ? last.startM() : first.length();
-        return new TrackRoute(t, d, first.startDistanceM(), shift + second.endDistanceM());
+        return new TrackRoute(t, d, first.startDistanceM(), shift + second.endDistanceM(), second.isFound());
     }
 
     /** The end of {@code track} that the switch at {@code exit} leads into along one of its legs, or null. */

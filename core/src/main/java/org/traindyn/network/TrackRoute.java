@@ -22,6 +22,8 @@ public final class TrackRoute {
     private final double lengthM;
     private final double startDistanceM;
     private final double endDistanceM;
+    /** Found by the network's route finding (not given as a list of tracks): dispatching may choose it anew. */
+    private final boolean found;
     /**
      * The legs on each track, built when first asked for (the route itself never changes); volatile, so that a
      * route shared by simulations on several threads only ever shows a whole map.
@@ -32,6 +34,12 @@ public final class TrackRoute {
     private static final int[] NO_LEGS = new int[0];
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM) {
+        this(tracks, directions, startDistanceM, endDistanceM, false);
+    }
+
+    TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM,
+               boolean found) {
+        this.found = found;
         int n = tracks.size();
         List<Leg> list = new ArrayList<>(n);
         legStartM = new double[n];
@@ -450,7 +458,7 @@ public final class TrackRoute {
         }
         double s = Math.min(Math.max(startDistanceM - shift, 0.0), len);
         double e = Math.min(Math.max(endDistanceM - shift, s), len);
-        return new TrackRoute(t, d, s, e);
+        return new TrackRoute(t, d, s, e, found);
     }
 
     /**
@@ -465,7 +473,17 @@ public final class TrackRoute {
         for (Leg l : legs) {
             d.add(l.direction);
         }
-        return new TrackRoute(tracks(), d, startM, endM);
+        return new TrackRoute(tracks(), d, startM, endM, found);
+    }
+
+    /**
+     * Whether the route was found by {@link RailwayNetwork#findRoute} rather than given as a list of tracks: at a
+     * passing place dispatching may then give the train another of its tracks (a given route is obeyed as given).
+     *
+     * @return true for a route found automatically
+     */
+    public boolean isFound() {
+        return found;
     }
 
     private static double clampOffset(Leg l, double offsetM) {

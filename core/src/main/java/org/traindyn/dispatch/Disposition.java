@@ -1,0 +1,651 @@
+package org.traindyn.dispatch;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.traindyn.network.Direction;
+import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.RailwayTrack;
+import org.traindyn.network.TrackEndpoint;
+import org.traindyn.network.TrackRoute;
+import org.traindyn.network.TrackUse;
+
+/**
+ * The dispatcher's answer to a train asking for the next stretch of its route (MATSim railsim's disposition): a train
+ * enters single line only when it holds all of it in its direction up to a place where it can stand clear (a track
+ * of a passing place, a terminal track, its target), locked for it and its followers and closed to trains of the
+ * other direction; at a passing place it is given a track that is free in its direction and that it fits, the
+ * preferred one for its use; the last free track of a place is kept for the other direction while a train of that
+ * direction heads there; and trains wanting the same single line at once are ordered by the rules. One per
+ * simulation; not thread-safe.
+ */
+final class Disposition {
+
+    private static final double EPS_M = 1e-6;
+
+    private final Dispatcher dispatcher;
+    private LineLayout layout;
+    private boolean anyToDispatch;
+    private DispatchingRules rules = DispatchingRules.firstComeFirstServed();
+    private final Map<DispatchedTrain, Integer> priorities = new IdentityHashMap<>();
+    private final Map<DispatchedTrain, Double> plannedS = new IdentityHashMap<>();
+    /** What the last refused request met: the trains in the way and the refusal in words. */
+    private final List<DispatchedTrain> refusedBy = new ArrayList<>();
+    private String refusal;
+
+    Disposition(Dispatcher dispatcher) {
+        this.dispatcher = dispatcher;
+    }
+
+    private LineLayout layout() {
+        if (layout == null || layout.outdated(dispatcher.network())) {
+            layout = LineLayout.of(dispatcher.network());
+            anyToDispatch = layout.anyToDispatch();
+        }
+        return layout;
+    }
+
+    void setRules(DispatchingRules r) {
+        this.rules = r;
+    }
+
+    DispatchingRules rules() {
+        return rules;
+    }
+
+    void setPriority(DispatchedTrain t, int priority) {
+        priorities.put(t, priority);
+    }
+
+    int priority(DispatchedTrain t) {
+        Integer p = priorities.get(t);
+        return p == null ? 0 : p;
+    }
+
+    void setPlannedS(DispatchedTrain t, double s) {
+        plannedS.put(t, s);
+    }
+
+    double plannedS(DispatchedTrain t) {
+        Double p = plannedS.get(t);
+        return p == null || Double.isNaN(p) ? Double.POSITIVE_INFINITY : p;
+    }
+
+    void forget(DispatchedTrain t) {
+        priorities.remove(t);
+        plannedS.remove(t);
+    }
+
+    // ---------------------------------------------------------------- the gate
+
+    /**
+     * How far along its route a train may extend its movement authority: the end of the direction locks it holds
+     * from its head on; asks for the next stretch (and the next) where the train needs more than it holds.
+     *
+     * @param a the train's authority
+     * @param headM its head, route distance, m
+     * @param horizonM how far it needs its authority now, m
+     * @param mayReroute whether the train's route may be changed now (another track of a passing place)
+     * @return the route distance up to which it may reserve, m (+∞ where nothing needs locking); after a refusal
+     *     {@link #noteRefusal} records it
+     */
+    double gate(MovementAuthority a, double headM, double horizonM, boolean mayReroute) {
+        refusedBy.clear();
+        refusal = null;
+        if (!anyToDispatch && (layout != null && !layout.outdated(dispatcher.network()))) {
+            return Double.POSITIVE_INFINITY;
+        }
+        layout();
+        if (!anyToDispatch) {
+            return Double.POSITIVE_INFINITY;
+        }
+        for (int guard = 0; guard < 1000; guard++) {
+            TrackRoute route = a.running().route();
+            double g = lockedUpTo(a, route, headM);
+            if (g >= horizonM - EPS_M) {
+                return g;
+            }
+            Run run = planRun(a, route, g, a.running().neededUpToM(), mayReroute, null);
+            if (run == null) {
+                return g;
+            }
+            if (!run.feasible) {
+                refuse(run);
+                return g;
+            }
+            if (!precedes(a, run)) {
+                return g;
+            }
+            grant(a, run);
+        }
+        return lockedUpTo(a, a.running().route(), headM);
+    }
+
+    /** Where the train's locks from a point on end, skipping track that needs none. */
+    private double lockedUpTo(MovementAuthority a, TrackRoute route, double fromM) {
+        Interlocking il = dispatcher.interlocking();
+        double needed = a.running().neededUpToM();
+        double g = fromM;
+        while (g < needed - EPS_M) {
+            double l = il.lockedUpTo(a.train(), route, g);
+            if (l > g + EPS_M) {
+                g = l;
+                continue;
+            }
+            TrackRoute.Leg leg = route.leg(route.legIndexAt(Math.min(g + EPS_M, route.length())));
+            if (layout.sectionOf(leg.track()).kind == LineLayout.Kind.ALONE && leg.endM() > g + EPS_M) {
+                g = leg.endM();
+                continue;
+            }
+            break;
+        }
+        return g >= needed - EPS_M ? Double.POSITIVE_INFINITY : g;
+    }
+
+    /** Records the last refusal in the interlocking, where waits and deadlocks read it. */
+    void noteRefusal(MovementAuthority a) {
+        if (refusal != null && !refusedBy.isEmpty()) {
+            dispatcher.interlocking().noteRefusal(a.train(), refusedBy, refusal);
+        }
+    }
+
+    /** @return true if the last {@link #gate} call was refused (rather than holding everything needed) */
+    boolean refused() {
+        return refusal != null;
+    }
+
+    // ---------------------------------------------------------------- runs
+
+    /** A stretch to lock at once: single line up to the next place to stand, on a route (maybe another). */
+    private static final class Run {
+        TrackRoute route;
+        double fromM;
+        double toM;
+        /** The single-line sections of the run, each with the way it is run (+1 along the section, −1 against). */
+        final List<LineLayout.Section> lines = new ArrayList<>();
+        final List<Integer> lineWays = new ArrayList<>();
+        boolean feasible;
+        List<DispatchedTrain> blockers = new ArrayList<>();
+        String why;
+    }
+
+    /**
+     * The next stretch a train would lock from a point of its route, with the track of the passing place at its
+     * end chosen; feasible or not, with what is in the way.
+     *
+     * @param ignoreOn sections whose locks do not count (asking whether a contender could go if they were free)
+     */
+    private Run planRun(MovementAuthority a, TrackRoute route, double fromM, double needed, boolean choose,
+                        Set<LineLayout.Section> ignoreOn) {
+        int first = route.legIndexAt(Math.min(fromM + EPS_M, route.length()));
+        int i = first;
+        Run run = new Run();
+        LineLayout.Section placeSection = null;
+        int placeFrom = -1;
+        int placeTo = -1;
+        while (i < route.legCount()) {
+            TrackRoute.Leg leg = route.leg(i);
+            LineLayout.Section sec = layout.sectionOf(leg.track());
+            if (sec.kind == LineLayout.Kind.ALONE) {
+                return null;
+            }
+            int j = i;
+            while (j < route.legCount() && layout.sectionOf(route.leg(j).track()) == sec) {
+                j++;
+            }
+            if (sec.kind == LineLayout.Kind.LINE) {
+                run.lines.add(sec);
+                run.lineWays.add(layout.signOf(leg.track()) * leg.direction().sign());
+                i = j;
+                if (route.leg(j - 1).endM() >= needed - EPS_M) {
+                    break;
+                }
+                continue;
+            }
+            placeSection = sec;
+            placeFrom = i;
+            placeTo = j;
+            i = j;
+            break;
+        }
+        run.route = route;
+        run.fromM = fromM;
+        run.toM = Math.min(needed, route.leg(Math.max(first, i - 1)).endM());
+        if (!(run.toM > fromM + EPS_M)) {
+            return null;
+        }
+        boolean inside = placeSection != null && fromM > route.leg(placeFrom).startM() + EPS_M;
+        List<Candidate> candidates = candidates(a, route, placeSection, placeFrom, placeTo, choose && !inside);
+        Run best = null;
+        for (Candidate c : candidates) {
+            Run r = c.route == route ? run : withRoute(run, c, placeFrom);
+            check(a, r, c, ignoreOn);
+            if (r.feasible) {
+                return r;
+            }
+            if (best == null) {
+                best = r;
+            }
+        }
+        if (candidates.isEmpty()) {
+            check(a, run, null, ignoreOn);
+            return run;
+        }
+        return best;
+    }
+
+    /** The run on another route: the same single line, then the other track of the place, to its end. */
+    private static Run withRoute(Run base, Candidate c, int placeFrom) {
+        Run run = new Run();
+        run.route = c.route;
+        run.fromM = base.fromM;
+        run.lines.addAll(base.lines);
+        run.lineWays.addAll(base.lineWays);
+        run.toM = c.route.leg(placeFrom + c.section.tracks.size() - 1).endM();
+        return run;
+    }
+
+    /** A track of a passing place a train may be given, and the route through it. */
+    private static final class Candidate {
+        final LineLayout.Section section;
+        final TrackRoute route;
+        /** The direction of travel on each of the section's tracks, in the train's way. */
+        final Map<RailwayTrack, Direction> way;
+        final List<LineLayout.Section> place;
+        final List<Map<RailwayTrack, Direction>> placeWays;
+
+        Candidate(LineLayout.Section section, TrackRoute route, Map<RailwayTrack, Direction> way,
+                  List<LineLayout.Section> place, List<Map<RailwayTrack, Direction>> placeWays) {
+            this.section = section;
+            this.route = route;
+            this.way = way;
+            this.place = place;
+            this.placeWays = placeWays;
+        }
+    }
+
+    /**
+     * The tracks of the passing place at the end of a run the train may take, best first: the track of its route
+     * alone where its route is given or it stops there; else each track of the place that it fits before those it
+     * does not, free ones before ones taken in its direction, then the one meant for it.
+     */
+    private List<Candidate> candidates(MovementAuthority a, TrackRoute route, LineLayout.Section place, int from,
+                                       int to, boolean choose) {
+        List<Candidate> out = new ArrayList<>();
+        if (place == null) {
+            return out;
+        }
+        RailwayNetwork net = dispatcher.network();
+        if (from < 1 || to >= route.legCount()) {
+            // The train starts on the place, or its route ends there: the track is the route's.
+            out.add(new Candidate(place, route, waysOn(route, from, to), List.of(place),
+                    List.of(waysOn(route, from, to))));
+            return out;
+        }
+        TrackRoute.Leg before = route.leg(from - 1);
+        TrackRoute.Leg after = route.leg(to);
+        TrackEndpoint arriving = before.track().endpoint(before.direction().exitEnd());
+        TrackEndpoint leaving = after.track().endpoint(after.direction().entryEnd());
+        List<LineLayout.Section> alts = layout.alternatives(net, arriving, leaving);
+        if (!alts.contains(place)) {
+            alts.add(0, place);
+        }
+        List<Map<RailwayTrack, Direction>> ways = new ArrayList<>();
+        List<TrackRoute> routes = new ArrayList<>();
+        for (LineLayout.Section s : alts) {
+            if (s == place) {
+                routes.add(route);
+                ways.add(waysOn(route, from, to));
+                continue;
+            }
+            List<RailwayTrack> tracks = tracksFrom(s, arriving, net);
+            TrackRoute r = net.replaceLegs(route, from, to, tracks);
+            routes.add(r);
+            ways.add(waysOn(r, from, from + tracks.size()));
+        }
+        boolean mayChoose = choose && route.isFound() && route.endDistanceM() > route.leg(to - 1).endM() + EPS_M;
+        double length = a.running().lengthM();
+        List<Integer> order = new ArrayList<>();
+        for (int k = 0; k < alts.size(); k++) {
+            if (mayChoose || alts.get(k) == place) {
+                order.add(k);
+            }
+        }
+        Interlocking il = dispatcher.interlocking();
+        order.sort((x, y) -> {
+            LineLayout.Section sx = alts.get(x);
+            LineLayout.Section sy = alts.get(y);
+            int fx = sx.lengthM >= length ? 0 : 1;
+            int fy = sy.lengthM >= length ? 0 : 1;
+            if (fx != fy) {
+                return fx - fy;
+            }
+            int tx = taken(il, a.train(), sx, ways.get(x)) == Taken.FREE ? 0 : 1;
+            int ty = taken(il, a.train(), sy, ways.get(y)) == Taken.FREE ? 0 : 1;
+            if (tx != ty) {
+                return tx - ty;
+            }
+            int px = preference(net, sx);
+            int py = preference(net, sy);
+            if (px != py) {
+                return px - py;
+            }
+            return Integer.compare(x, y);
+        });
+        for (int k : order) {
+            out.add(new Candidate(alts.get(k), routes.get(k), ways.get(k), alts, ways));
+        }
+        return out;
+    }
+
+    /** For a train running through: its main track first, tracks meant for stopping trains last. */
+    private static int preference(RailwayNetwork net, LineLayout.Section s) {
+        Optional<TrackUse> use = Optional.empty();
+        for (RailwayTrack t : s.tracks) {
+            Optional<TrackUse> u = net.preferredUse(t);
+            if (u.isPresent()) {
+                use = u;
+            }
+        }
+        return !use.isPresent() ? 1 : use.get() == TrackUse.THROUGH ? 0 : 2;
+    }
+
+    /** The section's tracks in the order a train entering it at the switch of an end runs them. */
+    private static List<RailwayTrack> tracksFrom(LineLayout.Section s, TrackEndpoint arriving, RailwayNetwork net) {
+        List<RailwayTrack> tracks = new ArrayList<>(s.tracks);
+        boolean fromStart = net.switchAt(arriving).orElse(null) == s.startSwitch
+                && net.switchAt(arriving).get().connects(arriving, s.startEnd);
+        if (!fromStart) {
+            Collections.reverse(tracks);
+        }
+        return tracks;
+    }
+
+    private static Map<RailwayTrack, Direction> waysOn(TrackRoute r, int from, int to) {
+        Map<RailwayTrack, Direction> m = new IdentityHashMap<>();
+        for (int i = Math.max(0, from); i < Math.min(to, r.legCount()); i++) {
+            m.put(r.leg(i).track(), r.leg(i).direction());
+        }
+        return m;
+    }
+
+    /** How a track of a passing place is held by other trains, as seen by a train running one way through it. */
+    private enum Taken { FREE, OURS, THEIRS }
+
+    private static Taken taken(Interlocking il, DispatchedTrain self, LineLayout.Section s,
+                               Map<RailwayTrack, Direction> way) {
+        boolean ours = false;
+        for (RailwayTrack t : s.tracks) {
+            int dirs = il.lockDirections(t, self);
+            Direction d = way.get(t);
+            int mine = d == null ? 0 : d == Direction.FORWARD ? 1 : 2;
+            if ((dirs & ~mine) != 0) {
+                return Taken.THEIRS;
+            }
+            ours |= dirs != 0;
+        }
+        return ours ? Taken.OURS : Taken.FREE;
+    }
+
+    /** Whether the run can be locked now: nothing locked against it, and a place left for the other direction. */
+    private void check(MovementAuthority a, Run r, Candidate c, Set<LineLayout.Section> ignoreOn) {
+        Interlocking il = dispatcher.interlocking();
+        DispatchedTrain self = a.train();
+        r.blockers = new ArrayList<>();
+        for (int i = r.route.legIndexAt(Math.min(r.fromM + EPS_M, r.route.length())); i < r.route.legCount(); i++) {
+            TrackRoute.Leg leg = r.route.leg(i);
+            if (leg.startM() >= r.toM - EPS_M) {
+                break;
+            }
+            if (ignoreOn != null && ignoreOn.contains(layout.sectionOf(leg.track()))) {
+                continue;
+            }
+            for (DispatchedTrain o : il.lockedAgainst(self, r.route, Math.max(r.fromM, leg.startM()),
+                    Math.min(r.toM, leg.endM()), null)) {
+                if (!r.blockers.contains(o)) {
+                    r.blockers.add(o);
+                }
+            }
+        }
+        if (!r.blockers.isEmpty()) {
+            r.feasible = false;
+            r.why = String.format(Locale.ROOT, "%s, held the other way (%s)", describe(r, c), names(r.blockers));
+            return;
+        }
+        if (c != null && c.place.size() >= 2 && taken(il, self, c.section, c.way) == Taken.FREE) {
+            boolean othersOurs = true;
+            for (int k = 0; k < c.place.size(); k++) {
+                LineLayout.Section s = c.place.get(k);
+                if (s != c.section && taken(il, self, s, c.placeWays.get(k)) != Taken.OURS) {
+                    othersOurs = false;
+                }
+            }
+            if (othersOurs) {
+                DispatchedTrain coming = headingTheOtherWay(a, c);
+                if (coming != null) {
+                    r.feasible = false;
+                    r.blockers.add(coming);
+                    r.why = String.format(Locale.ROOT, "%s: the last free track of the place, kept for %s coming the"
+                            + " other way", describe(r, c), coming);
+                    return;
+                }
+            }
+        }
+        r.feasible = true;
+    }
+
+    private static String describe(Run r, Candidate c) {
+        StringBuilder b = new StringBuilder();
+        for (LineLayout.Section s : r.lines) {
+            b.append(b.length() == 0 ? "" : ", ").append(s.name());
+        }
+        if (c != null) {
+            b.append(b.length() == 0 ? "" : " and ").append(c.section.name());
+        }
+        return b.length() == 0 ? "the track ahead" : b.toString();
+    }
+
+    private static String names(List<DispatchedTrain> trains) {
+        StringBuilder b = new StringBuilder();
+        for (DispatchedTrain t : trains) {
+            b.append(b.length() == 0 ? "" : ", ").append(t);
+        }
+        return b.toString();
+    }
+
+    /** A train on the network whose route ahead runs through the place the other way and that holds none of it. */
+    private DispatchedTrain headingTheOtherWay(MovementAuthority self, Candidate c) {
+        double now = dispatcher.time();
+        List<? extends DispatchedTrain> trains = dispatcher.trains();
+        for (int n = 0; n < trains.size(); n++) {
+            DispatchedTrain t = trains.get(n);
+            MovementAuthority ua = t.getMovementAuthority();
+            if (ua == null || ua == self || !ua.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = ua.running().route();
+            double head = ua.running().headAt(now);
+            double needed = ua.running().neededUpToM();
+            for (int i = r.legIndexAt(Math.min(head, r.length())); i < r.legCount(); i++) {
+                TrackRoute.Leg leg = r.leg(i);
+                if (leg.startM() >= needed - EPS_M) {
+                    break;
+                }
+                for (int k = 0; k < c.place.size(); k++) {
+                    Direction mine = c.placeWays.get(k).get(leg.track());
+                    if (mine != null && c.place.get(k).tracks.contains(leg.track()) && leg.direction() != mine
+                            && leg.endM() > head + EPS_M) {
+                        return t;
+                    }
+                }
+            }
+        }
+        return null;
+    }
+
+    // ---------------------------------------------------------------- the order
+
+    /**
+     * Whether the train may have the run before the others that want its single line: under first come, first
+     * served, the one that has waited longest or gets there first; under priorities, one of higher priority (or
+     * equal priority and planned earlier) that comes within the hold time goes first.
+     */
+    private boolean precedes(MovementAuthority a, Run run) {
+        if (run.lines.isEmpty()) {
+            return true;
+        }
+        double now = dispatcher.time();
+        double keyA = key(a, run.fromM, now);
+        boolean priorities = rules.order() == DispatchingRules.Order.PRIORITIES;
+        Set<LineLayout.Section> contested = Collections.newSetFromMap(new IdentityHashMap<>());
+        contested.addAll(run.lines);
+        List<? extends DispatchedTrain> trains = dispatcher.trains();
+        int indexA = -1;
+        for (int n = 0; n < trains.size(); n++) {
+            if (trains.get(n) == a.train()) {
+                indexA = n;
+            }
+        }
+        for (int n = 0; n < trains.size(); n++) {
+            DispatchedTrain t = trains.get(n);
+            MovementAuthority u = t.getMovementAuthority();
+            if (u == null || u == a || !u.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = u.running().route();
+            double head = u.running().headAt(now);
+            double g = lockedUpTo(u, r, head);
+            if (!Double.isFinite(g)) {
+                continue;
+            }
+            int meets = meets(run, u, r, g);
+            if (meets > 0 && inTheWay(a, u, r, head, g)) {
+                continue;
+            }
+            if (meets == 0 || (meets > 0 && !priorities)) {
+                continue;
+            }
+            double keyU = key(u, g, now);
+            boolean requesting = Math.min(u.running().neededUpToM(), head + u.running().approachDistanceM())
+                    >= g - EPS_M;
+            boolean first;
+            if (priorities && keyU <= now + rules.holdS()) {
+                int pu = priority(t);
+                int pa = priority(a.train());
+                double plu = plannedS(t);
+                double pla = plannedS(a.train());
+                if (pu != pa) {
+                    first = pu > pa;
+                } else if (plu != pla) {
+                    first = plu < pla;
+                } else {
+                    first = meets < 0 && requesting && (keyU < keyA || (keyU == keyA && n < indexA));
+                }
+            } else {
+                first = meets < 0 && requesting && (keyU < keyA || (keyU == keyA && n < indexA));
+            }
+            if (!first) {
+                continue;
+            }
+            Run theirs = planRun(u, r, g, u.running().neededUpToM(), true, contested);
+            if (theirs == null || !theirs.feasible) {
+                continue;
+            }
+            refusedBy.clear();
+            refusedBy.add(t);
+            refusal = String.format(Locale.ROOT, "%s, kept for %s, which %s", describe(run, null), t,
+                    priorities && priority(t) != priority(a.train()) ? "has priority"
+                            : priorities && plannedS(t) != plannedS(a.train()) ? "is planned first" : "came first");
+            return false;
+        }
+        return true;
+    }
+
+    /**
+     * Whether another train's next stretch runs over the run's single line: −1 the other way, +1 the same way (a
+     * train behind), 0 not at all.
+     */
+    private int meets(Run run, MovementAuthority u, TrackRoute r, double fromM) {
+        double needed = u.running().neededUpToM();
+        for (int i = r.legIndexAt(Math.min(fromM + EPS_M, r.length())); i < r.legCount(); i++) {
+            TrackRoute.Leg leg = r.leg(i);
+            if (leg.startM() >= needed - EPS_M) {
+                break;
+            }
+            LineLayout.Section s = layout.sectionOf(leg.track());
+            int k = run.lines.indexOf(s);
+            if (k >= 0) {
+                return run.lineWays.get(k) == layout.signOf(leg.track()) * leg.direction().sign() ? 1 : -1;
+            }
+            if (s.kind != LineLayout.Kind.LINE) {
+                return 0;
+            }
+        }
+        return 0;
+    }
+
+    /** Whether a train stands on another's way before that one's next stretch: it cannot be overtaken there. */
+    private static boolean inTheWay(MovementAuthority a, MovementAuthority u, TrackRoute r, double headU, double g) {
+        TrackRoute ra = a.running().route();
+        double now = a.dispatcherTime();
+        double headA = a.running().headAt(now);
+        RailwayTrack atHead = ra.trackAt(Math.min(headA, ra.length()));
+        RailwayTrack atRear = ra.trackAt(Math.max(0.0, headA - a.running().lengthM()));
+        for (int i = r.legIndexAt(Math.min(headU, r.length())); i < r.legCount() && r.leg(i).startM() < g; i++) {
+            if (r.leg(i).track() == atHead || r.leg(i).track() == atRear) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** When a train comes for a stretch: since it has stood waiting, else when it gets there at its speed now. */
+    private static double key(MovementAuthority u, double gateM, double now) {
+        double since = u.waitingSinceS();
+        if (!Double.isNaN(since)) {
+            return since;
+        }
+        double v = Math.max(u.running().speedAt(now), 1.0);
+        return now + Math.max(0.0, gateM - u.running().headAt(now)) / v;
+    }
+
+    /** Locks the run for the train, on the route chosen for it. */
+    private void grant(MovementAuthority a, Run run) {
+        if (run.route != a.running().route()) {
+            a.reroute(run.route);
+        }
+        dispatcher.interlocking().lock(a.train(), run.route, run.fromM, run.toM);
+    }
+
+    /** Takes the refusal of a run as the last refusal. */
+    private void refuse(Run run) {
+        refusedBy.clear();
+        refusedBy.addAll(run.blockers);
+        refusal = run.why;
+    }
+
+    /**
+     * Locks what a train entering the network stands on, from its rear up to its next place to stand, if nothing is
+     * locked against it (an entry where another train holds the track the other way enters without a lock).
+     *
+     * @param a the train's authority
+     * @param route the route it enters on
+     * @param headM its head, m
+     */
+    void enter(MovementAuthority a, TrackRoute route, double headM) {
+        layout();
+        if (!anyToDispatch) {
+            return;
+        }
+        double rear = Math.max(0.0, headM - a.running().lengthM());
+        Run run = planRun(a, route, rear, route.length(), false, null);
+        if (run != null && run.feasible) {
+            dispatcher.interlocking().lock(a.train(), route, run.fromM, run.toM);
+        }
+    }
+}
