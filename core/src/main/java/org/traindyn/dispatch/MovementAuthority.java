@@ -166,7 +166,10 @@ public final class MovementAuthority {
         }
         // Single line ahead is entered only as far as dispatching has locked it for the train.
         Disposition disposition = dispatcher.disposition();
-        double gate = disposition.gate(this, s, horizon, mayReroute);
+        // With signals the last block runs to the first signal at or beyond the horizon: locked as far.
+        double lockTo = signalsM.length == 0 || authorityM >= horizon - EPS_M ? horizon
+                : Math.max(horizon, nextSignalAfter(route, horizon - 2 * EPS_M));
+        double gate = disposition.gate(this, s, lockTo, mayReroute);
         boolean rerouted = running.route() != route;
         route = running.route();
         boolean blocked = false;
