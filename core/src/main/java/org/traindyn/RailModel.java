@@ -149,8 +149,8 @@ public final class RailModel {
         dispatcher.onSupervision(hook);
     }
 
-    /** @return the dispatching of this model's trains */
-    Dispatcher dispatcher() {
+    /** @return the dispatching of this model's trains: its rules, the trains' priorities */
+    public Dispatcher dispatcher() {
         return dispatcher;
     }
 

@@ -4,9 +4,12 @@ import java.util.Locale;
 import java.util.Objects;
 
 /**
- * The order in which dispatching gives single line to trains that want it at once: first come, first served (the
- * default), or by the trains' priorities, then by their planned times (the timetable's order), a train waiting for
- * one that comes before it by that order at most a given time. Immutable; {@code with…} copies.
+ * How dispatching gives single line to trains: with direction locks up to a place to stand clear, a track of a passing
+ * place chosen for routes found automatically, the last free track of a place kept for the other direction, and the
+ * trains that want the same single line at once ordered first come, first served (the default) or by their
+ * priorities, then by their planned times (the timetable's order), a train waiting for one that comes before it by
+ * that order at most a given time. Or without any of it ({@link #reservationOnly()}): trains reserve their routes as
+ * they come, and deadlocks are only reported. Immutable; {@code with…} copies.
  */
 public final class DispatchingRules {
 
@@ -24,14 +27,30 @@ public final class DispatchingRules {
     /** The hold time of {@link #priorities()}: a train waits for one before it by priority up to this, s. */
     public static final double DEFAULT_HOLD_S = 300.0;
 
-    private static final DispatchingRules FCFS = new DispatchingRules(Order.FIRST_COME_FIRST_SERVED, DEFAULT_HOLD_S);
+    private static final DispatchingRules FCFS = new DispatchingRules(Order.FIRST_COME_FIRST_SERVED, DEFAULT_HOLD_S,
+            true);
 
     private final Order order;
     private final double holdS;
+    private final boolean dispatches;
 
-    private DispatchingRules(Order order, double holdS) {
+    private DispatchingRules(Order order, double holdS, boolean dispatches) {
         this.order = order;
         this.holdS = holdS;
+        this.dispatches = dispatches;
+    }
+
+    /**
+     * @return route reservation alone, as an interlocking without a dispatcher: no direction locks, no choice of track,
+     *     no order; trains that lock each other on single line stand and are reported as a deadlock
+     */
+    public static DispatchingRules reservationOnly() {
+        return new DispatchingRules(Order.FIRST_COME_FIRST_SERVED, DEFAULT_HOLD_S, false);
+    }
+
+    /** @return false for {@link #reservationOnly()}: single line is not dispatched */
+    public boolean dispatches() {
+        return dispatches;
     }
 
     /** @return first come, first served */
@@ -41,7 +60,7 @@ public final class DispatchingRules {
 
     /** @return priorities, then planned times, holding a train at most {@value #DEFAULT_HOLD_S} s */
     public static DispatchingRules priorities() {
-        return new DispatchingRules(Order.PRIORITIES, DEFAULT_HOLD_S);
+        return new DispatchingRules(Order.PRIORITIES, DEFAULT_HOLD_S, true);
     }
 
     /**
@@ -53,7 +72,7 @@ public final class DispatchingRules {
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "the hold time must be a finite number of seconds >= 0, was %s", holdS));
         }
-        return new DispatchingRules(order, holdS);
+        return new DispatchingRules(order, holdS, dispatches);
     }
 
     /**
@@ -61,7 +80,7 @@ public final class DispatchingRules {
      * @return these rules with that order
      */
     public DispatchingRules withOrder(Order order) {
-        return new DispatchingRules(Objects.requireNonNull(order, "order"), holdS);
+        return new DispatchingRules(Objects.requireNonNull(order, "order"), holdS, true);
     }
 
     /** @return the order */
@@ -77,16 +96,45 @@ public final class DispatchingRules {
     @Override
     public boolean equals(Object o) {
         return o instanceof DispatchingRules && ((DispatchingRules) o).order == order
-                && ((DispatchingRules) o).holdS == holdS;
+                && ((DispatchingRules) o).holdS == holdS && ((DispatchingRules) o).dispatches == dispatches;
     }
 
     @Override
     public int hashCode() {
-        return order.hashCode() * 31 + Double.hashCode(holdS);
+        return (order.hashCode() * 31 + Double.hashCode(holdS)) * 2 + (dispatches ? 1 : 0);
+    }
+
+    /**
+     * The rules named as on the command line.
+     *
+     * @param name {@code first-come-first-served}, {@code priorities} or {@code reservation-only}
+     * @return the rules
+     * @throws IllegalArgumentException for another name
+     */
+    public static DispatchingRules named(String name) {
+        switch (name) {
+            case "first-come-first-served":
+                return firstComeFirstServed();
+            case "priorities":
+                return priorities();
+            case "reservation-only":
+                return reservationOnly();
+            default:
+                throw new IllegalArgumentException("dispatching must be first-come-first-served, priorities or"
+                        + " reservation-only, was '" + name + "'");
+        }
+    }
+
+    /** @return the name {@link #named} takes */
+    public String name() {
+        return !dispatches ? "reservation-only" : order == Order.PRIORITIES ? "priorities" : "first-come-first-served";
     }
 
     @Override
     public String toString() {
+        if (!dispatches) {
+            return "route reservation only";
+        }
         return order == Order.FIRST_COME_FIRST_SERVED ? "first come, first served"
                 : String.format(Locale.ROOT, "priorities (a train held at most %.0f s)", holdS);
     }

@@ -97,7 +97,7 @@ final class Disposition {
     double gate(MovementAuthority a, double headM, double horizonM, boolean mayReroute) {
         refusedBy.clear();
         refusal = null;
-        if (!anyToDispatch && (layout != null && !layout.outdated(dispatcher.network()))) {
+        if (!rules.dispatches() || !anyToDispatch && layout != null && !layout.outdated(dispatcher.network())) {
             return Double.POSITIVE_INFINITY;
         }
         layout();
@@ -258,14 +258,17 @@ final class Disposition {
         final Map<RailwayTrack, Direction> way;
         final List<LineLayout.Section> place;
         final List<Map<RailwayTrack, Direction>> placeWays;
+        /** How much of the section trains can stand on: up to its last signal for the train's way, or all, m. */
+        final double usableM;
 
         Candidate(LineLayout.Section section, TrackRoute route, Map<RailwayTrack, Direction> way,
-                  List<LineLayout.Section> place, List<Map<RailwayTrack, Direction>> placeWays) {
+                  List<LineLayout.Section> place, List<Map<RailwayTrack, Direction>> placeWays, double usableM) {
             this.section = section;
             this.route = route;
             this.way = way;
             this.place = place;
             this.placeWays = placeWays;
+            this.usableM = usableM;
         }
     }
 
@@ -284,7 +287,7 @@ final class Disposition {
         if (from < 1 || to >= route.legCount()) {
             // The train starts on the place, or its route ends there: the track is the route's.
             out.add(new Candidate(place, route, waysOn(route, from, to), List.of(place),
-                    List.of(waysOn(route, from, to))));
+                    List.of(waysOn(route, from, to)), usableM(net, route, from, to)));
             return out;
         }
         TrackRoute.Leg before = route.leg(from - 1);
@@ -297,16 +300,19 @@ final class Disposition {
         }
         List<Map<RailwayTrack, Direction>> ways = new ArrayList<>();
         List<TrackRoute> routes = new ArrayList<>();
+        List<Double> usable = new ArrayList<>();
         for (LineLayout.Section s : alts) {
             if (s == place) {
                 routes.add(route);
                 ways.add(waysOn(route, from, to));
+                usable.add(usableM(net, route, from, to));
                 continue;
             }
             List<RailwayTrack> tracks = tracksFrom(s, arriving, net);
             TrackRoute r = net.replaceLegs(route, from, to, tracks);
             routes.add(r);
             ways.add(waysOn(r, from, from + tracks.size()));
+            usable.add(usableM(net, r, from, from + tracks.size()));
         }
         boolean mayChoose = choose && route.isFound() && route.endDistanceM() > route.leg(to - 1).endM() + EPS_M;
         double length = a.running().lengthM();
@@ -320,13 +326,14 @@ final class Disposition {
         order.sort((x, y) -> {
             LineLayout.Section sx = alts.get(x);
             LineLayout.Section sy = alts.get(y);
-            int fx = sx.lengthM >= length ? 0 : 1;
-            int fy = sy.lengthM >= length ? 0 : 1;
+            int fx = usable.get(x) >= length ? 0 : 1;
+            int fy = usable.get(y) >= length ? 0 : 1;
             if (fx != fy) {
                 return fx - fy;
             }
             int tx = taken(il, a.train(), sx, ways.get(x)) == Taken.FREE ? 0 : 1;
             int ty = taken(il, a.train(), sy, ways.get(y)) == Taken.FREE ? 0 : 1;
+            // (A track taken in the train's own direction may still hold it behind the trains there: see check.)
             if (tx != ty) {
                 return tx - ty;
             }
@@ -338,9 +345,55 @@ final class Disposition {
             return Integer.compare(x, y);
         });
         for (int k : order) {
-            out.add(new Candidate(alts.get(k), routes.get(k), ways.get(k), alts, ways));
+            out.add(new Candidate(alts.get(k), routes.get(k), ways.get(k), alts, ways, usable.get(k)));
         }
         return out;
+    }
+
+    /**
+     * How far into a place's track a train can stand behind trains taking a length of it at its far end, m: all of
+     * what they leave on moving block; with signals only up to the last signal before them (trains never share a
+     * block).
+     */
+    private static double roomBehindM(RailwayNetwork net, Candidate c, double takenM) {
+        TrackRoute r = c.route;
+        int from = -1;
+        int to = -1;
+        for (int i = 0; i < r.legCount(); i++) {
+            if (c.section.tracks.contains(r.leg(i).track())) {
+                from = from < 0 ? i : from;
+                to = i + 1;
+            }
+        }
+        double a = r.leg(from).startM();
+        double b = r.leg(to - 1).endM();
+        double free = c.usableM - takenM;
+        boolean any = false;
+        double best = 0.0;
+        for (double d : net.signalDistancesAlong(r)) {
+            if (d > a + EPS_M && d <= b + EPS_M) {
+                any = true;
+                if (d - a <= free + EPS_M) {
+                    best = Math.max(best, d - a);
+                }
+            }
+        }
+        return any ? best : free;
+    }
+
+    /** The length of the legs {@code from … to − 1} up to the last signal on them for the route's way, m. */
+    private static double usableM(RailwayNetwork net, TrackRoute r, int from, int to) {
+        double a = r.leg(from).startM();
+        double b = r.leg(to - 1).endM();
+        double last = b;
+        boolean any = false;
+        for (double d : net.signalDistancesAlong(r)) {
+            if (d > a + EPS_M && d <= b + EPS_M) {
+                last = d;
+                any = true;
+            }
+        }
+        return (any ? last : b) - a;
     }
 
     /** For a train running through: its main track first, tracks meant for stopping trains last. */
@@ -417,7 +470,27 @@ final class Disposition {
             r.why = String.format(Locale.ROOT, "%s, held the other way (%s)", describe(r, c), names(r.blockers));
             return;
         }
-        if (c != null && c.place.size() >= 2 && taken(il, self, c.section, c.way) == Taken.FREE) {
+        Taken t = c == null ? Taken.FREE : taken(il, self, c.section, c.way);
+        if (t == Taken.THEIRS) {
+            // Locked the other way by a train whose own run does not reach here (it stands there, say).
+            r.feasible = false;
+            r.blockers.addAll(holders(c.section, self));
+            r.why = String.format(Locale.ROOT, "%s, held the other way (%s)", describe(r, c), names(r.blockers));
+            return;
+        }
+        if (t == Taken.OURS) {
+            // Trains of its own direction stand there, or will: it may follow them only if it fits in behind.
+            List<DispatchedTrain> there = new ArrayList<>();
+            double taken = standingLengthM(a, c.section, there);
+            double room = roomBehindM(dispatcher.network(), c, taken);
+            if (!there.isEmpty() && room < a.running().lengthM() - EPS_M) {
+                r.feasible = false;
+                r.blockers.addAll(there);
+                r.why = String.format(Locale.ROOT, "%s: no room behind %s there", describe(r, c), names(there));
+                return;
+            }
+        }
+        if (c != null && c.place.size() >= 2 && t == Taken.FREE) {
             boolean othersOurs = true;
             for (int k = 0; k < c.place.size(); k++) {
                 LineLayout.Section s = c.place.get(k);
@@ -437,6 +510,58 @@ final class Disposition {
             }
         }
         r.feasible = true;
+    }
+
+    /** The other trains holding locks on a section. */
+    private List<DispatchedTrain> holders(LineLayout.Section s, DispatchedTrain self) {
+        List<DispatchedTrain> out = new ArrayList<>();
+        for (RailwayTrack t : s.tracks) {
+            List<DispatchedTrain> owners = new ArrayList<>();
+            dispatcher.interlocking().locksOn(t, owners);
+            for (DispatchedTrain o : owners) {
+                if (o != self && !out.contains(o)) {
+                    out.add(o);
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The length the trains standing on a section take, or that will stand there: those whose locks end there (not
+     * running on through it), a safety margin each; a train running on to leave the network at the section's end
+     * does not stand.
+     */
+    private double standingLengthM(MovementAuthority self, LineLayout.Section s, List<DispatchedTrain> there) {
+        double now = dispatcher.time();
+        double total = 0.0;
+        Interlocking il = dispatcher.interlocking();
+        for (DispatchedTrain t : holders(s, self.train())) {
+            MovementAuthority u = t.getMovementAuthority();
+            if (u == null || !u.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = u.running().route();
+            double head = u.running().headAt(now);
+            double rear = Math.max(0.0, head - u.running().lengthM());
+            double exitM = Double.NaN;
+            for (int i = r.legIndexAt(Math.min(rear, r.length())); i < r.legCount(); i++) {
+                if (s.tracks.contains(r.leg(i).track())) {
+                    exitM = r.leg(i).endM();
+                }
+            }
+            if (Double.isNaN(exitM)) {
+                continue;
+            }
+            double lockedTo = il.lockedUpTo(t, r, Math.min(head, r.length()));
+            boolean endsThere = lockedTo <= exitM + EPS_M;
+            boolean leaves = u.running().runsOn() && exitM >= r.length() - EPS_M;
+            if (endsThere && !leaves) {
+                there.add(t);
+                total += u.running().lengthM() + dispatcher.safetyMarginM();
+            }
+        }
+        return total;
     }
 
     private static String describe(Run r, Candidate c) {
@@ -638,6 +763,9 @@ final class Disposition {
      * @param headM its head, m
      */
     void enter(MovementAuthority a, TrackRoute route, double headM) {
+        if (!rules.dispatches()) {
+            return;
+        }
         layout();
         if (!anyToDispatch) {
             return;

@@ -1,6 +1,8 @@
 package org.traindyn.examples.passingloop;
 
 import java.util.Locale;
+import java.util.Objects;
+import org.traindyn.dispatch.DispatchingRules;
 
 /**
  * The settings of a passing-loop run. There is no timetable: each end sends a train every {@link #headwayS},
@@ -30,6 +32,8 @@ public final class LoopScenario {
     public final double maxDepartureDelayS;
     /** Period of {@code calculateSpeeds} (and of the samples), s. */
     public final double calculationPeriodS;
+    /** How the single line is dispatched (first come, first served unless set). */
+    public final DispatchingRules dispatching;
 
     /**
      * @param seed random seed
@@ -42,6 +46,13 @@ public final class LoopScenario {
      */
     public LoopScenario(long seed, double durationS, int trainsEachWay, double headwayS, double firstDepartureS,
                         double maxDepartureDelayS, double calculationPeriodS) {
+        this(seed, durationS, trainsEachWay, headwayS, firstDepartureS, maxDepartureDelayS, calculationPeriodS,
+                DispatchingRules.firstComeFirstServed());
+    }
+
+    private LoopScenario(long seed, double durationS, int trainsEachWay, double headwayS, double firstDepartureS,
+                         double maxDepartureDelayS, double calculationPeriodS, DispatchingRules dispatching) {
+        this.dispatching = Objects.requireNonNull(dispatching, "dispatching");
         this.seed = seed;
         this.durationS = durationS;
         this.trainsEachWay = trainsEachWay;
@@ -67,18 +78,25 @@ public final class LoopScenario {
     /** @param newSeed a seed @return this scenario with it */
     public LoopScenario withSeed(long newSeed) {
         return new LoopScenario(newSeed, durationS, trainsEachWay, headwayS, firstDepartureS, maxDepartureDelayS,
-                calculationPeriodS);
+                calculationPeriodS, dispatching);
     }
 
     /** @param newDurationS a simulated time, s @return this scenario with it */
     public LoopScenario withDuration(double newDurationS) {
         return new LoopScenario(seed, newDurationS, trainsEachWay, headwayS, firstDepartureS, maxDepartureDelayS,
-                calculationPeriodS);
+                calculationPeriodS, dispatching);
     }
 
     /** @param s largest random departure delay, s @return this scenario with it */
     public LoopScenario withMaxDepartureDelay(double s) {
-        return new LoopScenario(seed, durationS, trainsEachWay, headwayS, firstDepartureS, s, calculationPeriodS);
+        return new LoopScenario(seed, durationS, trainsEachWay, headwayS, firstDepartureS, s, calculationPeriodS,
+                dispatching);
+    }
+
+    /** @param rules how the single line is dispatched @return this scenario with them */
+    public LoopScenario withDispatching(DispatchingRules rules) {
+        return new LoopScenario(seed, durationS, trainsEachWay, headwayS, firstDepartureS, maxDepartureDelayS,
+                calculationPeriodS, rules);
     }
 
     /**
@@ -93,6 +111,7 @@ public final class LoopScenario {
     @Override
     public String toString() {
         return String.format(Locale.ROOT, "seed %d, %d trains each way every %.0f min (departures up to %.0f s late),"
-                + " %.0f s simulated", seed, trainsEachWay, headwayS / 60.0, maxDepartureDelayS, durationS);
+                + " %.0f s simulated%s", seed, trainsEachWay, headwayS / 60.0, maxDepartureDelayS, durationS,
+                dispatching.equals(DispatchingRules.firstComeFirstServed()) ? "" : ", dispatching: " + dispatching);
     }
 }

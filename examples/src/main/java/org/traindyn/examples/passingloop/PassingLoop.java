@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Set;
 import java.util.function.Function;
 import org.traindyn.dispatch.DeadlockException;
+import org.traindyn.dispatch.DispatchingRules;
 import org.traindyn.cli.Arguments;
 import org.traindyn.cli.UsageException;
 import org.traindyn.examples.casestudy.TrainCatalog;
@@ -35,7 +36,8 @@ public final class PassingLoop {
     /**
      * Runs the example.
      *
-     * @param args options: {@code [--out DIR] [--seed N] [--duration S] [--trains N] [--headway S] [--help]}
+     * @param args options: {@code [--out DIR] [--seed N] [--duration S] [--trains N] [--headway S]
+     *     [--dispatching RULES] [--help]}
      * @param out standard output (tables)
      * @param err standard error (errors)
      * @return 0 on success, 1 if the run stopped on a deadlock, 2 on bad input or usage
@@ -49,7 +51,8 @@ public final class PassingLoop {
         Path outDir;
         try {
             Arguments a = new Arguments(args, Set.of("--help"), Set.of("--out", "--seed", "--duration", "--trains",
-                    "--headway"));
+                    "--headway", "--dispatching"));
+            String dispatching = a.optional("--dispatching");
             String o = a.optional("--out");
             String seed = a.optional("--seed");
             String duration = a.optional("--duration");
@@ -68,6 +71,9 @@ public final class PassingLoop {
             sc = LoopScenario.of(s, n, h);
             if (duration != null) {
                 sc = sc.withDuration(DURATION_S.check("--duration", parse("--duration", duration, Double::parseDouble)));
+            }
+            if (dispatching != null) {
+                sc = sc.withDispatching(DispatchingRules.named(dispatching));
             }
         } catch (UsageException | IllegalArgumentException e) {
             return refuse(err, e.getMessage());
@@ -118,7 +124,7 @@ public final class PassingLoop {
 
     static void usage(PrintStream out) {
         out.println("usage: traindyn example " + NAME + " [--out DIR] [--seed N] [--duration S] [--trains N]"
-                + " [--headway S]");
+                + " [--headway S] [--dispatching RULES]");
         out.println("  a 20 km single line with an 800 m passing loop in the middle and signals at the loop and the");
         out.println("  stations; regional and freight trains from both ends cross at the loop, kept apart by the");
         out.println("  library's route reservation alone. Prints a table per train and the crossings; writes");
@@ -131,6 +137,8 @@ public final class PassingLoop {
                 + Math.round(LoopScenario.DEFAULTS.headwayS) + ")");
         out.println("  --duration S     simulated time, 1 to 86400 s (default: (trains - 1) x headway + "
                 + Math.round(LoopScenario.RUN_OUT_S) + ")");
+        out.println("  --dispatching R  first-come-first-served (default), priorities, or reservation-only (the");
+        out.println("                   interlocking alone: no direction locks; trains that lock each other are reported)");
         out.println("  --help           this text");
     }
 

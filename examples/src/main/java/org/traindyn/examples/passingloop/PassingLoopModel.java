@@ -69,6 +69,7 @@ public final class PassingLoopModel {
         this.scenario = scenario;
         this.sim = new Simulation(scenario.seed);
         this.model = RailModel.create(sim, line.network());
+        model.dispatcher().setRules(scenario.dispatching);
         Random random = sim.random();
         Deque<LoopTrainRecord> east = new ArrayDeque<>();
         Deque<LoopTrainRecord> west = new ArrayDeque<>();

@@ -67,14 +67,25 @@ class PassingLoopCommandLineTest {
     }
 
     /**
-     * Two trains of each direction between the stations at once (a departure every 10 min) lock each other
-     * at a single loop: E1 in the main track waits for W2's line, W2 for the siding held by W1, W1 for E2's
-     * line, E2 for the main track. The run stops, naming them; exit status 1, one line.
+     * Two trains of each direction between the stations at once (a departure every 8 min): dispatched, a train enters
+     * a line only when the track of the loop beyond it has room for it, so they wait at the ends and the loop in turn
+     * and every train leaves.
+     */
+    @Test
+    void twoTrainsEachWayBetweenTheStationsAtOnceAllLeaveWhenDispatched(@TempDir Path dir) {
+        assertEquals(0, run("example", "passing-loop", "--out", dir.toString(), "--headway", "480"), err());
+    }
+
+    /**
+     * The same traffic with route reservation alone (no dispatcher): the trains lock each other at the single loop,
+     * E1 in the main track waiting for W2's line, W2 for the siding held by W1, W1 for E2's line, E2 for the main
+     * track. The run stops, naming them; exit status 1, one line.
      */
     @Test
     void aDeadlockStopsTheRunWithOneLineNamingTheTrains(@TempDir Path dir) {
         // Two trains each way between the stations at once with one loop: they lock each other in a cycle.
-        assertEquals(1, run("example", "passing-loop", "--out", dir.toString(), "--headway", "480"));
+        assertEquals(1, run("example", "passing-loop", "--out", dir.toString(), "--headway", "480",
+                "--dispatching", "reservation-only"));
         String e = err();
         assertEquals(1, e.lines().count(), e);
         assertTrue(e.startsWith("traindyn example passing-loop: deadlock at "), e);

@@ -232,13 +232,26 @@ class PassingLoopTest {
     }
 
     /**
-     * Without the routes the library finds the shortest way for both directions, through the loop's main
-     * track (800 m against the siding's 809 m), and the first two trains meet head on in the loop: the
-     * interlocking stops the run with a deadlock naming both and what each waits for.
+     * Without the routes the library finds the shortest way for both directions, through the loop's main track (800 m
+     * against the siding's 809 m); dispatching gives the train that comes second the siding, and every train crosses
+     * at the loop and leaves.
      */
     @Test
-    void withoutTheGivenRoutesBothDirectionsTakeTheMainTrackAndTheDeadlockIsReported() {
-        PassingLoopModel m = new PassingLoopModel(LoopScenario.DEFAULTS, TrainCatalog.load(), false);
+    void withoutTheGivenRoutesDispatchingGivesTheSecondTrainTheSiding() {
+        PassingLoopResult r = new PassingLoopModel(LoopScenario.DEFAULTS, TrainCatalog.load(), false).run();
+        for (LoopTrainRecord t : r.trains()) {
+            assertTrue(!Double.isNaN(t.exitS()), t.name() + " left");
+        }
+    }
+
+    /**
+     * With route reservation alone (no dispatcher) both directions keep the main track, and the first two trains meet
+     * head on in the loop: the interlocking stops the run with a deadlock naming both and what each waits for.
+     */
+    @Test
+    void withoutTheGivenRoutesOrADispatcherBothDirectionsTakeTheMainTrackAndTheDeadlockIsReported() {
+        PassingLoopModel m = new PassingLoopModel(LoopScenario.DEFAULTS.withDispatching(
+                org.traindyn.dispatch.DispatchingRules.reservationOnly()), TrainCatalog.load(), false);
         DeadlockException e = assertThrows(DeadlockException.class, m::run);
         String msg = e.getMessage();
         assertTrue(msg.contains("'E1'") && msg.contains("'W1'") && msg.contains("loop main"), msg);
