@@ -9,29 +9,42 @@ import java.util.Collections;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Random;
 import java.util.Set;
+import java.util.TreeMap;
 import org.junit.jupiter.api.Test;
+import org.traindyn.blocks.TrainBlock;
+import org.traindyn.blocks.TrainDelay;
 import org.traindyn.blocks.TrainDispose;
 import org.traindyn.blocks.TrainMoveTo;
 import org.traindyn.blocks.TrainSource;
 import org.traindyn.dispatch.CollisionException;
 import org.traindyn.dispatch.Deadlock;
 import org.traindyn.dispatch.DispatchedTrain;
+import org.traindyn.dispatch.DispatchingRules;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Direction;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.ShapePolyLine;
+import org.traindyn.network.TrackRoute;
 import org.traindyn.testing.TestTrains;
 
 /**
- * Seeded random single lines with passing loops, dead-end sidings, traffic both ways, trains moved
- * by the dynamics and at constant rates, routes given or found: never an overlap, every deadlock
- * reported with a real cycle, every train leaves when there is none, the same seed the same run.
- * {@code -Dtraindyn.randomTraffic=N} runs N networks instead of 200 (the README's longer run).
+ * Seeded random single lines with passing loops, dead-end sidings, traffic both ways, trains moved by the dynamics
+ * and at constant rates, routes given or found: never two trains on the same track at once and never a train beyond
+ * its movement authority (checked after every event), every deadlock reported with a real cycle, every train leaves
+ * when there is none, the same seed the same run. Two generators: the first (the suite's long-standing one: loops of
+ * two tracks, routes given east by the first track and west by the second), and an extended one (up to four loops of
+ * two or three tracks, given routes through any track in either direction, stops at the loops). {@code
+ * -Dtraindyn.randomTraffic=N} runs N networks of each instead of 200, {@code -Dtraindyn.randomTrafficRules=NAME}
+ * dispatches them by other rules (reservation-only: the interlocking alone).
  */
 class RandomTrafficTest {
+
+    /** How a run ended. */
+    enum End { ALL_LEFT, DEADLOCK, STUCK }
 
     /** What one run came to. */
     static final class Outcome {
@@ -40,6 +53,11 @@ class RandomTrafficTest {
         int trains;
         int left;
         RailModel model;
+        long checks;
+
+        End end() {
+            return deadlock != null ? End.DEADLOCK : left == trains ? End.ALL_LEFT : End.STUCK;
+        }
 
         String fingerprint() {
             return String.join("\n", events) + (deadlock == null ? "" : "\n" + deadlock);
@@ -48,6 +66,16 @@ class RandomTrafficTest {
 
     /** A line W terminal — (single line — loop station)* — single line — E terminal, and its traffic. */
     static Outcome run(long seed) {
+        return run(seed, false, DispatchingRules.firstComeFirstServed());
+    }
+
+    /**
+     * @param seed the network's and the traffic's seed
+     * @param extended the extended generator
+     * @param rules the dispatching rules
+     * @return what happened
+     */
+    static Outcome run(long seed, boolean extended, DispatchingRules rules) {
         Random r = new Random(seed);
         Simulation sim = new Simulation(seed);
         RailwayNetwork net = new RailwayNetwork();
@@ -58,10 +86,10 @@ class RandomTrafficTest {
         RailwayTrack westIn = net.addTrack("W in", ShapePolyLine.of(x, 0, x + 600, 0));
         RailwayTrack westOut = net.addTrack("W out", ShapePolyLine.of(x, -20, x + 600, 0));
         x += 600;
-        int stations = r.nextInt(3);
+        int stations = extended ? r.nextInt(5) : r.nextInt(3);
         double loopMin = Double.POSITIVE_INFINITY;
-        List<RailwayTrack> mainTracks = new ArrayList<>();
-        List<RailwayTrack> sideTracks = new ArrayList<>();
+        // Each station's tracks, in the order west to east drawn; the first is its main track.
+        List<List<RailwayTrack>> loops = new ArrayList<>();
         List<RailwayTrack> lines = new ArrayList<>();
         RailwayTrack line = net.addTrack("line 0", ShapePolyLine.of(x, 0, x += 1000 + 5000 * r.nextDouble(), 0));
         lines.add(line);
@@ -73,27 +101,39 @@ class RandomTrafficTest {
         for (int k = 0; k < stations; k++) {
             double loop = 500 + 700 * r.nextDouble();
             loopMin = Math.min(loopMin, loop);
-            RailwayTrack a = net.addTrack("S" + k + " a", ShapePolyLine.of(x, 0, x + loop, 0));
-            RailwayTrack b = net.addTrack("S" + k + " b", ShapePolyLine.of(x, 0, x + 50, 25, x + loop - 50, 25, x + loop, 0));
-            if (r.nextBoolean()) {
-                RailwayTrack siding = net.addTrack("S" + k + " siding", ShapePolyLine.of(x, 0, x + 40, -30, x + 300, -30));
-                net.addTurnout("S" + k + " W", line.end(), a.start(), b.start(), siding.start());
-            } else {
-                net.addTurnout("S" + k + " W", line.end(), a.start(), b.start());
+            int tracks = extended && r.nextInt(3) == 0 ? 3 : 2;
+            List<RailwayTrack> station = new ArrayList<>();
+            station.add(net.addTrack("S" + k + " a", ShapePolyLine.of(x, 0, x + loop, 0)));
+            station.add(net.addTrack("S" + k + " b", ShapePolyLine.of(x, 0, x + 50, 25, x + loop - 50, 25, x + loop, 0)));
+            if (tracks == 3) {
+                station.add(net.addTrack("S" + k + " c", ShapePolyLine.of(x, 0, x + 60, -25, x + loop - 60, -25,
+                        x + loop, 0)));
             }
+            List<org.traindyn.network.TrackEndpoint> westEnds = new ArrayList<>();
+            List<org.traindyn.network.TrackEndpoint> eastEnds = new ArrayList<>();
+            for (RailwayTrack t : station) {
+                westEnds.add(t.start());
+                eastEnds.add(t.end());
+            }
+            if (r.nextBoolean()) {
+                RailwayTrack siding = net.addTrack("S" + k + " siding", ShapePolyLine.of(x, 0, x + 40, -30 - 20 * tracks,
+                        x + 300, -30 - 20 * tracks));
+                westEnds.add(siding.start());
+            }
+            net.addTurnout("S" + k + " W", line.end(), westEnds.toArray(new org.traindyn.network.TrackEndpoint[0]));
             x += loop;
             RailwayTrack next = net.addTrack("line " + (k + 1), ShapePolyLine.of(x, 0, x += 1000 + 5000 * r.nextDouble(), 0));
-            net.addTurnout("S" + k + " E", next.start(), a.end(), b.end());
+            net.addTurnout("S" + k + " E", next.start(), eastEnds.toArray(new org.traindyn.network.TrackEndpoint[0]));
             if (signalled) {
                 net.addSignal("line " + k + " E", line, line.length() - 5, east);
-                net.addSignal("S" + k + "a E", a, a.length() - 5, east);
-                net.addSignal("S" + k + "b E", b, b.length() - 5, east);
-                net.addSignal("S" + k + "a W", a, 5, west);
-                net.addSignal("S" + k + "b W", b, 5, west);
+                for (RailwayTrack t : station) {
+                    String id = t.id().substring(t.id().length() - 1);
+                    net.addSignal("S" + k + id + " E", t, t.length() - 5, east);
+                    net.addSignal("S" + k + id + " W", t, 5, west);
+                }
                 net.addSignal("line " + (k + 1) + " W", next, 5, west);
             }
-            mainTracks.add(a);
-            sideTracks.add(b);
+            loops.add(station);
             lines.add(next);
             line = next;
         }
@@ -105,6 +145,7 @@ class RandomTrafficTest {
             net.addSignal("E exit", eastIn, 5, west);
         }
         RailModel model = RailModel.create(sim, net);
+        model.dispatcher().setRules(rules);
         Outcome out = new Outcome();
         out.model = model;
         model.onDeadlock(d -> {
@@ -123,7 +164,7 @@ class RandomTrafficTest {
         });
         double maxLength = Math.min(420.0, loopMin - 20.0);
         for (Direction dir : new Direction[] {east, west}) {
-            int n = 1 + r.nextInt(3);
+            int n = 1 + r.nextInt(extended ? 4 : 3);
             for (int i = 0; i < n; i++) {
                 String name = (dir == east ? "E" : "W") + i;
                 boolean dynamic = r.nextBoolean() && maxLength >= 400.0;
@@ -134,12 +175,19 @@ class RandomTrafficTest {
                 double cruise = 15 + 30 * r.nextDouble();
                 double at = 1800 * r.nextDouble();
                 boolean given = r.nextInt(3) != 0;
+                // The extended generator: given routes by any track of each loop, and a stop at one of the loops.
+                int[] through = new int[stations];
+                for (int k = 0; k < stations; k++) {
+                    through[k] = extended ? r.nextInt(loops.get(k).size()) : dir == east ? 0 : 1;
+                }
+                int stopAt = extended && stations > 0 && r.nextInt(3) == 0 ? r.nextInt(stations) : -1;
+                double dwell = extended ? 30 + 90 * r.nextDouble() : 0.0;
                 List<RailwayTrack> route = new ArrayList<>();
                 if (dir == east) {
                     route.add(westIn);
                     for (int k = 0; k < stations; k++) {
                         route.add(lines.get(k));
-                        route.add(mainTracks.get(k));
+                        route.add(loops.get(k).get(through[k]));
                     }
                     route.add(lines.get(stations));
                     route.add(eastOut);
@@ -147,7 +195,7 @@ class RandomTrafficTest {
                     route.add(eastIn);
                     for (int k = stations; k > 0; k--) {
                         route.add(lines.get(k));
-                        route.add(sideTracks.get(k - 1));
+                        route.add(loops.get(k - 1).get(through[k - 1]));
                     }
                     route.add(lines.get(0));
                     route.add(westOut);
@@ -168,23 +216,98 @@ class RandomTrafficTest {
                                 TrainDynamics.getInstance().addTrain((DynTrain) t);
                             }
                         });
+                TrainBlock<Train> last = source;
+                if (stopAt >= 0) {
+                    RailwayTrack stop = loops.get(stopAt).get(through[stopAt]);
+                    int upTo = route.indexOf(stop);
+                    TrainMoveTo<Train> toStop = new TrainMoveTo<Train>(model, "to stop " + name);
+                    // The stop 10 m before the loop's far end, before its exit signal.
+                    double stopOffset = dir == east ? stop.length() - 10 : 10;
+                    if (given) {
+                        toStop.route(route.subList(0, upTo + 1)).target(stop, stopOffset);
+                    } else {
+                        toStop.target(stop, stopOffset);
+                    }
+                    List<RailwayTrack> onward = route.subList(upTo, route.size());
+                    // Dispatching is told where the train goes on after its stop (as a timetable would).
+                    toStop.onEnter(t -> model.dispatcher().setOnwardRoute(t, net.route(onward)));
+                    last = last.connect(toStop).connect(new TrainDelay<Train>(model, "dwell " + name, dwell));
+                    route = onward;
+                }
                 TrainMoveTo<Train> move = new TrainMoveTo<Train>(model, "to " + name).finish(TrainMoveTo.Finish.DO_NOT_STOP);
                 if (given) {
                     move.route(route);
                 } else {
                     move.target(route.get(route.size() - 1));
                 }
-                source.connect(move).connect(dispose);
+                last.connect(move).connect(dispose);
                 out.trains++;
             }
         }
         sim.scheduleCyclic(0.0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        double end = 8 * 3600;
         try {
-            sim.runUntil(8 * 3600);
+            // Event by event: after each, no two trains on the same stretch of track, none beyond its authority.
+            while (out.deadlock == null && out.left < out.trains) {
+                double t = sim.nextEventTime();
+                if (!(t <= end)) {
+                    break;
+                }
+                sim.runUntil(t);
+                checkSafety(model, seed);
+                out.checks++;
+            }
         } catch (CollisionException e) {
             fail("seed " + seed + ": " + e.getMessage());
         }
         return out;
+    }
+
+    /** No two trains cover the same stretch of a track, and none has its head beyond its movement authority. */
+    private static void checkSafety(RailModel model, long seed) {
+        List<Train> trains = model.trains();
+        Map<RailwayTrack, List<double[]>> covered = new IdentityHashMap<>();
+        Map<RailwayTrack, List<Train>> by = new IdentityHashMap<>();
+        for (Train t : trains) {
+            TrackRoute r = t.getRoute();
+            double head = t.getRouteDistance();
+            if (head > t.getAuthorityDistanceM() + 1e-6) {
+                fail(String.format(Locale.ROOT, "seed %d at %.6f s: %s has its head at %.6f m, beyond its authority"
+                        + " %.6f m", seed, model.time(), t, head, t.getAuthorityDistanceM()));
+            }
+            double rear = Math.max(0.0, head - t.getLengthM());
+            for (int i = r.legIndexAt(rear); i <= r.legIndexAt(head); i++) {
+                TrackRoute.Leg leg = r.leg(i);
+                double a = Math.max(rear, leg.startM());
+                double b = Math.min(head, leg.endM());
+                if (b - a <= 0.0) {
+                    continue;
+                }
+                double lo = Math.min(leg.offsetAt(a), leg.offsetAt(b));
+                double hi = Math.max(leg.offsetAt(a), leg.offsetAt(b));
+                List<double[]> on = covered.computeIfAbsent(leg.track(), k -> new ArrayList<>());
+                List<Train> who = by.computeIfAbsent(leg.track(), k -> new ArrayList<>());
+                for (int k = 0; k < on.size(); k++) {
+                    if (who.get(k) != t && Math.min(hi, on.get(k)[1]) - Math.max(lo, on.get(k)[0]) > 1e-6) {
+                        fail(String.format(Locale.ROOT, "seed %d at %.6f s: %s and %s both on %s (%.3f-%.3f and"
+                                + " %.3f-%.3f m)", seed, model.time(), t, who.get(k), leg.track(), lo, hi,
+                                on.get(k)[0], on.get(k)[1]));
+                    }
+                }
+                on.add(new double[] {lo, hi});
+                who.add(t);
+            }
+        }
+    }
+
+    /** Where each train on the network stands and what it waits for. */
+    static String describe(RailModel model) {
+        List<String> out = new ArrayList<>();
+        for (Train t : model.trains()) {
+            out.add(String.format(Locale.ROOT, "%s at %s %.1f m, %.2f m/s, waiting %s for %s", t, t.getTrack().id(),
+                    t.getOffset(), t.getSpeed(), t.isWaitingForRoute(), model.interlocking().refusalOf(t)));
+        }
+        return String.join("; ", out);
     }
 
     /** Every train of a reported cycle stands, waits, and is blocked by the next one. */
@@ -211,34 +334,51 @@ class RandomTrafficTest {
     @Test
     void seedsThatOnceFailedPass() {
         for (long seed : new long[] {4426, 4841}) {
-            Outcome o = run(seed);
-            if (o.deadlock == null) {
-                assertEquals(o.trains, o.left, "seed " + seed);
+            for (DispatchingRules rules : new DispatchingRules[] {DispatchingRules.firstComeFirstServed(),
+                DispatchingRules.reservationOnly()}) {
+                Outcome o = run(seed, false, rules);
+                if (o.deadlock == null) {
+                    assertEquals(o.trains, o.left, "seed " + seed);
+                }
+                assertEquals(o.fingerprint(), run(seed, false, rules).fingerprint(), "seed " + seed + " runs the same twice");
             }
-            assertEquals(o.fingerprint(), run(seed).fingerprint(), "seed " + seed + " runs the same twice");
         }
     }
 
     @Test
     void randomTrafficNeverOverlapsReportsEveryDeadlockAndLetsEveryOtherTrainLeave() {
         int runs = Integer.getInteger("traindyn.randomTraffic", 200);
-        int deadlocks = 0;
-        int trains = 0;
-        for (long seed = 1; seed <= runs; seed++) {
-            Outcome o = run(seed);
-            trains += o.trains;
-            if (o.deadlock != null) {
-                deadlocks++;
-            } else {
-                assertEquals(o.trains, o.left, "seed " + seed + ": every train left (no deadlock was reported); on the"
-                        + " network: " + o.model.trains());
+        DispatchingRules rules = DispatchingRules.named(System.getProperty("traindyn.randomTrafficRules",
+                "first-come-first-served"));
+        for (boolean extended : new boolean[] {false, true}) {
+            Map<End, Integer> ends = new TreeMap<>();
+            int trains = 0;
+            long checks = 0;
+            List<String> stuck = new ArrayList<>();
+            for (long seed = 1; seed <= runs; seed++) {
+                Outcome o = run(seed, extended, rules);
+                trains += o.trains;
+                checks += o.checks;
+                ends.merge(o.end(), 1, Integer::sum);
+                if (o.end() == End.STUCK && stuck.size() < 5) {
+                    stuck.add("seed " + seed + ": on the network " + describe(o.model));
+                }
+                if (seed % 10 == 1) {
+                    assertEquals(o.fingerprint(), run(seed, extended, rules).fingerprint(),
+                            "seed " + seed + " runs the same twice");
+                }
             }
-            if (seed % 10 == 1) {
-                assertEquals(o.fingerprint(), run(seed).fingerprint(), "seed " + seed + " runs the same twice");
+            System.out.printf(Locale.ROOT, "random traffic%s (%s): %d networks, %d trains; every train left in %d,"
+                            + " deadlock reported (each a checked cycle) in %d, trains left standing unreported in %d;"
+                            + " no overlap and no train beyond its authority at %d events%n",
+                    extended ? ", extended generator" : "", rules.name(), runs, trains,
+                    ends.getOrDefault(End.ALL_LEFT, 0), ends.getOrDefault(End.DEADLOCK, 0),
+                    ends.getOrDefault(End.STUCK, 0), checks);
+            assertTrue(stuck.isEmpty(), "every wait that cannot end is reported: " + stuck);
+            if (rules.dispatches() && !extended) {
+                assertEquals(0, ends.getOrDefault(End.DEADLOCK, 0), "the first generator's lines run free");
             }
+            assertTrue(ends.getOrDefault(End.ALL_LEFT, 0) > runs / 2, "most runs end with every train gone");
         }
-        System.out.printf(Locale.ROOT, "random traffic: %d networks, %d trains, %d deadlocks reported (each a checked"
-                + " cycle), no overlap%n", runs, trains, deadlocks);
-        assertTrue(deadlocks < runs, "most runs end with every train gone");
     }
 }

@@ -7,6 +7,7 @@ import java.util.Objects;
 import java.util.function.Consumer;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.TrackRoute;
 
 /**
  * The dispatching of one simulation: who occupies which track, the route reservations, the trains' movement
@@ -107,6 +108,18 @@ public final class Dispatcher {
     public void setPriority(DispatchedTrain train, int priority, double plannedS) {
         disposition.setPriority(Objects.requireNonNull(train, "train"), priority);
         disposition.setPlannedS(train, plannedS);
+    }
+
+    /**
+     * Tells dispatching where a train will run after its present move, where that is known before the move ends (a
+     * stop at a passing place, then on): it then foresees that the train will need the way on, and gives no train
+     * coming the other way the track it would have to pass it on. Forgotten once the next move runs on it.
+     *
+     * @param train the train
+     * @param onward the route of its next move, from the track its present move ends on; null to forget it
+     */
+    public void setOnwardRoute(DispatchedTrain train, TrackRoute onward) {
+        disposition.setOnward(Objects.requireNonNull(train, "train"), onward);
     }
 
     /** @return the distance trains keep to the tail of the train ahead, m */

@@ -34,6 +34,8 @@ final class Disposition {
     private DispatchingRules rules = DispatchingRules.firstComeFirstServed();
     private final Map<DispatchedTrain, Integer> priorities = new IdentityHashMap<>();
     private final Map<DispatchedTrain, Double> plannedS = new IdentityHashMap<>();
+    /** The route of each train's next move, where it is known before the move begins (a stop, then on). */
+    private final Map<DispatchedTrain, TrackRoute> onward = new IdentityHashMap<>();
     /** What the last refused request met: the trains in the way and the refusal in words. */
     private final List<DispatchedTrain> refusedBy = new ArrayList<>();
     private String refusal;
@@ -79,6 +81,42 @@ final class Disposition {
     void forget(DispatchedTrain t) {
         priorities.remove(t);
         plannedS.remove(t);
+        onward.remove(t);
+    }
+
+    void setOnward(DispatchedTrain t, TrackRoute r) {
+        if (r == null) {
+            onward.remove(t);
+        } else {
+            onward.put(t, r);
+        }
+    }
+
+    /** A train has begun a move: the onward route it was given is its route now, once the move runs on it. */
+    void newRoute(DispatchedTrain t, TrackRoute route) {
+        TrackRoute o = onward.get(t);
+        if (o != null && route.contains(o.lastLeg().track())) {
+            onward.remove(t);
+        }
+    }
+
+    /**
+     * A train's way ahead as dispatching foresees it: its route, and beyond the end of its move the route of its next
+     * move where that is known (given only as far as both are given).
+     */
+    private TrackRoute wayAhead(MovementAuthority u) {
+        TrackRoute r = u.running().route();
+        TrackRoute o = onward.get(u.train());
+        if (o == null || r.lastLeg().track() != o.firstLeg().track()) {
+            return r;
+        }
+        try {
+            TrackRoute joined = dispatcher.network().concat(r.withMarks(r.startDistanceM(), r.length()), o);
+            return r.isFound() && o.isFound() ? joined : joined.withMarks(joined.startDistanceM(),
+                    joined.endDistanceM());
+        } catch (RuntimeException e) {
+            return r;
+        }
     }
 
     // ---------------------------------------------------------------- the gate
@@ -118,7 +156,7 @@ final class Disposition {
                 refuse(run);
                 return g;
             }
-            if (!precedes(a, run)) {
+            if (standsInTheWayOnward(a, run) || leadsIntoDeadlock(a, run) || !precedes(a, run)) {
                 return g;
             }
             grant(a, run);
@@ -172,6 +210,9 @@ final class Disposition {
         boolean feasible;
         List<DispatchedTrain> blockers = new ArrayList<>();
         String why;
+        /** The track of the passing place the run ends on (the one chosen), and all of the place's, or null. */
+        LineLayout.Section place;
+        List<LineLayout.Section> placeTracks;
     }
 
     /**
@@ -224,6 +265,8 @@ final class Disposition {
         Run best = null;
         for (Candidate c : candidates) {
             Run r = c.route == route ? run : withRoute(run, c, placeFrom);
+            r.place = c.section;
+            r.placeTracks = c.place;
             check(a, r, c, ignoreOn);
             if (r.feasible) {
                 return r;
@@ -434,9 +477,13 @@ final class Disposition {
                                Map<RailwayTrack, Direction> way) {
         boolean ours = false;
         for (RailwayTrack t : s.tracks) {
-            int dirs = il.lockDirections(t, self);
             Direction d = way.get(t);
-            int mine = d == null ? 0 : d == Direction.FORWARD ? 1 : 2;
+            if (d == null) {
+                // Not on the train's way (behind it, where it starts inside the section).
+                continue;
+            }
+            int dirs = il.lockDirections(t, self);
+            int mine = d == Direction.FORWARD ? 1 : 2;
             if ((dirs & ~mine) != 0) {
                 return Taken.THEIRS;
             }
@@ -455,11 +502,14 @@ final class Disposition {
             if (leg.startM() >= r.toM - EPS_M) {
                 break;
             }
-            if (ignoreOn != null && ignoreOn.contains(layout.sectionOf(leg.track()))) {
-                continue;
-            }
+            LineLayout.Section sec = layout.sectionOf(leg.track());
+            boolean ignoring = ignoreOn != null && ignoreOn.contains(sec);
             for (DispatchedTrain o : il.lockedAgainst(self, r.route, Math.max(r.fromM, leg.startM()),
                     Math.min(r.toM, leg.endM()), null)) {
+                // Asked whether a contender could go: the trains already on the contested line will clear it.
+                if (ignoring && occupies(o, sec)) {
+                    continue;
+                }
                 if (!r.blockers.contains(o)) {
                     r.blockers.add(o);
                 }
@@ -510,6 +560,30 @@ final class Disposition {
             }
         }
         r.feasible = true;
+    }
+
+    /** Whether a train waits for another: that one is in the way of its last refused request. */
+    private boolean waitsFor(DispatchedTrain t, DispatchedTrain other) {
+        if (!t.isWaitingForRoute()) {
+            return false;
+        }
+        Interlocking il = dispatcher.interlocking();
+        for (int i = 0, n = il.blockerCount(t); i < n; i++) {
+            if (il.blocker(t, i) == other) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Whether a train is on a section now. */
+    private boolean occupies(DispatchedTrain t, LineLayout.Section s) {
+        for (RailwayTrack track : s.tracks) {
+            if (dispatcher.occupancy().occupantsOn(track).contains(t)) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** The other trains holding locks on a section. */
@@ -590,7 +664,8 @@ final class Disposition {
         for (int n = 0; n < trains.size(); n++) {
             DispatchedTrain t = trains.get(n);
             MovementAuthority ua = t.getMovementAuthority();
-            if (ua == null || ua == self || !ua.isOnNetwork()) {
+            if (ua == null || ua == self || !ua.isOnNetwork() || waitsFor(t, self.train())) {
+                // (A train that waits for this one to go first needs no track kept for it.)
                 continue;
             }
             TrackRoute r = ua.running().route();
@@ -745,6 +820,224 @@ final class Disposition {
             a.reroute(run.route);
         }
         dispatcher.interlocking().lock(a.train(), run.route, run.fromM, run.toM);
+    }
+
+    /** A passing place a route runs through: its tracks, the one the route takes, and whether it may take another. */
+    private static final class PlaceOnRoute {
+        final List<LineLayout.Section> tracks;
+        final LineLayout.Section taken;
+        final boolean mayChoose;
+
+        PlaceOnRoute(List<LineLayout.Section> tracks, LineLayout.Section taken, boolean mayChoose) {
+            this.tracks = tracks;
+            this.taken = taken;
+            this.mayChoose = mayChoose;
+        }
+    }
+
+    /** The passing places a route runs through from a distance on (between its first and its last leg), in order. */
+    private List<PlaceOnRoute> placesAhead(TrackRoute r, double fromM, double neededM) {
+        List<PlaceOnRoute> out = new ArrayList<>();
+        RailwayNetwork net = dispatcher.network();
+        int i = r.legIndexAt(Math.min(Math.max(fromM, 0.0) + EPS_M, r.length()));
+        while (i < r.legCount() && r.leg(i).startM() < neededM - EPS_M) {
+            LineLayout.Section sec = layout.sectionOf(r.leg(i).track());
+            int j = i;
+            while (j < r.legCount() && layout.sectionOf(r.leg(j).track()) == sec) {
+                j++;
+            }
+            if (sec.kind == LineLayout.Kind.PASSING && i == 0 && j < r.legCount()) {
+                // The route begins on the place: the train stands there; its track is the one it is on.
+                List<LineLayout.Section> alone = new ArrayList<>();
+                alone.add(sec);
+                out.add(new PlaceOnRoute(alone, sec, false));
+            } else if (sec.kind == LineLayout.Kind.PASSING && i >= 1 && j < r.legCount()) {
+                TrackRoute.Leg before = r.leg(i - 1);
+                TrackRoute.Leg after = r.leg(j);
+                List<LineLayout.Section> alts = layout.alternatives(net,
+                        before.track().endpoint(before.direction().exitEnd()),
+                        after.track().endpoint(after.direction().entryEnd()));
+                if (!alts.contains(sec)) {
+                    alts.add(sec);
+                }
+                out.add(new PlaceOnRoute(alts, sec, r.isFound() && r.endDistanceM() > r.leg(j - 1).endM() + EPS_M));
+            }
+            i = j;
+        }
+        return out;
+    }
+
+    /**
+     * Whether the train, given the run, would meet a train coming the other way with no place left where the two
+     * could pass: that train holds a track of a passing place further along the train's way, and at every passing
+     * place from the run's on to that one both must take the same track (their routes are given, or the place has
+     * one track). The train is then not given the run, and waits where it is; the other comes through first.
+     */
+    private boolean leadsIntoDeadlock(MovementAuthority a, Run run) {
+        if (run.place == null || run.lines.isEmpty()) {
+            // No single line to enter: the train is on its place already, or goes from one place to the next.
+            return false;
+        }
+        List<PlaceOnRoute> mine = placesAhead(run.route, run.fromM, neededOn(a, run.route));
+        TrackRoute myWay = run.route;
+        TrackRoute onwardOfMine = onward.get(a.train());
+        if (onwardOfMine != null && run.route.lastLeg().track() == onwardOfMine.firstLeg().track()) {
+            // The move ends at a passing place and the next goes on from there: foresee both.
+            try {
+                TrackRoute both = dispatcher.network().concat(run.route.withMarks(run.route.startDistanceM(),
+                        run.route.length()), onwardOfMine);
+                mine = placesAhead(both, run.fromM, both.length());
+                myWay = both;
+            } catch (RuntimeException e) {
+                // not joined: the move alone
+            }
+        }
+        int first = -1;
+        for (int k = 0; k < mine.size(); k++) {
+            if (mine.get(k).taken == run.place) {
+                first = k;
+                break;
+            }
+        }
+        if (first < 0) {
+            return false;
+        }
+        Interlocking il = dispatcher.interlocking();
+        double now = dispatcher.time();
+        for (int k = first + 1; k < mine.size(); k++) {
+            PlaceOnRoute further = mine.get(k);
+            for (DispatchedTrain o : holders(further.taken, a.train())) {
+                MovementAuthority u = o.getMovementAuthority();
+                if (u == null || !u.isOnNetwork() || !lockedOtherWay(il, o, further.taken, myWay)) {
+                    continue;
+                }
+                if (further.mayChoose && anotherFree(further, a.train())) {
+                    continue;
+                }
+                TrackRoute r = wayAhead(u);
+                List<PlaceOnRoute> theirs = placesAhead(r, u.running().headAt(now) - u.running().lengthM(),
+                        r == u.running().route() ? u.running().neededUpToM() : r.length());
+                if (!canPass(mine.subList(first, k + 1), theirs)) {
+                    refusedBy.clear();
+                    refusedBy.add(o);
+                    refusal = String.format(Locale.ROOT, "%s and %s: %s, coming the other way from %s, could not be"
+                            + " passed before it", describe(run, null), run.place.name(), o, further.taken.name());
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Whether the train, given the run, could not go on from the place it ends at: the trains that hold its next
+     * stretch against it need that very track of the place and have no other (two trains each standing where the
+     * other must go).
+     */
+    private boolean standsInTheWayOnward(MovementAuthority a, Run run) {
+        if (run.place == null || run.lines.isEmpty()) {
+            return false;
+        }
+        Run next = planRun(a, run.route, run.toM, neededOn(a, run.route), true, null);
+        if (next == null || next.feasible) {
+            return false;
+        }
+        double now = dispatcher.time();
+        for (DispatchedTrain o : next.blockers) {
+            MovementAuthority u = o.getMovementAuthority();
+            if (u == null || !u.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = wayAhead(u);
+            double needed = r == u.running().route() ? u.running().neededUpToM() : r.length();
+            boolean needsIt = false;
+            double placeEndM = Double.NaN;
+            for (int i = r.legIndexAt(Math.min(u.running().headAt(now), r.length())); i < r.legCount(); i++) {
+                if (r.leg(i).startM() >= needed - EPS_M) {
+                    break;
+                }
+                if (run.place.tracks.contains(r.leg(i).track())) {
+                    needsIt = true;
+                    placeEndM = r.leg(i).endM();
+                }
+            }
+            // It could take another track of the place only if its route there is its own to choose.
+            boolean mayChoose = r.isFound() && r.endDistanceM() > placeEndM + EPS_M;
+            if (!needsIt || mayChoose && anotherFree(new PlaceOnRoute(run.placeTracks, run.place, true), o)) {
+                continue;
+            }
+            refusedBy.clear();
+            refusedBy.add(o);
+            refusal = String.format(Locale.ROOT, "%s and %s: it could not go on from there, where %s, which holds its"
+                    + " way on, must go", describe(run, null), run.place.name(), o);
+            return true;
+        }
+        return false;
+    }
+
+    /** Whether a train holds a section locked against a route's direction on it. */
+    private static boolean lockedOtherWay(Interlocking il, DispatchedTrain o, LineLayout.Section s, TrackRoute route) {
+        for (TrackRoute.Leg leg : route.legs()) {
+            if (s.tracks.contains(leg.track())) {
+                List<DispatchedTrain> against = il.lockedAgainst(null, route, leg.startM(), leg.endM(), null);
+                if (against.contains(o)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** Whether a place has a track, besides the one taken, that nobody but a train holds. */
+    private boolean anotherFree(PlaceOnRoute p, DispatchedTrain self) {
+        Interlocking il = dispatcher.interlocking();
+        for (LineLayout.Section s : p.tracks) {
+            if (s == p.taken) {
+                continue;
+            }
+            boolean free = true;
+            for (RailwayTrack t : s.tracks) {
+                free &= il.lockDirections(t, self) == 0;
+            }
+            if (free) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Whether two trains running towards each other through the same passing places can pass at one of them: they
+     * take different tracks there, or one of them may choose another and the place has more than one. A place of
+     * mine that is not on their way at all lets them pass too (they part before).
+     */
+    private static boolean canPass(List<PlaceOnRoute> mine, List<PlaceOnRoute> theirs) {
+        for (PlaceOnRoute m : mine) {
+            PlaceOnRoute t = null;
+            for (PlaceOnRoute x : theirs) {
+                if (x.tracks.contains(m.taken) || m.tracks.contains(x.taken)) {
+                    t = x;
+                }
+            }
+            if (t == null) {
+                return true;
+            }
+            if (t.taken != m.taken || (m.mayChoose || t.mayChoose) && m.tracks.size() > 1) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** The route distance up to which the train needs its route, on another route of the same move. */
+    private static double neededOn(MovementAuthority a, TrackRoute other) {
+        TrackRoute now = a.running().route();
+        double needed = a.running().neededUpToM();
+        if (other == now) {
+            return needed;
+        }
+        return needed >= now.length() - EPS_M ? other.length()
+                : needed + other.endDistanceM() - now.endDistanceM();
     }
 
     /** Takes the refusal of a run as the last refusal. */

@@ -94,6 +94,7 @@ public final class MovementAuthority {
         retainedRoute = null;
         authorityM = Math.max(headM, il.reservedUpTo(train, route, rear));
         authorityFixed = true;
+        dispatcher.disposition().newRoute(train, route);
     }
 
     /** Releases everything the train holds as it leaves the network, and forgets its release event. */

@@ -114,7 +114,9 @@ public final class NetworkOccupancy {
             TrackRoute.Leg l = route.leg(i);
             double a = Math.max(tail, l.startM());
             double b = Math.min(head, l.endM());
-            if (b - a > 0.0) {
+            // A head (or tail) a rounding error beyond a track's end does not occupy the next track: a train
+            // standing at the end of its track would else hold the switch against another train passing it.
+            if (b - a > OVERLAP_TOLERANCE_M) {
                 double oa = l.offsetAt(a);
                 double ob = l.offsetAt(b);
                 occ.put(this, l.track(), Math.max(Math.min(oa, ob), 0.0), Math.min(Math.max(oa, ob), l.track().length()));

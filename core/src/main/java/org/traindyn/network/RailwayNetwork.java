@@ -626,7 +626,9 @@ public final class RailwayNetwork {
             d.add(second.leg(i).direction());
         }
         double shift = shared ? last.startM() : first.length();
-        return new TrackRoute(t, d, first.startDistanceM(), shift + second.endDistanceM(), second.isFound());
+        // Summed in another order, a mark at the second route's very end may lie an ulp beyond the joined length.
+        double end = Math.min(shift + second.endDistanceM(), sumLength(t));
+        return new TrackRoute(t, d, first.startDistanceM(), end, second.isFound());
     }
 
     /** The end of {@code track} that the switch at {@code exit} leads into along one of its legs, or null. */
