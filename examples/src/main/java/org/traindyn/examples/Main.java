@@ -6,6 +6,7 @@ import java.util.List;
 import org.traindyn.cli.Arguments;
 import org.traindyn.examples.casestudy.CaseStudy;
 import org.traindyn.examples.passingloop.PassingLoop;
+import org.traindyn.examples.peers.PeerComparison;
 
 /**
  * Entry point of {@code ./traindyn}: no command or {@code example} runs the case study, {@code example NAME}
@@ -76,9 +77,12 @@ public final class Main {
                 return CaseStudy.run(rest, out, err);
             case PassingLoop.NAME:
                 return PassingLoop.run(rest, out, err);
+            case PeerComparison.NAME:
+                return PeerComparison.run(rest, out, err);
             default:
                 err.println("traindyn example: unknown example '" + Arguments.abbreviated(args[0]) + "' (the examples are "
-                        + CASE_STUDY + " and " + PassingLoop.NAME + "; traindyn example --help lists them)");
+                        + CASE_STUDY + ", " + PassingLoop.NAME + " and " + PeerComparison.NAME
+                        + "; traindyn example --help lists them)");
                 return CaseStudy.EXIT_BAD_INPUT;
         }
     }
@@ -90,6 +94,8 @@ public final class Main {
         out.println("                at constant rates; the example run when no name is given");
         out.println("  " + PassingLoop.NAME + "  a single line with a passing loop, trains from both ends, signals and route");
         out.println("                reservation; options: traindyn example " + PassingLoop.NAME + " --help");
+        out.println("  " + PeerComparison.NAME + "         SUMO's and MATSim railsim's single-track tests on our network files, beside");
+        out.println("                the peers' published outputs (run from the repository's root)");
         out.println();
         CaseStudy.usage(out);
     }

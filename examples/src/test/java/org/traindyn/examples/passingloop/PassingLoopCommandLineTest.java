@@ -124,8 +124,8 @@ class PassingLoopCommandLineTest {
     void anUnknownExampleIsRefusedInOneLine() {
         assertEquals(2, run("example", "frobnicate"));
         assertEquals(1, err().lines().count(), err());
-        assertTrue(err().startsWith("traindyn example: unknown example 'frobnicate' (the examples are case-study and"
-                + " passing-loop"), err());
+        assertTrue(err().startsWith("traindyn example: unknown example 'frobnicate' (the examples are case-study,"
+                + " passing-loop and peers"), err());
     }
 
     @Test
