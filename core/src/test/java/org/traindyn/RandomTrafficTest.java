@@ -329,10 +329,18 @@ class RandomTrafficTest {
      * loop by its two tracks, on moving block; one had reserved up to the loop's far switch and its
      * next stretch began at the switch, whose lock was then never checked: it ran into the other.
      * 4841: a deadlock of two trains reported with a different train first in two runs (the waits
-     * were looked through in identity-hash order).
+     * were looked through in identity-hash order). Extended 5525: two westbound trains leaving a loop by its two
+     * tracks on moving block, the second's authority cut a micrometre beyond the loop's switch by the rear of the
+     * train ahead (so without the switch's lock); its next stretch began beyond the switch, whose lock was not
+     * checked, and it ran into the first, which had taken the switch from the other track meanwhile.
      */
     @Test
     void seedsThatOnceFailedPass() {
+        for (DispatchingRules rules : new DispatchingRules[] {DispatchingRules.firstComeFirstServed(),
+            DispatchingRules.reservationOnly()}) {
+            Outcome o = run(5525, true, rules);
+            assertEquals(o.trains, o.left, "extended 5525 (" + rules.name() + ")");
+        }
         for (long seed : new long[] {4426, 4841}) {
             for (DispatchingRules rules : new DispatchingRules[] {DispatchingRules.firstComeFirstServed(),
                 DispatchingRules.reservationOnly()}) {

@@ -27,6 +27,11 @@ public final class Interlocking {
 
     /** Overlaps up to this length, in metres, are rounding. */
     private static final double TOLERANCE_M = 1e-6;
+    /**
+     * A stretch that begins this close beyond a switch begins at the switch, m: twice the rounding, so that one that
+     * ended a rounding beyond it (the switch then not locked) is followed by one that locks it.
+     */
+    private static final double SWITCH_REACH_M = 2 * TOLERANCE_M;
 
     private final RailwayNetwork network;
     private final NetworkOccupancy occupancy;
@@ -406,8 +411,10 @@ public final class Interlocking {
                 }
             }
         }
-        // From the leg before a stretch that begins at a switch: that switch belongs to the stretch.
-        int firstLeg = route.legIndexAt(clampToRoute(route, fromM - TOLERANCE_M));
+        // From the leg before a stretch that begins at a switch: that switch belongs to the stretch. A stretch that
+        // begins within the rounding tolerance beyond a switch begins at it too: the last one may have ended there
+        // (cut a micrometre beyond the switch by the rear of a train that has just left it) without its lock.
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM - SWITCH_REACH_M));
         for (int i = firstLeg; i < route.legCount(); i++) {
             TrackRoute.Leg leg = route.leg(i);
             if (leg.startM() >= toM - TOLERANCE_M) {
@@ -431,7 +438,7 @@ public final class Interlocking {
                 }
             }
             // The switch at this leg's far end, if the stretch runs on through it.
-            if (i + 1 < route.legCount() && leg.endM() >= fromM - TOLERANCE_M && leg.endM() < toM - TOLERANCE_M) {
+            if (i + 1 < route.legCount() && leg.endM() >= fromM - SWITCH_REACH_M && leg.endM() < toM - TOLERANCE_M) {
                 TrackEndpoint out = leg.track().endpoint(leg.direction().exitEnd());
                 RailwaySwitch sw = network.switchAt(out).orElse(null);
                 TrackRoute.Leg next = route.leg(i + 1);
@@ -500,7 +507,7 @@ public final class Interlocking {
 
     private void add(Holder h, TrackRoute route, double fromM, double toM, boolean exclusive) {
         changes++;
-        int firstLeg = route.legIndexAt(clampToRoute(route, fromM - TOLERANCE_M));
+        int firstLeg = route.legIndexAt(clampToRoute(route, fromM - SWITCH_REACH_M));
         for (int i = firstLeg; i < route.legCount(); i++) {
             TrackRoute.Leg leg = route.leg(i);
             if (leg.startM() >= toM - TOLERANCE_M) {
@@ -513,7 +520,7 @@ public final class Interlocking {
                 double hi = Math.min(leg.length(), Math.max(leg.offsetAt(a), leg.offsetAt(b)));
                 addPiece(h, leg.track(), lo, hi, leg.direction(), exclusive, false);
             }
-            if (i + 1 < route.legCount() && leg.endM() >= fromM - TOLERANCE_M && leg.endM() < toM - TOLERANCE_M) {
+            if (i + 1 < route.legCount() && leg.endM() >= fromM - SWITCH_REACH_M && leg.endM() < toM - TOLERANCE_M) {
                 TrackEndpoint out = leg.track().endpoint(leg.direction().exitEnd());
                 RailwaySwitch sw = network.switchAt(out).orElse(null);
                 if (sw != null && sw.kind() != RailwaySwitch.Kind.JOINT) {
