@@ -27,8 +27,11 @@ import org.traindyn.network.TrackRoute;
  */
 public class Train implements DispatchedTrain {
 
-    /** A train standing this close to a stop target has arrived, m. */
-    public static final double ARRIVAL_TOLERANCE_M = 0.5;
+    /**
+     * A train standing this close to its stop target has arrived, m: stops are exact to 1e-12 m, and a train held
+     * short of its target (by the train ahead, the end of its authority) has not arrived, however near it stands.
+     */
+    public static final double ARRIVAL_TOLERANCE_M = 1e-6;
     private static final double EPS_M = 1e-6;
 
     private final RailModel model;

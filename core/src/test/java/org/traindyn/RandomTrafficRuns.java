@@ -35,9 +35,14 @@ public final class RandomTrafficRuns {
         for (long seed = 1; seed <= n; seed++) {
             long s = seed;
             runs.add(pool.submit(() -> {
-                RandomTrafficTest.Outcome o = RandomTrafficTest.run(s, extended, rules);
-                return o.end().name() + (o.end() == RandomTrafficTest.End.ALL_LEFT ? "" : " seed " + s + ": "
-                        + (o.deadlock != null ? o.deadlock : RandomTrafficTest.describe(o.model)));
+                try {
+                    RandomTrafficTest.Outcome o = RandomTrafficTest.run(s, extended, rules);
+                    return o.end().name() + (o.end() == RandomTrafficTest.End.ALL_LEFT ? "" : " seed " + s + ": "
+                            + (o.deadlock != null ? o.deadlock : RandomTrafficTest.describe(o.model)));
+                } catch (AssertionError | RuntimeException e) {
+                    // A broken check (an overlap, a train beyond its authority, a wrong cycle): counted, named.
+                    return "FAILED seed " + s + ": " + e.getMessage();
+                }
             }));
         }
         Map<String, Integer> ends = new TreeMap<>();

@@ -172,4 +172,31 @@ class TrainTest {
                 "nothing ahead: the end of its authority");
         assertTrue(follower.getAuthorityDistanceM() > 1300.0, "which has grown past where the leader was");
     }
+
+    /**
+     * A train that the train ahead holds 0.43 m short of its target has not arrived (the 0.5 m arrival tolerance took it
+     * for arrived); once the train ahead moves on it runs the 0.43 m and arrives at its target exactly.
+     */
+    @Test
+    void aTrainHeldShortOfItsTargetByTheTrainAheadHasNotArrived() {
+        Simulation sim = new Simulation(1);
+        RailModel model = RailModel.create(sim, straightNetwork(5000));
+        RailwayTrack line = model.network().track("line");
+        Train ahead = new Train(model, "ahead", 200);
+        ahead.enter(TrackPosition.of(line, 2000, Direction.FORWARD), 0.0);
+        Train follower = new Train(model, "follower", 100);
+        follower.enter(TrackPosition.of(line, 500, Direction.FORWARD), 0.0);
+        // The follower stands the safety margin behind the tail of the train ahead, at 1795 m: 0.43 m short of 1795.43 m.
+        double target = 2000 - 200 - RailModel.DEFAULT_SAFETY_MARGIN_M + 0.43;
+        double[] arrived = {Double.NaN};
+        follower.startMove(follower.routeTo(line, target), 20.0, true, () -> arrived[0] = sim.time());
+        sim.runUntil(300.0);
+        assertEquals(0.0, follower.getSpeed());
+        assertEquals(target - 0.43, follower.getOffset(), 1e-9, "held behind the train ahead");
+        assertTrue(Double.isNaN(arrived[0]), "not arrived 0.43 m short of its target: arrival at " + arrived[0]);
+        ahead.startMove(ahead.routeTo(line, 4800), 20.0, true, () -> { });
+        sim.runUntil(600.0);
+        assertTrue(arrived[0] > 300.0, "arrived once the way was free: " + arrived[0]);
+        assertEquals(target, follower.getOffset(), 1e-9, "at its target");
+    }
 }
