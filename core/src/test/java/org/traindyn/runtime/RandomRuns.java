@@ -39,17 +39,21 @@ public final class RandomRuns {
         final List<String> violations;
         final double seconds;
         final int samples;
+        /** {@link RunInvariants#worstShareOfTolerance}. */
+        final double worstShareOfTolerance;
+        /** {@link RunInvariants#worstPositionM}: RK4 and Dormand-Prince steps only. */
         final double worstPositionM;
         final double worstSpeedMps;
 
         Report(long seed, String outcome, String settings, List<String> violations, double seconds, int samples,
-               double worstPositionM, double worstSpeedMps) {
+               double worstShareOfTolerance, double worstPositionM, double worstSpeedMps) {
             this.seed = seed;
             this.settings = settings;
             this.outcome = outcome;
             this.violations = violations;
             this.seconds = seconds;
             this.samples = samples;
+            this.worstShareOfTolerance = worstShareOfTolerance;
             this.worstPositionM = worstPositionM;
             this.worstSpeedMps = worstSpeedMps;
         }
@@ -69,7 +73,7 @@ public final class RandomRuns {
         } catch (IllegalArgumentException e) {
             List<String> v = new ArrayList<>();
             v.add("the generator drew an invalid case: " + e.getMessage());
-            return new Report(seed, "generator", "", v, 0.0, 0, 0, 0);
+            return new Report(seed, "generator", "", v, 0.0, 0, 0, 0, 0);
         }
         return runCase(sc, start);
     }
@@ -115,8 +119,8 @@ public final class RandomRuns {
             violations.add(String.format(Locale.ROOT, "took %.1f s", calcSeconds));
         }
         String settings = sc.integrator + " " + sc.massModel + " " + sc.stepS + " s";
-        return new Report(sc.seed, outcome, settings, violations, seconds, samples, inv.worstPositionM,
-                inv.worstSpeedMps);
+        return new Report(sc.seed, outcome, settings, violations, seconds, samples,
+                inv.worstShareOfTolerance, inv.worstPositionM, inv.worstSpeedMps);
     }
 
     private static String refusal(RunningTimeCalculator calc, RandomScenario sc) {
@@ -148,7 +152,7 @@ public final class RandomRuns {
         long end = first + cases;
         Map<String, Long> outcomes = new TreeMap<>();
         List<Report> failures = new ArrayList<>();
-        double[] worst = new double[4]; // slowest s, its seed, worst position m, worst speed m/s
+        double[] worst = new double[5]; // slowest s, its seed, worst position m, worst speed m/s, share of tolerance
         long[] totals = new long[2]; // cases done, samples
         long t0 = System.nanoTime();
         long[] lastReport = {t0};
@@ -168,6 +172,7 @@ public final class RandomRuns {
                         }
                         worst[2] = Math.max(worst[2], r.worstPositionM);
                         worst[3] = Math.max(worst[3], r.worstSpeedMps);
+                        worst[4] = Math.max(worst[4], r.worstShareOfTolerance);
                         if (!r.violations.isEmpty()) {
                             failures.add(r);
                             System.out.println("seed " + r.seed + " [" + r.settings + "]: " + String.join("; ", r.violations));
@@ -194,8 +199,9 @@ public final class RandomRuns {
         System.out.println("outcomes: " + outcomes);
         System.out.printf(Locale.ROOT, "samples: %.1f per case; slowest case: seed %d, %.3f s%n",
                 (double) totals[1] / Math.max(1, totals[0]), (long) worst[1], worst[0]);
-        System.out.printf(Locale.ROOT, "largest difference of a step against 8 RK4 sub-steps: %.3g m, %.3g m/s%n",
-                worst[2], worst[3]);
+        System.out.printf(Locale.ROOT, "steps against one step of their own method: at most %.3g of the tolerance;"
+                + " RK4 and Dormand-Prince steps against 8 RK4 sub-steps: %.3g m, %.3g m/s (the Euler scheme's"
+                + " first-order error not measured)%n", worst[4], worst[2], worst[3]);
         System.out.println("cases with violations: " + failures.size());
         for (int i = 0; i < Math.min(5, failures.size()); i++) {
             System.out.println(RandomScenario.generate(failures.get(i).seed).describe());

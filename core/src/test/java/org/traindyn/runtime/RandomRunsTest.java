@@ -30,6 +30,7 @@ class RandomRunsTest {
         double slowest = 0.0;
         long slowestSeed = 0;
         int mostSamples = 0;
+        double worstShare = 0.0;
         double worstPositionM = 0.0;
         double worstSpeedMps = 0.0;
         long t0 = System.nanoTime();
@@ -45,14 +46,16 @@ class RandomRunsTest {
                 slowestSeed = seed;
             }
             mostSamples = Math.max(mostSamples, r.samples);
+            worstShare = Math.max(worstShare, r.worstShareOfTolerance);
             worstPositionM = Math.max(worstPositionM, r.worstPositionM);
             worstSpeedMps = Math.max(worstSpeedMps, r.worstSpeedMps);
         }
         double seconds = (System.nanoTime() - t0) * 1e-9;
         System.out.printf(Locale.ROOT, "RandomRunsTest: %d cases in %.1f s, outcomes %s, %d with violations; slowest"
-                        + " seed %d (%.3f s), most samples %d, largest step difference against 8 RK4 sub-steps %.3g m,"
-                        + " %.3g m/s%n", CASES, seconds, outcomes, failures.size(), slowestSeed, slowest, mostSamples,
-                worstPositionM, worstSpeedMps);
+                        + " seed %d (%.3f s), most samples %d, steps against their own method within %.2g of the"
+                        + " tolerance, RK4 and Dormand-Prince steps against 8 RK4 sub-steps %.3g m, %.3g m/s%n", CASES,
+                seconds, outcomes, failures.size(), slowestSeed, slowest, mostSamples, worstShare, worstPositionM,
+                worstSpeedMps);
         assertTrue(failures.isEmpty(), failures.size() + " cases with violations, the first: "
                 + String.join("\n", failures.subList(0, Math.min(5, failures.size()))));
         assertEquals(null, outcomes.get("error"), "cases failing with an exception other than a refusal");
@@ -62,5 +65,21 @@ class RandomRunsTest {
         assertTrue(ok > CASES * 8 / 10, "only " + ok + " runs computed");
         assertTrue(outcomes.getOrDefault("refused STALL", 0) > 0, "no stall among " + CASES + " cases");
         assertTrue(outcomes.getOrDefault("refused BRAKES_TOO_WEAK", 0) > 0, "no weak brakes among " + CASES + " cases");
+    }
+
+    /**
+     * Issue 26: the suite printed "largest step difference against 8 RK4 sub-steps 108 m, 5.74 m/s" while calling
+     * itself clean. Neither a discontinuity nor a wrong step: seed 1505 runs the paper's Euler scheme at 60 s steps,
+     * and one step from 5.6 to 34.5 m/s ends where the scheme puts it, 108 m beyond where RK4 would. The figure
+     * measures the fourth- and fifth-order methods only, and the steps against their own method are reported as a
+     * share of the tolerance the check allows.
+     */
+    @Test
+    void anEulerCaseIsMeasuredAgainstItsOwnMethodNotAgainstRk4() {
+        RandomRuns.Report r = RandomRuns.runCase(1505);
+        assertTrue(r.settings.startsWith("euler"), r.settings);
+        assertTrue(r.violations.isEmpty(), String.join("; ", r.violations));
+        assertEquals(0.0, r.worstPositionM, "an Euler case measured against RK4");
+        assertTrue(r.worstShareOfTolerance > 0.0 && r.worstShareOfTolerance <= 1.0, "" + r.worstShareOfTolerance);
     }
 }

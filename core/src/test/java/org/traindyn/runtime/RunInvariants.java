@@ -58,7 +58,17 @@ final class RunInvariants {
     private long shortSteps;
     /** Speeds of the tractive-effort table (its corners). */
     private final int corners;
-    /** Largest differences seen against the re-integration, for the long run's report. */
+    /**
+     * The largest share of its tolerance by which a step differs from one step of the case's own method from its
+     * first sample: what {@link #checkStep} asserts (at most 1), for the reports.
+     */
+    double worstShareOfTolerance;
+    /**
+     * The largest integration error of a step of a fourth- or fifth-order method (RK4, Dormand-Prince) against
+     * eight RK4 sub-steps, for the reports: the methods' own error at the steps they are allowed. The paper's Euler
+     * scheme is first order: at a 60 s step its error is the scheme's (108 m from 5.6 to 34.5 m/s in one step,
+     * seed 1505) and says nothing about the calculation; it is not measured.
+     */
     double worstPositionM;
     double worstSpeedMps;
 
@@ -437,7 +447,7 @@ final class RunInvariants {
         track.clampAt(Double.POSITIVE_INFINITY);
         double accuracyS = Math.abs(y[MotionIntegrator.POSITION] - s1);
         double accuracyV = Math.abs(y[MotionIntegrator.SPEED] - v1);
-        if (!(v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0)) {
+        if (!integrator.equals("euler") && !(v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0)) {
             worstPositionM = Math.max(worstPositionM, accuracyS);
             worstSpeedMps = Math.max(worstSpeedMps, accuracyV);
         }
@@ -475,6 +485,9 @@ final class RunInvariants {
             double slope = Math.abs(equation.acceleration(mode, s1, v1)) / Math.max(v1, 1e-3);
             tolV += 2 * (Math.abs(one[MotionIntegrator.SPEED] - y[MotionIntegrator.SPEED])
                     + slope * Math.abs(one[MotionIntegrator.POSITION] - y[MotionIntegrator.POSITION])) + 1e-5 * v1;
+        }
+        if (!halt) {
+            worstShareOfTolerance = Math.max(worstShareOfTolerance, Math.max(dS / tolS, dV / tolV));
         }
         if (!halt && (dS > tolS || dV > tolV)) {
             fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s"
