@@ -5,6 +5,11 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.traindyn.testing.Tolerances.EXACT;
+import static org.traindyn.testing.Tolerances.FORCE_N;
+import static org.traindyn.testing.Tolerances.POSITION_ROUNDING_M;
+import static org.traindyn.testing.Tolerances.SPEED_ROUNDING_MPS;
+import static org.traindyn.testing.Tolerances.STOP_M;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -25,6 +30,8 @@ import org.traindyn.physics.MassModel;
 import org.traindyn.physics.integration.MotionIntegrator;
 import org.traindyn.physics.integration.PaperEulerIntegrator;
 import org.traindyn.physics.integration.RungeKutta4Integrator;
+import org.traindyn.testing.KinematicHost;
+import org.traindyn.testing.TestTrains;
 import org.traindyn.units.Speed;
 
 class DynTrainTest {
@@ -42,7 +49,7 @@ class DynTrainTest {
     /** A DynTrain standing at 400 m on a straight flat track, registered with the dynamics. */
     private static DynTrain onStraightTrack(Simulation sim, double lengthM) {
         RailModel model = RailModel.create(sim, TrainTest.straightNetwork(lengthM));
-        DynTrain t = new DynTrain(model, "dyn", TrainDynamicsTest.standardTrain());
+        DynTrain t = new DynTrain(model, "dyn", TestTrains.osrdStandard());
         t.enter(TrackPosition.of(model.network().track("line"), 400, Direction.FORWARD), 0.0);
         return t;
     }
@@ -66,7 +73,7 @@ class DynTrainTest {
         });
         List<double[]> host = new ArrayList<>();
         Simulation b = new Simulation(7);
-        KinematicHost h = new KinematicHost(TrainDynamicsTest.standardTrain(), b::time, ShapePolyLine.of(0, 0, 100_000, 0));
+        KinematicHost h = new KinematicHost(TestTrains.osrdStandard(), b::time, ShapePolyLine.of(0, 0, 100_000, 0));
         h.stopAt(100_000 - 400.0);
         b.runAsCurrent(() -> {
             TrainDynamics td = TrainDynamics.getInstance();
@@ -81,10 +88,10 @@ class DynTrainTest {
         });
         assertEquals(host.size(), dyn.size());
         for (int i = 0; i < host.size(); i++) {
-            assertEquals(host.get(i)[0], dyn.get(i)[0], 1e-9, "position at " + i + " s");
-            assertEquals(host.get(i)[1], dyn.get(i)[1], 1e-9, "speed at " + i + " s");
+            assertEquals(host.get(i)[0], dyn.get(i)[0], POSITION_ROUNDING_M, "position at " + i + " s");
+            assertEquals(host.get(i)[1], dyn.get(i)[1], SPEED_ROUNDING_MPS, "speed at " + i + " s");
         }
-        assertEquals(30.0, dyn.get(dyn.size() - 1)[1], 1e-9);
+        assertEquals(30.0, dyn.get(dyn.size() - 1)[1], SPEED_ROUNDING_MPS);
     }
 
     /** Runs a DynTrain over before (1000 m) → curve track → climb (3000 m); returns {head, curve N, gradient N}. */
@@ -98,7 +105,7 @@ class DynTrainTest {
         net.addSwitch("s2", arc.end(), climb.start());
         arcLength[0] = arc.length();
         RailModel model = RailModel.create(sim, net);
-        DynTrain t = new DynTrain(model, "dyn", TrainDynamicsTest.standardTrain());
+        DynTrain t = new DynTrain(model, "dyn", TestTrains.osrdStandard());
         List<double[]> samples = new ArrayList<>();
         sim.runAsCurrent(() -> {
             TrainDynamics td = TrainDynamics.getInstance();
@@ -130,8 +137,8 @@ class DynTrainTest {
         for (double[] c : samples) {
             boolean onArc = c[0] >= 1000 && c[0] < 1000 + arcLength[0];
             boolean onClimb = c[0] >= 1000 + arcLength[0];
-            assertEquals(onArc ? curveN : 0.0, c[1], 1e-6, "curve force at " + c[0] + " m");
-            assertEquals(onClimb ? climbN : 0.0, c[2], 1e-6, "gradient force at " + c[0] + " m");
+            assertEquals(onArc ? curveN : 0.0, c[1], FORCE_N, "curve force at " + c[0] + " m");
+            assertEquals(onClimb ? climbN : 0.0, c[2], FORCE_N, "gradient force at " + c[0] + " m");
             sawCurve |= onArc;
             sawClimb |= onClimb;
         }
@@ -171,12 +178,12 @@ class DynTrainTest {
             assertTrue(e.getMessage().contains("addTrain"), e.getMessage());
             td.addTrain(t);
             t.accelerate(Speed.ofKmh(72));
-            assertEquals(20.0, td.requiredSpeed(t), 1e-12);
+            assertEquals(20.0, td.requiredSpeed(t), EXACT);
             e = assertThrows(IllegalArgumentException.class, () -> t.accelerate(-1));
             assertTrue(e.getMessage().contains("-1"), e.getMessage());
             e = assertThrows(IllegalArgumentException.class, () -> t.accelerate(Double.NaN));
             assertTrue(e.getMessage().contains("NaN"), e.getMessage());
-            assertEquals(20.0, td.requiredSpeed(t), 1e-12);
+            assertEquals(20.0, td.requiredSpeed(t), EXACT);
             assertSame(t, td.trains().get(0));
             // The train keeps its state in the dynamics that moves it; another instance does not move it.
             TrainDynamics other = new TrainDynamics();
@@ -231,7 +238,7 @@ class DynTrainTest {
         double slowing = v - 15.0;
         double cruiseM = 5000.0 - removed[1] - (v * v - 15.0 * 15.0) / 2.0 - 112.5;
         assertEquals(removed[0] + slowing + cruiseM / 15.0 + 15.0, arrival[0], 1e-11, "arrival, s");
-        assertEquals(5000.0, t.getHeadPosition().offsetM(), 1e-12, "head at the target, m");
+        assertEquals(5000.0, t.getHeadPosition().offsetM(), EXACT, "head at the target, m");
         assertEquals(0.0, t.getSpeed(), 0.0);
     }
 
@@ -256,21 +263,21 @@ class DynTrainTest {
             });
             sim.runUntil(400.0);
         });
-        assertEquals(5400.0, t.getOffset(), 1e-6, "stands at the target, period " + period);
+        assertEquals(5400.0, t.getOffset(), STOP_M, "stands at the target, period " + period);
         assertEquals(0.0, t.getSpeed());
-        assertEquals(t.getOffset(), arrived[1], 1e-9, "arrival reported where it stands");
+        assertEquals(t.getOffset(), arrived[1], POSITION_ROUNDING_M, "arrival reported where it stands");
         assertEquals(DrivingMode.STOPPED, sim.callAsCurrent(t::getMode));
         System.out.printf("stop accuracy, period %s s: %.3e m, arrival at %.3f s%n", period, t.getOffset() - 5400.0, arrived[0]);
         boolean braking = false;
         for (int i = 1; i < trace.size(); i++) {
             double dv = trace.get(i)[2] - trace.get(i - 1)[2];
-            if (trace.get(i)[1] > 2900 && dv < -1e-9) {
+            if (trace.get(i)[1] > 2900 && dv < -SPEED_ROUNDING_MPS) {
                 braking = true;
             }
             if (braking) {
-                assertTrue(dv <= 1e-9, "speed rose again at t=" + trace.get(i)[0]);
+                assertTrue(dv <= SPEED_ROUNDING_MPS, "speed rose again at t=" + trace.get(i)[0]);
             }
-            assertTrue(trace.get(i)[1] <= 5400.0 + 1e-6, "passed the target at t=" + trace.get(i)[0]);
+            assertTrue(trace.get(i)[1] <= 5400.0 + STOP_M, "passed the target at t=" + trace.get(i)[0]);
         }
     }
 
@@ -279,8 +286,8 @@ class DynTrainTest {
         Simulation sim = new Simulation(4);
         RailModel model = RailModel.create(sim, TrainTest.straightNetwork(12_000));
         RailwayTrack line = model.network().track("line");
-        DynTrain leader = new DynTrain(model, "leader", TrainDynamicsTest.standardTrain());
-        DynTrain follower = new DynTrain(model, "follower", TrainDynamicsTest.standardTrain());
+        DynTrain leader = new DynTrain(model, "leader", TestTrains.osrdStandard());
+        DynTrain follower = new DynTrain(model, "follower", TestTrains.osrdStandard());
         sim.runAsCurrent(() -> {
             TrainDynamics td = TrainDynamics.getInstance();
             leader.enter(TrackPosition.of(line, 2000, Direction.FORWARD), 0.0);
@@ -334,8 +341,8 @@ class DynTrainTest {
         Simulation sim = new Simulation(10);
         RailModel model = RailModel.create(sim, TrainTest.straightNetwork(10_000));
         RailwayTrack line = model.network().track("line");
-        DynTrain standing = new DynTrain(model, "standing", TrainDynamicsTest.standardTrain());
-        DynTrain fast = new DynTrain(model, "fast", TrainDynamicsTest.standardTrain());
+        DynTrain standing = new DynTrain(model, "standing", TestTrains.osrdStandard());
+        DynTrain fast = new DynTrain(model, "fast", TestTrains.osrdStandard());
         sim.runAsCurrent(() -> {
             standing.enter(TrackPosition.of(line, 2000, Direction.FORWARD), 0.0);
             // Inside the safety margin already at 30 m/s: no braking can keep it off the standing train.

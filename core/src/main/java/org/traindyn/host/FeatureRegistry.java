@@ -8,7 +8,9 @@ import org.traindyn.network.Direction;
 import org.traindyn.network.TrackRoute;
 import org.traindyn.physics.Checks;
 import org.traindyn.physics.CurveResistanceFormula;
+import org.traindyn.physics.MassModel;
 import org.traindyn.physics.TrackProfile;
+import org.traindyn.physics.TrackResistance;
 import org.traindyn.physics.TrainModel;
 import org.traindyn.physics.TunnelType;
 
@@ -95,15 +97,8 @@ final class FeatureRegistry {
             return st.course;
         }
         TrackProfile.Builder profile = TrackProfile.builder(settings.curveFormula());
-        int n = route.legCount();
-        double[] starts = new double[n];
-        double[] ends = new double[n];
-        double[] limits = new double[n];
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < route.legCount(); i++) {
             TrackRoute.Leg leg = route.leg(i);
-            starts[i] = leg.startM();
-            ends[i] = leg.endM();
-            limits[i] = leg.track().speedLimitMps(leg.direction(), tc.speedLimitTag());
             TrackFeatures f = on(leg);
             if (f == null) {
                 continue;
@@ -118,10 +113,12 @@ final class FeatureRegistry {
             if (f.tunnel() != TunnelType.NONE) {
                 profile.tunnel(leg.startM(), leg.endM(), f.tunnel());
             }
-            limits[i] = Math.min(limits[i], f.speedLimitMps());
         }
-        Course c = Course.of(tc, profile.build(), settings.massModel(),
-                SpeedLimitProfile.of(starts, ends, limits, tc.maxSpeedMps(), tc.lengthM()), new double[0]);
+        TrackProfile built = profile.build();
+        Course c = Course.of(tc, built, settings.massModel(),
+                limitsAlong(route, tc.speedLimitTag(), tc.maxSpeedMps(), tc.lengthM()), new double[0]);
+        st.courseTrack = settings.massModel() == MassModel.POINT_MASS ? built.resistance(MassModel.POINT_MASS,
+                tc.lengthM()) : null;
         st.courseKey = route;
         st.courseVersion = version;
         st.courseCharacteristics = tc;
@@ -140,6 +137,18 @@ final class FeatureRegistry {
         Course c = f == null ? Course.uniform(tc, 0.0, 0.0, 0.0, Double.POSITIVE_INFINITY)
                 : Course.uniform(tc, f.gradientPermille(forward), f.curvePermille(), f.tunnelPermille(),
                         f.speedLimitMps());
+        double permille = f == null ? 0.0 : f.gradientPermille(forward) + f.curvePermille() + f.tunnelPermille();
+        st.courseTrack = new TrackResistance() {
+            @Override
+            public double specificResistance(double headPositionM) {
+                return permille;
+            }
+
+            @Override
+            public void components(double headPositionM, double[] out) {
+                throw new UnsupportedOperationException("the total only");
+            }
+        };
         st.courseKey = key;
         st.courseForward = forward;
         st.courseVersion = version;
@@ -156,6 +165,14 @@ final class FeatureRegistry {
      * @return the limits with the rear-clearing rule
      */
     SpeedLimitProfile lineLimits(TrackRoute route, double maxSpeedMps, double lengthM) {
+        return limitsAlong(route, null, maxSpeedMps, lengthM);
+    }
+
+    /**
+     * The limits along a route, leg by leg: each track's own for the direction (and the tag, where it gives one)
+     * and the ones registered here, whichever is lower.
+     */
+    private SpeedLimitProfile limitsAlong(TrackRoute route, String tag, double maxSpeedMps, double lengthM) {
         int n = route.legCount();
         double[] starts = new double[n];
         double[] ends = new double[n];
@@ -164,7 +181,7 @@ final class FeatureRegistry {
             TrackRoute.Leg leg = route.leg(i);
             starts[i] = leg.startM();
             ends[i] = leg.endM();
-            limits[i] = leg.track().speedLimitMps(leg.direction(), null);
+            limits[i] = leg.track().speedLimitMps(leg.direction(), tag);
             TrackFeatures f = on(leg);
             if (f != null) {
                 limits[i] = Math.min(limits[i], f.speedLimitMps());

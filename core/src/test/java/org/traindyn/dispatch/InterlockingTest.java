@@ -3,10 +3,12 @@ package org.traindyn.dispatch;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.traindyn.testing.Tolerances.STOP_M;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestInfo;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.traindyn.DynTrain;
@@ -23,6 +25,7 @@ import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.ShapePolyLine;
 import org.traindyn.network.TrackPosition;
+import org.traindyn.testing.RegressionSeeds;
 import org.traindyn.testing.TestPassingLoopLine;
 import org.traindyn.testing.TestTrains;
 
@@ -63,7 +66,7 @@ class InterlockingTest {
             sim.runUntil(1200.0);
         } catch (DeadlockException e) {
             assertTrue(a.getSpeed() == 0.0 && b.getSpeed() == 0.0, "found once both stand");
-            assertTrue(b.getOffset() - a.getOffset() >= RailModel.DEFAULT_SAFETY_MARGIN_M - 1e-6,
+            assertTrue(b.getOffset() - a.getOffset() >= RailModel.DEFAULT_SAFETY_MARGIN_M - STOP_M,
                     "they stand apart: " + a.getOffset() + " and " + b.getOffset());
             System.out.printf("head-on at %.1f km/h, signals %s: %s; heads at %.3f and %.3f m%n", 3.6 * cruiseMps,
                     signals, e.getMessage(), a.getOffset(), b.getOffset());
@@ -209,6 +212,46 @@ class InterlockingTest {
             sim.scheduleCyclic(0.0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
             sim.runUntil(120);
             assertTrue(seen.isEmpty(), "gap " + gapS + " s: " + (seen.isEmpty() ? "" : seen.get(0)));
+        }
+    }
+
+    /**
+     * Found by the random traffic's run of 10,000 networks (fixed in b36fa08): seed 4426, two westbound trains
+     * leaving a loop by its two tracks, on moving block; one had reserved up to the loop's far switch and its next
+     * stretch began at the switch, whose lock was then never checked: it ran into the other. A stretch that begins
+     * at a switch locks that switch.
+     */
+    @Test
+    void twoTrainsLeavingALoopByItsTwoTracksNeverOverlapAtItsFarSwitch(TestInfo test) {
+        for (RegressionSeeds.Seed kept : RegressionSeeds.coveredBy(test)) {
+            RandomTrafficTest.assertKept(kept);
+        }
+    }
+
+    /**
+     * Found by the random traffic's longer run (fixed in ce7cf5b): seed 4841, a deadlock of two trains reported with
+     * a different train first in two runs, the waits looked through in identity-hash order. Deadlocks are looked for
+     * in the order the waits were met, so the same cycle is reported in every run.
+     */
+    @Test
+    void aDeadlockIsReportedWithTheSameTrainFirstInEveryRun(TestInfo test) {
+        for (RegressionSeeds.Seed kept : RegressionSeeds.coveredBy(test)) {
+            RandomTrafficTest.assertKept(kept);
+        }
+    }
+
+    /**
+     * Found by the extended random traffic's run of 10,000 networks (issue 26): extended seed 5525, two westbound
+     * trains leaving a loop by its two tracks on moving block, with and without dispatching. The second's authority
+     * was cut a micrometre beyond the loop's switch by the rear of the train ahead, so without the switch's lock; its
+     * next stretch began beyond the switch, whose lock was then not checked, and it ran into the first, which had
+     * taken the switch from the other track meanwhile. A stretch beginning within twice the rounding beyond a switch
+     * locks the switch ({@code Interlocking.SWITCH_REACH_M}).
+     */
+    @Test
+    void aStretchBeginningJustBeyondASwitchLocksTheSwitch(TestInfo test) {
+        for (RegressionSeeds.Seed kept : RegressionSeeds.coveredBy(test)) {
+            RandomTrafficTest.assertKept(kept);
         }
     }
 }

@@ -2,6 +2,7 @@ package org.traindyn.examples.sumo;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.traindyn.testing.Tolerances.PRINTED_TO_MS_S;
 
 import org.junit.jupiter.api.Test;
 
@@ -18,7 +19,7 @@ class SumoLineScenarioTest {
     void twentyTrainsLeaveInOrderEachWhenItsHeadGetsToTheEnd() {
         SumoLineScenario.Result r = SumoLineScenario.build(20, 0.0).run();
         double[] exits = r.exitTimesS();
-        assertEquals(1580.178, exits[0], 5e-4, "the leader, alone on the line");
+        assertEquals(1580.178, exits[0], PRINTED_TO_MS_S, "the leader, alone on the line");
         int wholeSeconds = 0;
         for (int i = 0; i < exits.length; i++) {
             assertTrue(i == 0 || exits[i] > exits[i - 1] + 30.0, "train " + i + " leaves after the one before");
@@ -72,5 +73,44 @@ class SumoLineScenarioTest {
         double[] exits = SumoLineScenario.build(1, 0.0).run().exitTimesS();
         assertEquals(closedForm, exits[0], 5e-9, "the leader's exit, s");
         assertEquals(1580.1778287347, closedForm, 1e-9, "the closed form itself");
+    }
+
+    /**
+     * Planned in closed form, the leader runs its whole run as a few exact pieces (one per segment of its
+     * tractive-effort table, and the cruise at 250 km/h), each planned once and run exactly by the DynTrain: its
+     * exit is the closed form's (1,580.1778287347 s, the test above) to rounding, and the calculations each second
+     * leave it alone between its pieces.
+     */
+    @Test
+    void theLeaderPlannedInClosedFormExitsAtTheClosedFormTimeAfterAPlanAPiece() {
+        SumoLineScenario.Result r = SumoLineScenario.build(1, 0.0, true).run();
+        System.out.printf(java.util.Locale.ROOT, "leader planned in closed form: exit %.10f s, %d plans for %d"
+                + " train-steps%n", r.exitTimesS()[0], r.plans(), r.trainSteps());
+        assertEquals(1580.1778287347, r.exitTimesS()[0], 1e-9, "the leader's exit, s");
+        // 25 table segments, the cruise, the entry's first plan, and re-plans at each piece's end.
+        assertTrue(r.plans() <= 60, r.plans() + " plans for " + r.trainSteps() + " train-steps");
+    }
+
+    /**
+     * Without the cyclic calculation, planned in closed form, with a signal every 2 km: twenty trains leave when the
+     * recorded run (bench/sumo/exit-times-signals-2km.csv: RK4, 1 s steps, each second's calculation) says, within
+     * that run's own integration error (2 ms: RK4 at 0.1 s steps and the closed form agree to the ms on all 400
+     * trains), after a tenth of its plans.
+     */
+    @Test
+    void withSignalsTheTrainsRunEventDrivenAsPlannedEachSecond() throws java.io.IOException {
+        SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 2000.0).run();
+        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
+                java.nio.file.Paths.get("bench/sumo/exit-times-signals-2km.csv"));
+        double[] exits = r.exitTimesS();
+        double largest = 0.0;
+        for (int i = 0; i < exits.length; i++) {
+            double expected = Double.parseDouble(recorded.get(i + 1).split(",")[1]);
+            largest = Math.max(largest, Math.abs(exits[i] - expected));
+        }
+        System.out.printf(java.util.Locale.ROOT, "event-driven, signals every 2 km, 20 trains: exits within %.4f s of"
+                + " the recorded run, %d plans for %d train-steps%n", largest, r.plans(), r.trainSteps());
+        assertTrue(largest <= 0.002, "exits within " + largest + " s of the recorded run");
+        assertTrue(r.plans() < 0.06 * r.trainSteps(), r.plans() + " plans for " + r.trainSteps() + " train-steps");
     }
 }
