@@ -587,6 +587,16 @@ public final class Course {
         return Math.abs(stopM - positionM) <= eps ? stopM : positionM;
     }
 
+    /**
+     * The first change of the track's resistance after a position, one within rounding of it included (where the
+     * train still reads the track before it), or +∞.
+     */
+    double trackChangeAfter(double positionM) {
+        int i = Arrays.binarySearch(trackBreakpoints, positionM);
+        i = i >= 0 ? i + 1 : -i - 1;
+        return i < trackBreakpoints.length ? trackBreakpoints[i] : Double.POSITIVE_INFINITY;
+    }
+
     /** The first place after a position where a step must end: a change of resistance or limit, or the stop. */
     double nextBreakpointAfter(double positionM) {
         int i = breakpointCursor;

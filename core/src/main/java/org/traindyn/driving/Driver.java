@@ -35,6 +35,11 @@ public final class Driver {
     public static final double CRAWL_MPS = DrivingTolerances.CRAWL_MPS;
     /** The time full traction is given to reach {@link #CRAWL_MPS} from where the train is, s (an hour). */
     public static final double CRAWL_TIME_S = DrivingTolerances.CRAWL_TIME_S;
+    /**
+     * A train that full traction cannot start where it stands, within this of a change of the track beyond which it
+     * can (and before the next stop), starts over the change, m (1 cm; issue 26).
+     */
+    public static final double START_OVER_CHANGE_M = DrivingTolerances.START_OVER_CHANGE_M;
 
     private final Cab cab;
     private final Traction traction;

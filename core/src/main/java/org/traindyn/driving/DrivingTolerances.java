@@ -106,6 +106,14 @@ final class DrivingTolerances {
     static final int CRAWL_SAMPLES = 32;
     /** See {@link #CRAWL_MPS}: the time full traction is given to reach that speed from where the train is, s. */
     static final double CRAWL_TIME_S = 3600.0;
+    /**
+     * A train that full traction cannot start where it stands, within this of a change of the track beyond which it
+     * can, starts over the change, m (1 cm): the point mass carries the whole train at its head, and a stop a
+     * fraction of a millimetre before the end of a climb (a chainage's rounding) would otherwise stall a train whose
+     * full effort accelerates it at 0.2-0.6 m/s² beyond (issue 26). The stretch up to the change is run at the
+     * acceleration found beyond it, from rest or from a speed it could have reached so ({@code Traction}).
+     */
+    static final double START_OVER_CHANGE_M = 0.01;
     /** A step under traction whose end contradicts the forces is taken again shorter at most this often. */
     static final int MAX_RETRIES = 12;
     /** ... each time this share as long: twelve retries reach 6e-8 of the step. */

@@ -9,6 +9,7 @@ import static org.traindyn.driving.DrivingTolerances.CREEP_BALANCE;
 import static org.traindyn.driving.DrivingTolerances.MAX_RETRIES;
 import static org.traindyn.driving.DrivingTolerances.RETRY_SHARE;
 import static org.traindyn.driving.DrivingTolerances.SPEED_EPS_MPS;
+import static org.traindyn.driving.DrivingTolerances.START_OVER_CHANGE_M;
 import static org.traindyn.driving.DrivingTolerances.STIFFNESS_FOR_CREEP;
 
 import org.traindyn.physics.DrivingMode;
@@ -43,10 +44,66 @@ final class Traction {
     Piece accelerate(double[] y, double limit, double maxDurationS, double h) {
         MotionEquation eq = cab.course.equation();
         double s = y[MotionIntegrator.POSITION];
+        Piece over = overAChange(y, limit, maxDurationS);
+        if (over != null) {
+            return over;
+        }
         if (y[MotionIntegrator.SPEED] == 0.0 && !(eq.acceleration(DrivingMode.ACCELERATING, s, 0.0) > 0.0)) {
             return cab.finish(y, DrivingMode.ACCELERATING, 0.0, Piece.Ending.STALL);
         }
         return fullPower(y, limit, h, maxDurationS);
+    }
+
+    /**
+     * A train that full traction does not accelerate where it is, within {@link DrivingTolerances#START_OVER_CHANGE_M}
+     * before a change of the track beyond which it does, at rest or no faster than it would be from rest there: the
+     * stretch to the change is one piece at the constant acceleration found beyond it (issue 26: a stop a fraction of
+     * a millimetre before the end of a climb stalled a train that its full effort accelerates beyond at 0.2-0.6
+     * m/s²). Null where the rule does not apply.
+     */
+    private Piece overAChange(double[] y, double limit, double maxDurationS) {
+        Course course = cab.course;
+        double s = y[MotionIntegrator.POSITION];
+        double v = y[MotionIntegrator.SPEED];
+        double change = course.trackChangeAfter(s);
+        double stop = course.stopM();
+        if (!(change - s <= START_OVER_CHANGE_M) || !(change < stop - Course.rounding(stop))) {
+            return null;
+        }
+        MotionEquation eq = course.equation();
+        if (eq.acceleration(DrivingMode.ACCELERATING, s, v) > 0.0) {
+            return null;
+        }
+        double a = eq.acceleration(DrivingMode.ACCELERATING, change, v);
+        double effortN = eq.lastTractionN();
+        if (!(a > 0.0) || v * v > 2.0 * a * START_OVER_CHANGE_M || crawls(eq, change, v, a)) {
+            return null;
+        }
+        // A breakpoint before the change (a point of interest, a limit's start) ends the piece there. A change within
+        // rounding of the train, which a piece ending at it would be snapped back from to the stop the train stands at,
+        // is run past by two roundings.
+        double reach = Course.rounding(change);
+        double end = change - s <= reach ? change + 2.0 * reach : Math.min(change, Math.max(cab.nextM, s));
+        if (!(end < stop - Course.rounding(stop))) {
+            return null;
+        }
+        double v1 = Math.sqrt(v * v + 2.0 * a * (end - s));
+        if (v1 > limit) {
+            return null;
+        }
+        double t = (v1 - v) / a;
+        Piece.Ending ending = Piece.Ending.BREAKPOINT;
+        if (t > maxDurationS) {
+            t = maxDurationS;
+            v1 = v + a * t;
+            end = Math.min(end, s + 0.5 * (v + v1) * t);
+            ending = Piece.Ending.TIME;
+        }
+        cab.piece.constantAcceleration = true;
+        y[MotionIntegrator.POSITION] = end;
+        y[MotionIntegrator.SPEED] = v1;
+        y[MotionIntegrator.WORK] += effortN * (end - s);
+        return cab.finish(y, DrivingMode.ACCELERATING, t, ending);
     }
 
     /**

@@ -1,11 +1,23 @@
 package org.traindyn.driving;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInfo;
+import org.traindyn.TrainCharacteristics;
+import org.traindyn.physics.DavisResistance;
+import org.traindyn.physics.MassModel;
 import org.traindyn.runtime.RandomRuns;
+import org.traindyn.runtime.Route;
+import org.traindyn.runtime.RunningTimeCalculator;
+import org.traindyn.runtime.RunningTimeException;
+import org.traindyn.runtime.RunningTimeResult;
+import org.traindyn.runtime.TimedPoint;
 import org.traindyn.testing.RegressionSeeds;
+import org.traindyn.testing.TestTrains;
+import org.traindyn.units.Speed;
 
 /**
  * Full power and holding the speed: a train that full traction starts is never stood mid-leg, a cruise into a climb
@@ -64,5 +76,43 @@ class TractionTest {
         for (RegressionSeeds.Seed kept : RegressionSeeds.coveredBy(test)) {
             RandomRuns.assertKept(kept);
         }
+    }
+
+    /**
+     * Issue 26, found by fuzzing the running-time calculation with stops at changes of gradient (about 1 in 10^4
+     * cases): a stop a fraction of a millimetre before the end of a climb (a chainage's rounding) was refused as a
+     * stall, "its full tractive effort cannot move it on", although beyond the change full effort accelerates the
+     * train at 0.34 m/s². A 400 t train with 150 kN runs up a 40 permille climb on its momentum (full power there
+     * leaves -0.02 m/s²), stops 0.5 mm before its end and starts again over the change
+     * ({@link DrivingTolerances#START_OVER_CHANGE_M}); 5 cm before it, it stalls, as before.
+     */
+    @Test
+    void aTrainStoppedAHairBeforeTheEndOfAClimbStartsOverTheChange() {
+        TrainCharacteristics train = TestTrains.constantEffort(150e3, new DavisResistance(2000.0, 0.0, 0.0), 0.8);
+        for (MassModel model : new MassModel[] {MassModel.POINT_MASS}) {
+            for (double before : new double[] {5e-4, 1e-7, 1e-12}) {
+                double stop = 1000.0 - before;
+                RunningTimeResult r = RunningTimeCalculator.withDefaults().withMassModel(model)
+                        .calculate(train, climbTo1000(stop));
+                TimedPoint at = r.points().stream().filter(p -> p.name().equals("S")).findFirst().orElseThrow();
+                assertEquals(stop, at.positionM(), "stopped at the stop");
+                assertEquals(3000.0, r.distanceM(), 0.0);
+                assertTrue(r.runningTimeS() > at.departureS(), "left the stop " + before + " m before the change");
+            }
+        }
+        RunningTimeException e = assertThrows(RunningTimeException.class,
+                () -> RunningTimeCalculator.withDefaults().calculate(train, climbTo1000(1000.0 - 0.05)));
+        assertEquals(RunningTimeException.Reason.STALL, e.reason());
+        assertEquals(1000.0 - 0.05, e.positionM(), 1e-9);
+    }
+
+    /** Level to 600 m, a 40 permille climb to 1,000 m, level to 3,000 m; a stop. */
+    private static Route climbTo1000(double stopM) {
+        return Route.builder("climb")
+                .section(Route.Section.of(0.0, 600.0, Speed.ofKmh(100), 0.0))
+                .section(Route.Section.of(600.0, 1000.0, Speed.ofKmh(100), 40.0))
+                .section(Route.Section.of(1000.0, 3000.0, Speed.ofKmh(100), 0.0))
+                .stop("S", stopM, 30.0)
+                .build();
     }
 }

@@ -202,6 +202,26 @@ public final class RunInvariants {
                         justified |= !(equation.acceleration(DrivingMode.ACCELERATING, at, u) > 0.0);
                     }
                 }
+                // A stop (or the start) within a centimetre before a change of the track beyond which full traction
+                // starts the train, before the next stop: the driver starts over the change (issue 26). A train that
+                // came to rest there from a run up the climb is a stall still.
+                double change = nextTrackChange(x);
+                boolean standing = x == route.startM();
+                double nextStop = route.endM();
+                for (Route.Stop st : route.stops()) {
+                    standing |= st.positionM() == x;
+                    if (st.positionM() > x && st.positionM() < nextStop) {
+                        nextStop = st.positionM();
+                    }
+                }
+                if (justified && standing && change - x <= org.traindyn.driving.Driver.START_OVER_CHANGE_M
+                        && change < nextStop - rounding(nextStop)) {
+                    double beyond = equation.acceleration(DrivingMode.ACCELERATING, change, e.speedMps());
+                    if (beyond > 0.0 && !org.traindyn.driving.Driver.crawls(equation, change, e.speedMps(), beyond)) {
+                        fail("refused as a stall at the stop at %s m, %s m before a change of the track beyond which full"
+                                + " traction gives %s m/s^2: %s", x, change - x, beyond, e.getMessage());
+                    }
+                }
                 if (!justified) {
                     fail("refused as a stall at %s m, %s m/s, but full traction there gives %s m/s^2 at rest and %s at"
                             + " %s m/s: %s", x, e.speedMps(), equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
@@ -223,6 +243,20 @@ public final class RunInvariants {
             default:
                 fail("refused: %s", e.getMessage());
         }
+    }
+
+    /** The first change of the track's resistance after a position (the strip's: where the rear passes one too). */
+    private double nextTrackChange(double x) {
+        double next = Double.POSITIVE_INFINITY;
+        for (double b : route.trackProfile().breakpointsM()) {
+            if (b > x) {
+                next = Math.min(next, b);
+            }
+            if (massModel == MassModel.HOMOGENEOUS_STRIP && b + train.lengthM() > x) {
+                next = Math.min(next, b + train.lengthM());
+            }
+        }
+        return next;
     }
 
     /**
