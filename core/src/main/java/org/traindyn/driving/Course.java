@@ -509,6 +509,32 @@ public final class Course {
     }
 
     /**
+     * The first place ahead where full service braking at a speed still speeds the train up (the fall there is
+     * steeper than its brakes hold), up to the stop point: a train told to keep a speed
+     * it cannot keep is reported where the fall begins, not where it found out.
+     *
+     * @param fromM head position to look from, m
+     * @param speedMps speed, m/s
+     * @return the start of that stretch, m, or NaN if there is none before the stop
+     */
+    public double fallSteeperThanTheBrakesAfter(double fromM, double speedMps) {
+        double at = fromM;
+        // One evaluation per stretch of constant track, up to the stop: bounded by the breakpoints of the profile.
+        while (at < stopM) {
+            double next = Math.min(trackChangeAfter(at), stopM);
+            double probe = Double.isInfinite(next) ? at : 0.5 * (at + next);
+            if (brakingEquation.acceleration(DrivingMode.BRAKING, probe, speedMps) > 0.0) {
+                return at;
+            }
+            if (Double.isInfinite(next) || !(next > at)) {
+                break;
+            }
+            at = next;
+        }
+        return Double.NaN;
+    }
+
+    /**
      * The acceleration under full service braking at a state: what the brakes can give there.
      *
      * @param positionM head position, m

@@ -1,6 +1,5 @@
 package org.traindyn.host;
 
-import java.util.Locale;
 import org.traindyn.driving.Course;
 import org.traindyn.driving.Driver;
 import org.traindyn.driving.Piece;
@@ -42,7 +41,8 @@ final class PeriodPlanner {
      * @param wholeFirstPiece true to drive the first piece to its natural end (a corner, a limit, a breakpoint, a
      *                        braking point, a halt), however long, for a host that runs it exactly
      * @return the plan (this planner's one object, filled anew)
-     * @throws IllegalStateException if the train stalls or cannot hold a limit, naming the place and the time
+     * @throws TrainCannotObeyException if the train stalls or cannot hold a limit, naming the place, the time and the
+     *     figures
      */
     PeriodPlan plan(HostedTrain st, Course c, Driver d, double s0, double v0, double horizonS, double maxStepS,
                     boolean coarse, boolean periodKnown, double timeS, boolean onRoute, boolean wholeFirstPiece) {
@@ -58,7 +58,7 @@ final class PeriodPlanner {
                     : wholeFirstPiece ? Math.max(horizonS, WHOLE_PIECE_CAP_S) : Math.min(horizonS, maxStepS) - tau;
             Piece piece = d.drive(c, y, st.requiredMps, allowed, maxStepS);
             if (piece.ending() == Piece.Ending.STALL || piece.ending() == Piece.Ending.LIMIT_NOT_HELD) {
-                throw cannotObey(st.train, piece, timeS + tau, onRoute);
+                throw cannotObey(st.train, c, piece, timeS + tau, onRoute);
             }
             double dt = piece.durationS();
             if (!(dt > 0.0)) {
@@ -113,15 +113,23 @@ final class PeriodPlanner {
         p.haltedAtStop |= piece.ending() == Piece.Ending.STOPPED_AT_STOP;
     }
 
-    private static IllegalStateException cannotObey(TrainHost train, Piece p, double timeS, boolean onRoute) {
-        String where = String.format(Locale.ROOT, "%.1f m %s at %.3f s", p.startPositionM(),
-                onRoute ? "along its route" : "ahead of where it was at the calculation", timeS);
-        if (p.ending() == Piece.Ending.STALL) {
-            return new IllegalStateException(train + " stalls at " + where
-                    + ": its tractive effort cannot overcome the resistance there");
+    private static TrainCannotObeyException cannotObey(TrainHost train, Course c, Piece p, double timeS,
+                                                       boolean onRoute) {
+        boolean stall = p.ending() == Piece.Ending.STALL;
+        double found = p.startPositionM();
+        double at = found;
+        double v = p.startSpeedMps();
+        double a = c.breakdown(stall ? DrivingMode.ACCELERATING : DrivingMode.BRAKING, at, v).accelerationMps2();
+        if (!stall && !(a > 0.0)) {
+            // Found out where it stands: even a standstill there cannot be braked to its target beyond a fall.
+            double fall = c.fallSteeperThanTheBrakesAfter(at, v);
+            if (!Double.isNaN(fall)) {
+                double probe = Math.nextUp(fall);
+                at = fall;
+                a = c.breakdown(DrivingMode.BRAKING, probe, v).accelerationMps2();
+            }
         }
-        return new IllegalStateException(String.format(Locale.ROOT,
-                "%s cannot hold %.1f km/h at %s: its brakes are weaker than the fall there", train,
-                p.startSpeedMps() * 3.6, where));
+        return new TrainCannotObeyException(String.valueOf(train), stall ? TrainCannotObeyException.Reason.STALL
+                : TrainCannotObeyException.Reason.LIMIT_NOT_HELD, at, onRoute, found, timeS, v, a);
     }
 }

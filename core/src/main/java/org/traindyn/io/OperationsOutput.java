@@ -174,14 +174,15 @@ public final class OperationsOutput {
     }
 
     /**
-     * One line per replication: seed, trains that left, total delay at the trains' last points, deadlock.
+     * One line per replication: seed, trains that left, total delay at the trains' last points, deadlock, failure,
+     * a train that could not obey (a stall, brakes weaker than the fall).
      *
      * @param replications the replications
      * @return CSV with a header line
      */
     public static String replicationsCsv(List<Replication> replications) {
         StringBuilder b = new StringBuilder("replication,seed,trains,finished,end_s,total_final_delay_s,"
-                + "total_final_primary_s,total_final_caught_s,deadlock,failure\n");
+                + "total_final_primary_s,total_final_caught_s,deadlock,failure,cannot_obey\n");
         for (int i = 0; i < replications.size(); i++) {
             Replication r = replications.get(i);
             int finished = 0;
@@ -200,7 +201,7 @@ public final class OperationsOutput {
             b.append(i + 1).append(',').append(r.seed()).append(',').append(r.trains().size()).append(',')
                     .append(finished).append(',').append(f3(r.endS())).append(',').append(f3(d)).append(',')
                     .append(f3(p)).append(',').append(f3(c)).append(',').append(csv(r.deadlock())).append(',')
-                    .append(csv(r.failure())).append('\n');
+                    .append(csv(r.failure())).append(',').append(csv(r.cannotObey())).append('\n');
         }
         return b.toString();
     }
@@ -323,17 +324,24 @@ public final class OperationsOutput {
                 timetable.name(), timetable.infrastructure().name(), timetable.trains().size(), replications.size(),
                 replications.size() == 1 ? "" : "s", first.seed(), replications.get(replications.size() - 1).seed()));
         int stopped = 0;
+        int deadlocks = 0;
+        int cannotObey = 0;
         for (Replication r : replications) {
             if (!r.complete()) {
+                deadlocks += r.deadlock() != null ? 1 : 0;
+                cannotObey += r.deadlock() == null && r.cannotObey() != null ? 1 : 0;
                 if (stopped++ < 3) {
                     b.append("seed ").append(r.seed()).append(" stopped at ").append(TimetableJson.clock(r.endS()))
-                            .append(": ").append(r.deadlock() != null ? r.deadlock() : r.failure()).append('\n');
+                            .append(": ").append(r.deadlock() != null ? r.deadlock() : r.cannotObey() != null
+                                    ? r.cannotObey() : r.failure()).append('\n');
                 }
             }
         }
         if (stopped > 0) {
-            b.append(stopped).append(" replication(s) stopped before the end (deadlock or failure); their unreached"
-                    + " events count as missing\n");
+            b.append(stopped).append(String.format(Locale.ROOT, " replication(s) stopped before the end (%d by a"
+                    + " deadlock, %d by a train that could not obey: a stall or brakes weaker than the fall, %d by a"
+                    + " failure); their unreached events count as missing%n", deadlocks, cannotObey,
+                    stopped - deadlocks - cannotObey));
         }
         b.append("delay = lateness against the plan, s; primary: the train's own perturbations; caught: from other trains\n");
         table(b, "station", p.byStation());

@@ -4,20 +4,26 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
-/** One replication of a timetable: its seed, what each train did, a deadlock or failure if one stopped it. Immutable. */
+/**
+ * One replication of a timetable: its seed, what each train did, a deadlock, a train that could not obey or a failure
+ * if one stopped it. Immutable.
+ */
 public final class Replication {
 
     private final long seed;
     private final List<TrainLog> trains;
     private final String deadlock;
+    private final String cannotObey;
     private final String failure;
     private final double endS;
     private final double runTimeS;
 
-    Replication(long seed, List<TrainLog> trains, String deadlock, String failure, double endS, double runTimeS) {
+    Replication(long seed, List<TrainLog> trains, String deadlock, String cannotObey, String failure, double endS,
+                double runTimeS) {
         this.seed = seed;
         this.trains = Collections.unmodifiableList(new ArrayList<>(trains));
         this.deadlock = deadlock;
+        this.cannotObey = cannotObey;
         this.failure = failure;
         this.endS = endS;
         this.runTimeS = runTimeS;
@@ -37,7 +43,25 @@ public final class Replication {
      */
     public static Replication of(long seed, List<TrainLog> trains, String deadlock, String failure, double endS,
                                  double runTimeS) {
-        return new Replication(seed, trains, deadlock, failure, endS, runTimeS);
+        return new Replication(seed, trains, deadlock, null, failure, endS, runTimeS);
+    }
+
+    /**
+     * A replication rebuilt from its parts, a train that could not obey included.
+     *
+     * @param seed the seed it ran with
+     * @param trains each train's log, in timetable order
+     * @param deadlock the deadlock that stopped it, or null
+     * @param cannotObey the train that could not obey the physics and stopped it
+     *                   ({@link org.traindyn.host.TrainCannotObeyException}'s message), or null
+     * @param failure the error that stopped it, or null
+     * @param endS the model time it ended at, s
+     * @param runTimeS the wall-clock time it took, s
+     * @return the replication
+     */
+    public static Replication of(long seed, List<TrainLog> trains, String deadlock, String cannotObey, String failure,
+                                 double endS, double runTimeS) {
+        return new Replication(seed, trains, deadlock, cannotObey, failure, endS, runTimeS);
     }
 
     /** @return the seed of its perturbations and simulation */
@@ -56,6 +80,14 @@ public final class Replication {
     }
 
     /**
+     * @return the train that stopped it because the physics does not let it do what it is told (a stall, brakes
+     *     weaker than the fall: {@link org.traindyn.host.TrainCannotObeyException}'s message), or null
+     */
+    public String cannotObey() {
+        return cannotObey;
+    }
+
+    /**
      * @return the error that stopped it (the simulation reports what it cannot do, a collision for one, rather than
      *     go on), or null
      */
@@ -63,9 +95,9 @@ public final class Replication {
         return failure;
     }
 
-    /** @return whether it ran to its end: no deadlock, no failure */
+    /** @return whether it ran to its end: no deadlock, no train that could not obey, no failure */
     public boolean complete() {
-        return deadlock == null && failure == null;
+        return deadlock == null && cannotObey == null && failure == null;
     }
 
     /** @return the model time it ended at, s */

@@ -99,7 +99,8 @@ public final class TimetablePlanner {
             TimetableRun.RawTrain r = o.trains.get(0);
             if (!r.finished()) {
                 throw new IllegalStateException(String.format(Locale.ROOT, "%s cannot run its path even alone on the"
-                        + " network: %s", t, o.deadlock != null ? o.deadlock : o.failure != null ? o.failure
+                        + " network: %s", t, o.deadlock != null ? o.deadlock
+                        : o.cannotObey != null ? o.cannotObey : o.failure != null ? o.failure
                         : "it had not left by the end of the run, " + TimetableRunText.clock(o.endS)));
             }
             out.add(plan(t, c, r));

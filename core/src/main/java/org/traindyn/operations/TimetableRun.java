@@ -24,6 +24,7 @@ import org.traindyn.blocks.TrainMoveTo;
 import org.traindyn.blocks.TrainSource;
 import org.traindyn.dispatch.DeadlockException;
 import org.traindyn.dispatch.DispatchedTrain;
+import org.traindyn.host.TrainCannotObeyException;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Direction;
 import org.traindyn.network.RailwayTrack;
@@ -101,12 +102,15 @@ final class TimetableRun {
     static final class Outcome {
         final List<RawTrain> trains;
         final String deadlock;
+        /** A train the physics did not let do what it was told ({@link TrainCannotObeyException}), or null. */
+        final String cannotObey;
         final String failure;
         final double endS;
 
-        Outcome(List<RawTrain> trains, String deadlock, String failure, double endS) {
+        Outcome(List<RawTrain> trains, String deadlock, String cannotObey, String failure, double endS) {
             this.trains = trains;
             this.deadlock = deadlock;
+            this.cannotObey = cannotObey;
             this.failure = failure;
             this.endS = endS;
         }
@@ -235,20 +239,33 @@ final class TimetableRun {
             dynamics.calculateSpeeds(sim.time());
         });
         String failure = null;
+        String cannotObey = null;
         if (!runners.isEmpty()) {
             try {
                 sim.runUntil(timetable.endS());
+            } catch (TrainCannotObeyException e) {
+                // A train the physics does not let do what it is told (a stall, brakes weaker than the fall): a
+                // result of the timetable on this network, counted apart like a deadlock.
+                cannotObey = e.getMessage();
             } catch (RuntimeException e) {
                 // The simulation refused to go on (a collision it reports, a train that cannot start): the day
                 // stops there, as with a deadlock, and says why; what happened until then is kept.
-                failure = e.getMessage() == null ? e.toString() : e.getMessage().replaceAll("\\s*\\R\\s*", " ");
+                Throwable cause = e.getCause();
+                while (cause != null && !(cause instanceof TrainCannotObeyException)) {
+                    cause = cause.getCause();
+                }
+                if (cause != null) {
+                    cannotObey = cause.getMessage();
+                } else {
+                    failure = e.getMessage() == null ? e.toString() : e.getMessage().replaceAll("\\s*\\R\\s*", " ");
+                }
             }
         }
         List<RawTrain> out = new ArrayList<>();
         for (Runner r : runners) {
             out.add(r.raw);
         }
-        return new Outcome(out, deadlock, failure, sim.time());
+        return new Outcome(out, deadlock, cannotObey, failure, sim.time());
     }
 
     /** Hands each train entering from a shared source to its own chain of blocks. */

@@ -84,7 +84,8 @@ public final class TimetableSimulation {
         TimetableRun.RawTrain r = o.trains.get(0);
         if (!r.finished()) {
             throw new IllegalStateException(String.format(Locale.ROOT, "%s cannot run its path even alone on the"
-                    + " network: %s", t, o.deadlock != null ? o.deadlock : o.failure != null ? o.failure
+                    + " network: %s", t, o.deadlock != null ? o.deadlock
+                        : o.cannotObey != null ? o.cannotObey : o.failure != null ? o.failure
                     : "it had not left by the end of the run, "
                     + TimetableRunText.clock(o.endS)));
         }
@@ -122,7 +123,8 @@ public final class TimetableSimulation {
         for (int i = 0; i < o.trains.size(); i++) {
             logs.add(log(i, o.trains.get(i)));
         }
-        return new Replication(seed, logs, o.deadlock, o.failure, o.endS, (System.nanoTime() - t0) / 1e9);
+        return new Replication(seed, logs, o.deadlock, o.cannotObey, o.failure, o.endS,
+                (System.nanoTime() - t0) / 1e9);
     }
 
     /**

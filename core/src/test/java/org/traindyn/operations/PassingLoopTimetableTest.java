@@ -125,4 +125,28 @@ class PassingLoopTimetableTest {
         assertEquals(0.0, event(r, "E2", TimetableEvent.Kind.ARRIVAL, "East").delayS(), 0.0);
         assertEquals(0.0, event(r, "W2", TimetableEvent.Kind.ARRIVAL, "West").delayS(), 0.0);
     }
+
+    @Test
+    void aTrainThatCannotClimbItsPathIsRefusedNamingTheTrainThePlaceAndTheFigures() throws IOException {
+        // line 2 as a 150 permille climb for eastbound trains (the steepest the network file takes): 9.80665 * 0.15 =
+        // 1.47 m/s^2 against the intercity E1, more than its tractive effort gives once it has slowed down. It is a
+        // result of this network, the physics' own (host.TrainCannotObeyException, tested there for brakes weaker
+        // than a fall), not an error of the library, and the refusal gives its figures.
+        ObjectMapper m = new ObjectMapper();
+        ObjectNode net = (ObjectNode) m.readTree(DATA.resolve("passing-loop.network.json").toFile());
+        for (com.fasterxml.jackson.databind.JsonNode track : net.get("tracks")) {
+            if (track.get("id").asText().equals("line 2")) {
+                ((ObjectNode) track).putObject("features").put("gradientPermille", 150.0);
+            }
+        }
+        Path file = tmp.resolve("fall.network.json");
+        Files.writeString(file, m.writeValueAsString(net));
+        Infrastructure infra = NetworkJson.read(file);
+        IllegalStateException e = org.junit.jupiter.api.Assertions.assertThrows(IllegalStateException.class,
+                () -> TimetableSimulation.of(TimetableJson.read(DATA.resolve("passing-loop.timetable.json"), infra)));
+        assertTrue(e.getMessage().startsWith("train 'E1' cannot run its path even alone on the network: train 'E1'"
+                + " stalls at"), e.getMessage());
+        assertTrue(e.getMessage().contains("its tractive effort cannot overcome the resistance there (at 0.00 m/s full"
+                + " traction gives -"), e.getMessage());
+    }
 }

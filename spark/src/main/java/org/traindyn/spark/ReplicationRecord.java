@@ -14,6 +14,7 @@ public final class ReplicationRecord implements java.io.Serializable {
     private int index;
     private long seed;
     private String deadlock;
+    private String cannotObey;
     private String failure;
     private String error;
     private double endS;
@@ -52,6 +53,16 @@ public final class ReplicationRecord implements java.io.Serializable {
     /** @param deadlock the deadlock that stopped it, or null */
     public void setDeadlock(String deadlock) {
         this.deadlock = deadlock;
+    }
+
+    /** @return the train the physics did not let obey and that stopped it (a stall, weak brakes on a fall), or null */
+    public String getCannotObey() {
+        return cannotObey;
+    }
+
+    /** @param cannotObey the train that could not obey the physics and stopped it, or null */
+    public void setCannotObey(String cannotObey) {
+        this.cannotObey = cannotObey;
     }
 
     /** @return the error that stopped it, reported by the simulation, or null */

@@ -35,6 +35,7 @@ final class ReplicationRecords {
         rec.setIndex(index);
         rec.setSeed(r.seed());
         rec.setDeadlock(r.deadlock());
+        rec.setCannotObey(r.cannotObey());
         rec.setFailure(r.failure());
         rec.setEndS(r.endS());
         rec.setRunTimeS(r.runTimeS());
@@ -120,8 +121,8 @@ final class ReplicationRecords {
         for (int i = 0; i < specs.size(); i++) {
             logs.add(log(trains.get(i), specs.get(i), timetable));
         }
-        return Replication.of(rec.getSeed(), logs, rec.getDeadlock(), rec.getFailure(), rec.getEndS(),
-                rec.getRunTimeS());
+        return Replication.of(rec.getSeed(), logs, rec.getDeadlock(), rec.getCannotObey(), rec.getFailure(),
+                rec.getEndS(), rec.getRunTimeS());
     }
 
     private static TrainLog log(TrainRecord rec, TimetableTrain spec, Timetable timetable) {
