@@ -28,8 +28,11 @@ import org.traindyn.physics.motion.MotionPiece;
  */
 public class Train implements DispatchedTrain {
 
-    /** A train standing this close to a stop target has arrived, m. */
-    public static final double ARRIVAL_TOLERANCE_M = 0.5;
+    /**
+     * A train standing this close to its stop target has arrived, m: stops are exact to 1e-12 m, and a train held
+     * short of its target (by the train ahead, the end of its authority) has not arrived, however near it stands.
+     */
+    public static final double ARRIVAL_TOLERANCE_M = 1e-6;
     private static final double EPS_M = 1e-6;
 
     private final RailModel model;
@@ -702,6 +705,15 @@ public class Train implements DispatchedTrain {
         @Override
         public void authorityGrewOnRetry() {
             planning.authorityGrewOnRetry(Train.this);
+        }
+
+        @Override
+        public void rerouted(TrackRoute r) {
+            // The same route up to beyond the head: the motion's distances hold; the target moved with the route.
+            route = r;
+            targetM = r.endDistanceM();
+            stopTargetM = onArrival == null ? r.length() : stopsAtTarget ? targetM : Double.POSITIVE_INFINITY;
+            scheduleMilestone(Double.POSITIVE_INFINITY);
         }
     }
 }

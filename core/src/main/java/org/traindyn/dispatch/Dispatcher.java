@@ -7,6 +7,7 @@ import java.util.Objects;
 import java.util.function.Consumer;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.TrackRoute;
 
 /**
  * The dispatching of one simulation: who occupies which track, the route reservations, the trains' movement
@@ -20,6 +21,7 @@ public final class Dispatcher {
     private final NetworkOccupancy occupancy;
     private final Interlocking interlocking;
     private final DeadlockSearch deadlocks;
+    private final Disposition disposition;
     /** The trains on the network, in the order they entered: the rail model's own list, read here. */
     private final List<? extends DispatchedTrain> trains;
     private Consumer<Deadlock> deadlockHandler = d -> {
@@ -46,6 +48,7 @@ public final class Dispatcher {
         this.occupancy = new NetworkOccupancy(network);
         this.interlocking = new Interlocking(network, occupancy);
         this.deadlocks = new DeadlockSearch(interlocking);
+        this.disposition = new Disposition(this);
         setSafetyMarginM(safetyMarginM);
     }
 
@@ -72,6 +75,51 @@ public final class Dispatcher {
     /** @return the route reservations */
     public Interlocking interlocking() {
         return interlocking;
+    }
+
+    /** @return the answers to trains asking for single line (direction locks, passing places, order) */
+    Disposition disposition() {
+        return disposition;
+    }
+
+    /** @return the trains on the network, in the order they entered */
+    List<? extends DispatchedTrain> trains() {
+        return trains;
+    }
+
+    /** @param rules the order in which trains wanting the same single line get it (first come, first served by default) */
+    public void setRules(DispatchingRules rules) {
+        disposition.setRules(Objects.requireNonNull(rules, "rules"));
+    }
+
+    /** @return the order in which trains wanting the same single line get it */
+    public DispatchingRules rules() {
+        return disposition.rules();
+    }
+
+    /**
+     * Sets a train's priority and planned time, which {@link DispatchingRules.Order#PRIORITIES} orders trains by.
+     *
+     * @param train the train
+     * @param priority its priority, higher first (0 unless set)
+     * @param plannedS its planned time at the single line it asks for next, model time s (NaN: none; the timetable's
+     *     order among trains of equal priority)
+     */
+    public void setPriority(DispatchedTrain train, int priority, double plannedS) {
+        disposition.setPriority(Objects.requireNonNull(train, "train"), priority);
+        disposition.setPlannedS(train, plannedS);
+    }
+
+    /**
+     * Tells dispatching where a train will run after its present move, where that is known before the move ends (a
+     * stop at a passing place, then on): it then foresees that the train will need the way on, and gives no train
+     * coming the other way the track it would have to pass it on. Forgotten once the next move runs on it.
+     *
+     * @param train the train
+     * @param onward the route of its next move, from the track its present move ends on; null to forget it
+     */
+    public void setOnwardRoute(DispatchedTrain train, TrackRoute onward) {
+        disposition.setOnward(Objects.requireNonNull(train, "train"), onward);
     }
 
     /** @return the distance trains keep to the tail of the train ahead, m */

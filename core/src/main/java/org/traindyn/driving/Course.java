@@ -575,6 +575,32 @@ public final class Course {
     }
 
     /**
+     * The first place ahead where full service braking at a speed still speeds the train up (the fall there is
+     * steeper than its brakes hold), up to the stop point: a train told to keep a speed
+     * it cannot keep is reported where the fall begins, not where it found out.
+     *
+     * @param fromM head position to look from, m
+     * @param speedMps speed, m/s
+     * @return the start of that stretch, m, or NaN if there is none before the stop
+     */
+    public double fallSteeperThanTheBrakesAfter(double fromM, double speedMps) {
+        double at = fromM;
+        // One evaluation per stretch of constant track, up to the stop: bounded by the breakpoints of the profile.
+        while (at < stopM) {
+            double next = Math.min(trackChangeAfter(at), stopM);
+            double probe = Double.isInfinite(next) ? at : 0.5 * (at + next);
+            if (brakingEquation.acceleration(DrivingMode.BRAKING, probe, speedMps) > 0.0) {
+                return at;
+            }
+            if (Double.isInfinite(next) || !(next > at)) {
+                break;
+            }
+            at = next;
+        }
+        return Double.NaN;
+    }
+
+    /**
      * The acceleration under full service braking at a state: what the brakes can give there.
      *
      * @param positionM head position, m
@@ -720,6 +746,16 @@ public final class Course {
             return breakpoints[i];
         }
         return Math.abs(stopM - positionM) <= eps ? stopM : positionM;
+    }
+
+    /**
+     * The first change of the track's resistance after a position, one within rounding of it included (where the
+     * train still reads the track before it), or +∞.
+     */
+    double trackChangeAfter(double positionM) {
+        int i = Arrays.binarySearch(trackBreakpoints, positionM);
+        i = i >= 0 ? i + 1 : -i - 1;
+        return i < trackBreakpoints.length ? trackBreakpoints[i] : Double.POSITIVE_INFINITY;
     }
 
     /** The first place after a position where a step must end: a change of resistance or limit, or the stop. */

@@ -239,4 +239,19 @@ class InterlockingTest {
             RandomTrafficTest.assertKept(kept);
         }
     }
+
+    /**
+     * Found by the extended random traffic's run of 10,000 networks (issue 26): extended seed 5525, two westbound
+     * trains leaving a loop by its two tracks on moving block, with and without dispatching. The second's authority
+     * was cut a micrometre beyond the loop's switch by the rear of the train ahead, so without the switch's lock; its
+     * next stretch began beyond the switch, whose lock was then not checked, and it ran into the first, which had
+     * taken the switch from the other track meanwhile. A stretch beginning within twice the rounding beyond a switch
+     * locks the switch ({@code Interlocking.SWITCH_REACH_M}).
+     */
+    @Test
+    void aStretchBeginningJustBeyondASwitchLocksTheSwitch(TestInfo test) {
+        for (RegressionSeeds.Seed kept : RegressionSeeds.coveredBy(test)) {
+            RandomTrafficTest.assertKept(kept);
+        }
+    }
 }

@@ -61,7 +61,17 @@ public final class RunInvariants {
     private long shortSteps;
     /** Speeds of the tractive-effort table (its corners). */
     private final int corners;
-    /** Largest differences seen against the re-integration, for the long run's report. */
+    /**
+     * The largest share of its tolerance by which a step differs from one step of the case's own method from its
+     * first sample: what {@link #checkStep} asserts (at most 1), for the reports.
+     */
+    double worstShareOfTolerance;
+    /**
+     * The largest integration error of a step of a fourth- or fifth-order method (RK4, Dormand-Prince) against
+     * eight RK4 sub-steps, for the reports: the methods' own error at the steps they are allowed. The paper's Euler
+     * scheme is first order: at a 60 s step its error is the scheme's (108 m from 5.6 to 34.5 m/s in one step,
+     * seed 1505) and says nothing about the calculation; it is not measured.
+     */
     double worstPositionM;
     double worstSpeedMps;
 
@@ -193,6 +203,26 @@ public final class RunInvariants {
                         justified |= !(equation.acceleration(DrivingMode.ACCELERATING, at, u) > 0.0);
                     }
                 }
+                // A stop (or the start) within a centimetre before a change of the track beyond which full traction
+                // starts the train, before the next stop: the driver starts over the change (issue 26). A train that
+                // came to rest there from a run up the climb is a stall still.
+                double change = nextTrackChange(x);
+                boolean standing = x == route.startM();
+                double nextStop = route.endM();
+                for (Route.Stop st : route.stops()) {
+                    standing |= st.positionM() == x;
+                    if (st.positionM() > x && st.positionM() < nextStop) {
+                        nextStop = st.positionM();
+                    }
+                }
+                if (justified && standing && change - x <= org.traindyn.driving.Driver.START_OVER_CHANGE_M
+                        && change < nextStop - rounding(nextStop)) {
+                    double beyond = equation.acceleration(DrivingMode.ACCELERATING, change, e.speedMps());
+                    if (beyond > 0.0 && !org.traindyn.driving.Driver.crawls(equation, change, e.speedMps(), beyond)) {
+                        fail("refused as a stall at the stop at %s m, %s m before a change of the track beyond which full"
+                                + " traction gives %s m/s^2: %s", x, change - x, beyond, e.getMessage());
+                    }
+                }
                 if (!justified) {
                     fail("refused as a stall at %s m, %s m/s, but full traction there gives %s m/s^2 at rest and %s at"
                             + " %s m/s: %s", x, e.speedMps(), equation.acceleration(DrivingMode.ACCELERATING, x, 0.0),
@@ -214,6 +244,20 @@ public final class RunInvariants {
             default:
                 fail("refused: %s", e.getMessage());
         }
+    }
+
+    /** The first change of the track's resistance after a position (the strip's: where the rear passes one too). */
+    private double nextTrackChange(double x) {
+        double next = Double.POSITIVE_INFINITY;
+        for (double b : route.trackProfile().breakpointsM()) {
+            if (b > x) {
+                next = Math.min(next, b);
+            }
+            if (massModel == MassModel.HOMOGENEOUS_STRIP && b + train.lengthM() > x) {
+                next = Math.min(next, b + train.lengthM());
+            }
+        }
+        return next;
     }
 
     /**
@@ -463,7 +507,7 @@ public final class RunInvariants {
         track.clampAt(Double.POSITIVE_INFINITY);
         double accuracyS = Math.abs(y[MotionIntegrator.POSITION] - s1);
         double accuracyV = Math.abs(y[MotionIntegrator.SPEED] - v1);
-        if (!(v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0)) {
+        if (!integrator.equals("euler") && !(v1 == 0.0 && y[MotionIntegrator.SPEED] < 0.0)) {
             worstPositionM = Math.max(worstPositionM, accuracyS);
             worstSpeedMps = Math.max(worstSpeedMps, accuracyV);
         }
@@ -506,6 +550,9 @@ public final class RunInvariants {
                 // (no integration error to measure): the speed by that, the position by it over the interval.
                 tolS += (1e-5 * v1 + dV) * dt;
             }
+        }
+        if (!halt) {
+            worstShareOfTolerance = Math.max(worstShareOfTolerance, Math.max(dS / tolS, dV / tolV));
         }
         if (!halt && (dS > tolS || dV > tolV)) {
             fail("step at %.6f m %.6f m/s (%s, %.6f s) ends at %.9f m %.9f m/s; the method gives %.9f m %.9f m/s"
