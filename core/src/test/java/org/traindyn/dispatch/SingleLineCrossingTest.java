@@ -1,13 +1,19 @@
 package org.traindyn.dispatch;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
 import org.junit.jupiter.api.Test;
 import org.traindyn.DynTrain;
 import org.traindyn.RailModel;
+import org.traindyn.Train;
 import org.traindyn.TrainCharacteristics;
 import org.traindyn.TrainDynamics;
 import org.traindyn.blocks.TrainDispose;
@@ -20,11 +26,25 @@ import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.ShapePolyLine;
 
-/** The single line of a new user: one passing loop, no signals, no routes given, trains from both ends. */
+/**
+ * The single line of a new user: one passing loop (two tracks between two turnouts), no signals, no routes given,
+ * an RB425 electric multiple unit from each end every 10 minutes, three each way, each told to go to the far end.
+ * With route reservation alone both directions took the loop's shorter track and the run ended at 211 s in a
+ * reported deadlock; dispatched, each direction is given the loop track free in its direction.
+ */
 class SingleLineCrossingTest {
 
-    @Test
-    void everyTrainLeaves() {
+    /** What a run did: who left when, which loop track each train took, who waited where, the deadlock if any. */
+    static final class Run {
+        final List<String> left = new ArrayList<>();
+        final Map<String, String> loopTrack = new TreeMap<>();
+        final Map<String, Double> waitedS = new TreeMap<>();
+        final Map<String, String> waitedAt = new TreeMap<>();
+        String deadlock;
+    }
+
+    static Run run(DispatchingRules rules) {
+        Run run = new Run();
         Simulation sim = new Simulation(1);
         RailwayNetwork net = new RailwayNetwork();
         RailwayTrack wIn = net.addTrack("W in", ShapePolyLine.of(0, 0, 500, 0));
@@ -40,11 +60,15 @@ class SingleLineCrossingTest {
         net.addTurnout("loop E", l2.start(), la.end(), lb.end());
         net.addTurnout("E throat", l2.end(), eOut.start(), eIn.start());
         RailModel model = RailModel.create(sim, net);
+        model.dispatcher().setRules(rules);
+        model.onDeadlock(d -> {
+            run.deadlock = new DeadlockException(d).getMessage();
+            sim.stop();
+        });
         TrainCharacteristics emu = TrainCatalogue.find("RB425").orElseThrow();
-        List<String> log = new ArrayList<>();
         TrainDispose<DynTrain> out = new TrainDispose<DynTrain>(model, "out").onEnter(t -> {
             TrainDynamics.getInstance().removeTrain(t);
-            log.add(String.format(Locale.ROOT, "%s left at %.1f s", t.getName(), sim.time()));
+            run.left.add(String.format(Locale.ROOT, "%s left at %.1f s", t.getName(), sim.time()));
         });
         int[] n = {0, 0};
         new TrainSource<DynTrain>(model, "from W", () -> new DynTrain(model, "eb" + n[0]++, emu))
@@ -55,26 +79,44 @@ class SingleLineCrossingTest {
                 .entry(eIn, 100, Direction.BACKWARD).interarrival(600).maxArrivals(3)
                 .onExit(t -> TrainDynamics.getInstance().addTrain(t))
                 .connect(new TrainMoveTo<DynTrain>(model, "to W").target(wOut)).connect(out);
-        java.util.Map<String, String> seen = new java.util.TreeMap<>();
-        java.util.Map<String, double[]> waited = new java.util.TreeMap<>();
-        java.util.Map<String, String> waitedAt = new java.util.TreeMap<>();
         sim.scheduleCyclic(0.0, 1.0, () -> {
             TrainDynamics.getInstance().calculateSpeeds(sim.time());
-            for (org.traindyn.Train t : model.trains()) {
+            for (Train t : model.trains()) {
                 String tr = t.getTrack().id();
                 if (tr.equals("LA") || tr.equals("LB")) {
-                    seen.put(t.getName(), tr);
+                    run.loopTrack.put(t.getName(), tr);
                 }
                 if (t.isWaitingForRoute() && t.getSpeed() == 0.0) {
-                    waited.computeIfAbsent(t.getName(), k -> new double[1])[0] += 1.0;
-                    waitedAt.put(t.getName(), String.format(Locale.ROOT, "%s %.0f m", tr, t.getOffset()));
+                    run.waitedS.merge(t.getName(), 1.0, Double::sum);
+                    run.waitedAt.put(t.getName(), String.format(Locale.ROOT, "%s %.0f m", tr, t.getOffset()));
                 }
             }
         });
         sim.runUntil(4 * 3600);
-        System.out.println(log + " loop tracks " + seen + " waits " + waitedAt + " "
-                + waited.entrySet().stream().map(e -> e.getKey() + "=" + e.getValue()[0]).collect(
-                java.util.stream.Collectors.joining(", ")));
-        assertEquals(6, log.size());
+        return run;
+    }
+
+    @Test
+    void everyTrainLeavesEachDirectionOnItsOwnLoopTrack() {
+        Run run = run(DispatchingRules.firstComeFirstServed());
+        System.out.println("single line, dispatched: " + run.left + " loop tracks " + run.loopTrack + " waits "
+                + run.waitedAt + " " + run.waitedS);
+        assertNull(run.deadlock);
+        assertEquals(6, run.left.size(), run.left.toString());
+        // The trains of a direction all take one loop track, the other direction the other: they cross at the loop.
+        for (int i = 0; i < 3; i++) {
+            assertEquals(run.loopTrack.get("eb0"), run.loopTrack.get("eb" + i), run.loopTrack.toString());
+            assertEquals(run.loopTrack.get("wb0"), run.loopTrack.get("wb" + i), run.loopTrack.toString());
+        }
+        assertNotEquals(run.loopTrack.get("eb0"), run.loopTrack.get("wb0"), run.loopTrack.toString());
+    }
+
+    @Test
+    void withRouteReservationAloneBothDirectionsTakeTheShorterLoopTrackAndTheDeadlockIsReported() {
+        Run run = run(DispatchingRules.reservationOnly());
+        System.out.println("single line, reservation only: " + run.deadlock);
+        assertTrue(run.deadlock != null && run.deadlock.contains("train 'eb0'") && run.deadlock.contains("train 'wb0'"),
+                String.valueOf(run.deadlock));
+        assertTrue(run.left.isEmpty(), run.left.toString());
     }
 }
