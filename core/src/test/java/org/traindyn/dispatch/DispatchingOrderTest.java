@@ -22,9 +22,7 @@ import org.traindyn.blocks.TrainSource;
 import org.traindyn.io.TrainCatalogue;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Direction;
-import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwayTrack;
-import org.traindyn.network.ShapePolyLine;
 
 /**
  * The order in which dispatching gives a single line to two trains that want it from opposite ends: first come,
@@ -50,20 +48,9 @@ class DispatchingOrderTest {
     static Run run(DispatchingRules rules) {
         Run run = new Run();
         Simulation sim = new Simulation(1);
-        RailwayNetwork net = new RailwayNetwork();
-        RailwayTrack wIn = net.addTrack("W in", ShapePolyLine.of(-5500, 0, 500, 0));
-        RailwayTrack wOut = net.addTrack("W out", ShapePolyLine.of(0, -20, 500, 0));
-        RailwayTrack line = net.addTrack("line", ShapePolyLine.of(500, 0, 4500, 0));
-        RailwayTrack la = net.addTrack("LA", ShapePolyLine.of(4500, 0, 5500, 0));
-        RailwayTrack lb = net.addTrack("LB", ShapePolyLine.of(4500, 0, 4600, 30, 5400, 30, 5500, 0));
-        RailwayTrack l2 = net.addTrack("L2", ShapePolyLine.of(5500, 0, 6500, 0));
-        RailwayTrack eOut = net.addTrack("E out", ShapePolyLine.of(6500, 0, 7000, 0));
-        RailwayTrack eIn = net.addTrack("E in", ShapePolyLine.of(6500, 0, 7000, -20));
-        net.addTurnout("W throat", line.start(), wIn.end(), wOut.end());
-        net.addTurnout("loop W", line.end(), la.start(), lb.start());
-        net.addTurnout("loop E", l2.start(), la.end(), lb.end());
-        net.addTurnout("E throat", l2.end(), eOut.start(), eIn.start());
-        RailModel model = RailModel.create(sim, net);
+        OneLoopLine net = new OneLoopLine(6000, 1000);
+        RailwayTrack line = net.l1;
+        RailModel model = RailModel.create(sim, net.net);
         model.dispatcher().setRules(rules);
         model.onDeadlock(d -> {
             run.deadlock = new DeadlockException(d).getMessage();
@@ -75,19 +62,19 @@ class DispatchingOrderTest {
             run.left.add(t.getName());
         });
         new TrainSource<DynTrain>(model, "west", () -> new DynTrain(model, "intercity", emu))
-                .entry(wIn, 100, Direction.FORWARD).arrivalTimes(INTERCITY_ENTRY_S).initialSpeedMps(30.0)
+                .entry(net.westIn, 100, Direction.FORWARD).arrivalTimes(INTERCITY_ENTRY_S).initialSpeedMps(30.0)
                 .onExit(t -> {
                     TrainDynamics.getInstance().addTrain(t);
                     model.dispatcher().setPriority(t, 1, Double.NaN);
                 })
-                .connect(new TrainMoveTo<DynTrain>(model, "to E").target(eOut)).connect(out);
+                .connect(new TrainMoveTo<DynTrain>(model, "to E").target(net.eastOut)).connect(out);
         new TrainSource<DynTrain>(model, "east", () -> new DynTrain(model, "regional", emu))
-                .entry(eIn, 100, Direction.BACKWARD).arrivalTimes(60.0)
+                .entry(net.eastIn, 100, Direction.BACKWARD).arrivalTimes(60.0)
                 .onExit(t -> {
                     TrainDynamics.getInstance().addTrain(t);
                     model.dispatcher().setPriority(t, 0, Double.NaN);
                 })
-                .connect(new TrainMoveTo<DynTrain>(model, "to W").target(wOut)).connect(out);
+                .connect(new TrainMoveTo<DynTrain>(model, "to W").target(net.westOut)).connect(out);
         sim.scheduleCyclic(0.0, 1.0, () -> {
             TrainDynamics.getInstance().calculateSpeeds(sim.time());
             for (Train t : model.trains()) {
@@ -118,7 +105,7 @@ class DispatchingOrderTest {
         assertEquals(2, run.left.size(), run.left.toString());
         assertEquals(List.of("regional", "intercity"), run.left);
         // The intercity reaches the line while the regional is on it: it waits at the line's west end.
-        assertEquals("line 0 m", run.waitedOn.get("intercity"), run.waitedOn.toString());
+        assertEquals("L1 0 m", run.waitedOn.get("intercity"), run.waitedOn.toString());
         assertTrue(!run.waitedOn.containsKey("regional"), run.waitedOn.toString());
     }
 
@@ -131,7 +118,7 @@ class DispatchingOrderTest {
         assertEquals(List.of("intercity", "regional"), run.left);
         // The regional stands in the loop, its head at the loop's west turnout (the line's east end), until the
         // intercity has come off the line; the intercity never waits.
-        assertEquals("line 4000 m", run.waitedOn.get("regional"), run.waitedOn.toString());
+        assertEquals("L1 4000 m", run.waitedOn.get("regional"), run.waitedOn.toString());
         assertTrue(run.waitedS.get("regional") > 60.0, run.waitedS.toString());
         assertTrue(!run.waitedOn.containsKey("intercity"), run.waitedOn.toString());
     }

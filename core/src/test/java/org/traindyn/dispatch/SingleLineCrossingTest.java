@@ -23,8 +23,6 @@ import org.traindyn.io.TrainCatalogue;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Direction;
 import org.traindyn.network.RailwayNetwork;
-import org.traindyn.network.RailwayTrack;
-import org.traindyn.network.ShapePolyLine;
 
 /**
  * The single line of a new user: one passing loop (two tracks between two turnouts), no signals, no routes given,
@@ -46,19 +44,8 @@ class SingleLineCrossingTest {
     static Run run(DispatchingRules rules) {
         Run run = new Run();
         Simulation sim = new Simulation(1);
-        RailwayNetwork net = new RailwayNetwork();
-        RailwayTrack wIn = net.addTrack("W in", ShapePolyLine.of(0, 0, 500, 0));
-        RailwayTrack wOut = net.addTrack("W out", ShapePolyLine.of(0, -20, 500, 0));
-        RailwayTrack l1 = net.addTrack("L1", ShapePolyLine.of(500, 0, 4500, 0));
-        RailwayTrack la = net.addTrack("LA", ShapePolyLine.of(4500, 0, 5500, 0));
-        RailwayTrack lb = net.addTrack("LB", ShapePolyLine.of(4500, 0, 4600, 30, 5400, 30, 5500, 0));
-        RailwayTrack l2 = net.addTrack("L2", ShapePolyLine.of(5500, 0, 9500, 0));
-        RailwayTrack eOut = net.addTrack("E out", ShapePolyLine.of(9500, 0, 10_000, 0));
-        RailwayTrack eIn = net.addTrack("E in", ShapePolyLine.of(9500, 0, 10_000, -20));
-        net.addTurnout("W throat", l1.start(), wIn.end(), wOut.end());
-        net.addTurnout("loop W", l1.end(), la.start(), lb.start());
-        net.addTurnout("loop E", l2.start(), la.end(), lb.end());
-        net.addTurnout("E throat", l2.end(), eOut.start(), eIn.start());
+        OneLoopLine line = new OneLoopLine(500, 4000);
+        RailwayNetwork net = line.net;
         RailModel model = RailModel.create(sim, net);
         model.dispatcher().setRules(rules);
         model.onDeadlock(d -> {
@@ -72,13 +59,13 @@ class SingleLineCrossingTest {
         });
         int[] n = {0, 0};
         new TrainSource<DynTrain>(model, "from W", () -> new DynTrain(model, "eb" + n[0]++, emu))
-                .entry(wIn, 400, Direction.FORWARD).interarrival(600).maxArrivals(3)
+                .entry(line.westIn, 400, Direction.FORWARD).interarrival(600).maxArrivals(3)
                 .onExit(t -> TrainDynamics.getInstance().addTrain(t))
-                .connect(new TrainMoveTo<DynTrain>(model, "to E").target(eOut)).connect(out);
+                .connect(new TrainMoveTo<DynTrain>(model, "to E").target(line.eastOut)).connect(out);
         new TrainSource<DynTrain>(model, "from E", () -> new DynTrain(model, "wb" + n[1]++, emu))
-                .entry(eIn, 100, Direction.BACKWARD).interarrival(600).maxArrivals(3)
+                .entry(line.eastIn, 100, Direction.BACKWARD).interarrival(600).maxArrivals(3)
                 .onExit(t -> TrainDynamics.getInstance().addTrain(t))
-                .connect(new TrainMoveTo<DynTrain>(model, "to W").target(wOut)).connect(out);
+                .connect(new TrainMoveTo<DynTrain>(model, "to W").target(line.westOut)).connect(out);
         sim.scheduleCyclic(0.0, 1.0, () -> {
             TrainDynamics.getInstance().calculateSpeeds(sim.time());
             for (Train t : model.trains()) {
