@@ -13,6 +13,7 @@ import org.traindyn.network.RailwaySwitch;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.ShapePolyLine;
 import org.traindyn.network.TrackEndpoint;
+import org.traindyn.network.TrackUse;
 import org.traindyn.operations.Infrastructure;
 import org.traindyn.operations.Platform;
 import org.traindyn.operations.Station;
@@ -24,8 +25,8 @@ import org.traindyn.units.Speed;
 /**
  * Our network format, {@code "format": "traindyn-network/1"} (docs/formats.md, "Network file"; JSON Schema
  * {@code traindyn-network-1.schema.json} beside this class): tracks as polylines with their own speed
- * limit and the features the paper registers in code, switches with their legs, signals, and stations with
- * platforms. Reading builds the objects a Java model builds with {@link RailwayNetwork}'s methods, in the
+ * limit, the trains it is meant for at a passing place and the features the paper registers in code, switches
+ * with their legs, signals, and stations with platforms. Reading builds the objects a Java model builds with {@link RailwayNetwork}'s methods, in the
  * order of the file. Unknown fields are refused; every error names the file, the field and the reason.
  */
 public final class NetworkJson {
@@ -66,7 +67,7 @@ public final class NetworkJson {
         List<Node> featureNodes = new ArrayList<>();
         Set<String> trackIds = new HashSet<>();
         for (Node t : trackNodes) {
-            t.object().allowOnly("id", "points", "speedLimitKmh", "features");
+            t.object().allowOnly("id", "points", "speedLimitKmh", "use", "features");
             String id = id(t.get("id"));
             if (!trackIds.add(id)) {
                 throw t.get("id").error("track \"%s\" is given twice", id);
@@ -80,6 +81,9 @@ public final class NetworkJson {
                     ? new RailwayTrack(id, shape, Speed.ofKmh(t.get("speedLimitKmh").within(PhysicalRange.SPEED_LIMIT_KMH)))
                     : new RailwayTrack(id, shape);
             net.addTrack(track);
+            if (t.has("use")) {
+                net.setPreferredUse(track, use(t.get("use"), id));
+            }
             featureNodes.add(t.opt("features"));
         }
         if (root.has("switches")) {
@@ -193,6 +197,21 @@ public final class NetworkJson {
                     track.length(), track.length());
         }
         return d;
+    }
+
+    /** Which trains a track of a passing place is meant for, when dispatching chooses among its tracks. */
+    private static TrackUse use(Node n, String trackId) {
+        String u = n.text();
+        switch (u) {
+            case "through":
+                return TrackUse.THROUGH;
+            case "stopping":
+                return TrackUse.STOPPING;
+            default:
+                throw n.error("track \"%s\": expected \"through\" (the main track, for trains running through) or"
+                        + " \"stopping\" (a platform track, taken last by trains running through), found \"%s\"",
+                        trackId, u);
+        }
     }
 
     static Direction direction(Node n) {

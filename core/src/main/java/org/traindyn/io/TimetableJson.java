@@ -35,9 +35,9 @@ import org.traindyn.physics.TractiveEffort;
  * Our timetable format, {@code "format": "traindyn-timetable/1"} (docs/formats.md, "Timetable file"; JSON Schema
  * {@code traindyn-timetable-1.schema.json} beside this class), read against the network it runs on: train
  * types with their train files (any format {@link DataFiles#readTrain} reads, relative to the timetable's
- * directory) and performance factors, perturbations, and per train its entry, its path of stops and passes
- * with planned times and minimum dwells, and its exit. Each train's way is found here, so that a path that
- * cannot be run (a platform off its way, a train too long for a platform, times out of order) is refused
+ * directory), performance factors and priorities, perturbations, and per train its priority, its entry, its path
+ * of stops and passes with planned times and minimum dwells, and its exit. Each train's way is found here, so that
+ * a path that cannot be run (a platform off its way, a train too long for a platform, times out of order) is refused
  * before any run, with the file, the field and the reason.
  */
 public final class TimetableJson {
@@ -92,14 +92,16 @@ public final class TimetableJson {
         Map<String, Type> types = new HashMap<>();
         if (root.has("trainTypes")) {
             for (Node t : root.get("trainTypes").elements(0, MAX_TRAINS)) {
-                t.object().allowOnly("id", "trainFile", "performanceFactor", "description");
+                t.object().allowOnly("id", "trainFile", "performanceFactor", "priority", "description");
                 String id = t.get("id").text();
                 if (types.containsKey(id)) {
                     throw t.get("id").error("train type \"%s\" is given twice", id);
                 }
                 double factor = t.has("performanceFactor") ? t.get("performanceFactor").within(PERFORMANCE) : 1.0;
+                int priority = t.has("priority") ? priority(t.get("priority")) : 0;
                 TrainCharacteristics tc = trainFile(t.get("trainFile"), dir);
-                types.put(id, new Type(id, factor == 1.0 ? tc : t.get("performanceFactor").build(() -> scaled(tc, factor))));
+                types.put(id, new Type(id, factor == 1.0 ? tc : t.get("performanceFactor").build(() -> scaled(tc, factor)),
+                        priority));
             }
         }
         Perturbation entry = null;
@@ -146,15 +148,22 @@ public final class TimetableJson {
         return Double.isNaN(t.plannedExitS()) ? latest : Math.max(latest, t.plannedExitS());
     }
 
-    /** A train type: its characteristics with the performance factor applied. */
+    /** A train type: its characteristics with the performance factor applied, and its trains' priority. */
     private static final class Type {
         final String id;
         final TrainCharacteristics characteristics;
+        final int priority;
 
-        Type(String id, TrainCharacteristics characteristics) {
+        Type(String id, TrainCharacteristics characteristics, int priority) {
             this.id = id;
             this.characteristics = characteristics;
+            this.priority = priority;
         }
+    }
+
+    /** A priority: a whole number, higher goes first when dispatching orders trains by priorities. */
+    private static int priority(Node n) {
+        return (int) integer(n, TimetableTrain.MIN_PRIORITY, TimetableTrain.MAX_PRIORITY);
     }
 
     private static TrainCharacteristics trainFile(Node n, Path dir) {
@@ -259,13 +268,14 @@ public final class TimetableJson {
 
     private static TimetableTrain train(Node t, Map<String, Type> types, Map<String, TrainCharacteristics> files,
                                         Path base, Infrastructure infra) {
-        t.object().allowOnly("id", "type", "trainFile", "entry", "path", "exit", "description");
+        t.object().allowOnly("id", "type", "trainFile", "priority", "entry", "path", "exit", "description");
         String id = t.get("id").text();
         if (id.isBlank()) {
             throw t.get("id").error("must not be blank");
         }
         String typeId;
         TrainCharacteristics tc;
+        int typePriority = 0;
         if (t.has("type") == t.has("trainFile")) {
             throw t.error("give the train either a type (one of trainTypes) or its own trainFile, not %s",
                     t.has("type") ? "both" : "neither");
@@ -277,6 +287,7 @@ public final class TimetableJson {
                 throw t.get("type").error("no train type \"%s\" in trainTypes", typeId);
             }
             tc = type.characteristics;
+            typePriority = type.priority;
         } else {
             typeId = t.get("trainFile").text();
             TrainCharacteristics known = files.get(typeId);
@@ -312,6 +323,7 @@ public final class TimetableJson {
             throw en.error("train \"%s\" (%.1f m long) does not fit on track \"%s\" behind its entry: only %.1f m of the"
                     + " track lie behind it", id, tc.lengthM(), entry.track().id(), behind);
         }
+        int priority = t.has("priority") ? priority(t.get("priority")) : typePriority;
         double speed = en.has("speedKmh") ? en.get("speedKmh").within(PhysicalRange.of("km/h", 0.0, 600.0)) / 3.6 : 0.0;
         double entryS = time(en.get("time"));
         double entryDelay = en.has("delayS") ? en.get("delayS").within(PhysicalRange.DWELL_S) : 0.0;
@@ -429,7 +441,7 @@ public final class TimetableJson {
         TrainCharacteristics characteristics = tc;
         String type = typeId;
         return t.build(() -> new TimetableTrain(id, type, characteristics, e, speed, entryS, entryDelay, points, exitTrack,
-                plannedExit, legs));
+                plannedExit, legs).withPriority(priority));
     }
 
     private static void checkOrder(Node n, double time, double previous, String previousWhat) {

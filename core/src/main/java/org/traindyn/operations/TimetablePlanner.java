@@ -167,7 +167,7 @@ public final class TimetablePlanner {
         plans.add(new Plan(t.id(), fastest, planned));
         return new TimetableTrain(t.id(), t.type(), t.characteristics(), t.entry(), t.entrySpeedMps(),
                 t.plannedEntryS(), t.extraEntryDelayS(), out, t.exit(), t.plannedExitS(), t.legs(), t.entryBody(),
-                t.traction());
+                t.traction()).withPriority(t.priority());
     }
 
     @Override

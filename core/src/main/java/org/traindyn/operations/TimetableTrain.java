@@ -3,6 +3,7 @@ package org.traindyn.operations;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
 import org.traindyn.TrainCharacteristics;
 import org.traindyn.network.RailwayTrack;
@@ -11,9 +12,15 @@ import org.traindyn.network.TrackPosition;
 /**
  * A train of a timetable: its id and type, the characteristics it runs with, where and when it enters,
  * its path of stops and passes, where it leaves the network, and the tracks it runs on to each stop
- * (found when the timetable is read, so that a path that cannot be run is refused before any run). Immutable.
+ * (found when the timetable is read, so that a path that cannot be run is refused before any run), and its priority,
+ * which dispatching by priorities orders trains by. Immutable; {@link #withPriority} copies.
  */
 public final class TimetableTrain {
+
+    /** The lowest priority a train may have. */
+    public static final int MIN_PRIORITY = -1000;
+    /** The highest priority a train may have. */
+    public static final int MAX_PRIORITY = 1000;
 
     private final String id;
     private final String type;
@@ -28,6 +35,7 @@ public final class TimetableTrain {
     private final List<List<RailwayTrack>> legs;
     private final List<RailwayTrack> entryBody;
     private final TractionModes traction;
+    private final int priority;
 
     /**
      * Creates a timetabled train (its legs found by the reader).
@@ -107,6 +115,45 @@ public final class TimetableTrain {
             throw new IllegalArgumentException("train '" + id + "': one leg per stop and one for the exit, found "
                     + this.legs.size());
         }
+        this.priority = 0;
+    }
+
+    private TimetableTrain(TimetableTrain t, int priority) {
+        this.id = t.id;
+        this.type = t.type;
+        this.characteristics = t.characteristics;
+        this.entry = t.entry;
+        this.entrySpeedMps = t.entrySpeedMps;
+        this.plannedEntryS = t.plannedEntryS;
+        this.extraEntryDelayS = t.extraEntryDelayS;
+        this.points = t.points;
+        this.exit = t.exit;
+        this.plannedExitS = t.plannedExitS;
+        this.legs = t.legs;
+        this.entryBody = t.entryBody;
+        this.traction = t.traction;
+        this.priority = priority;
+    }
+
+    /**
+     * The same train with another priority.
+     *
+     * @param priority its priority when dispatching orders trains by priorities: higher goes first, 0 by default;
+     *     {@value #MIN_PRIORITY} to {@value #MAX_PRIORITY}
+     * @return the copy
+     * @throws IllegalArgumentException for a priority out of that range
+     */
+    public TimetableTrain withPriority(int priority) {
+        if (priority < MIN_PRIORITY || priority > MAX_PRIORITY) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "%s: a priority must lie between %d and %d, was %d", this, MIN_PRIORITY, MAX_PRIORITY, priority));
+        }
+        return priority == this.priority ? this : new TimetableTrain(this, priority);
+    }
+
+    /** @return its priority when dispatching orders trains by priorities, higher first (0 unless set) */
+    public int priority() {
+        return priority;
     }
 
     /** @return the id */
