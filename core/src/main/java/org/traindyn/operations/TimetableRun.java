@@ -333,16 +333,20 @@ final class TimetableRun {
             TrainBlock<DynTrain> head = null;
             TrainBlock<DynTrain> tail = null;
             int leg = 0;
+            boolean passes = false;
             for (int i = 0; i < pts.size(); i++) {
                 TimetablePoint p = pts.get(i);
                 if (!p.stops()) {
+                    passes = true;
                     continue;
                 }
                 int pointIndex = i;
                 boolean last = i == pts.size() - 1 && spec.exit() == null;
                 TrainMoveTo<DynTrain> move = new TrainMoveTo<DynTrain>(model, spec.id() + " to " + p.station().id())
-                        .target(p.platform().track(), p.stopOffsetM()).route(spec.legs().get(leg))
+                        .target(p.platform().track(), p.stopOffsetM())
                         .onEnter(t -> moveStarting()).onArrival(t -> arrived(pointIndex, last));
+                way(move, leg, passes);
+                passes = false;
                 leg++;
                 tail = link(head == null ? null : tail, move);
                 head = head == null ? move : head;
@@ -355,11 +359,23 @@ final class TimetableRun {
                 tail = link(tail, dwell);
             }
             TrainMoveTo<DynTrain> out = new TrainMoveTo<DynTrain>(model, spec.id() + " to the exit")
-                    .target(spec.exit()).route(spec.legs().get(leg)).finish(TrainMoveTo.Finish.DO_NOT_STOP)
+                    .target(spec.exit()).finish(TrainMoveTo.Finish.DO_NOT_STOP)
                     .onEnter(t -> moveStarting()).onArrival(t -> exited());
+            way(out, leg, passes);
             link(head == null ? null : tail, out);
             out.connect(dispose);
             return head == null ? out : head;
+        }
+
+        /**
+         * The way of a move: with passes on it, the tracks found when the timetable was read (the passes' platforms
+         * are on them); without, found as the move begins (the same tracks), so that dispatching may give the train
+         * another track of a passing place on the way, one free or meant for trains running through.
+         */
+        private void way(TrainMoveTo<DynTrain> move, int leg, boolean passes) {
+            if (passes) {
+                move.route(spec.legs().get(leg));
+            }
         }
 
         private TrainBlock<DynTrain> link(TrainBlock<DynTrain> previous, TrainBlock<DynTrain> block) {
