@@ -24,6 +24,7 @@ import org.traindyn.blocks.TrainMoveTo;
 import org.traindyn.blocks.TrainSource;
 import org.traindyn.dispatch.DeadlockException;
 import org.traindyn.dispatch.DispatchedTrain;
+import org.traindyn.dispatch.DispatchingRules;
 import org.traindyn.host.TrainCannotObeyException;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.Direction;
@@ -35,7 +36,8 @@ import org.traindyn.network.TrackRoute;
  * One run of a timetable: one {@link Simulation} with its own {@link RailModel} and {@link TrainDynamics},
  * trains fed to {@link TrainSource}s at their entry times and moved stop by stop with {@link TrainMoveTo}
  * and {@link TrainDelay} blocks, and the recorder that watches them at every calculation: events with
- * plan and actual, trajectory samples, and which trains each train waited for.
+ * plan and actual, trajectory samples, and which trains each train waited for. The run is dispatched by the rules
+ * given, each train with its priority and, as its planned time, that of the next point of its path ahead.
  */
 final class TimetableRun {
 
@@ -128,11 +130,13 @@ final class TimetableRun {
     private int finished;
     private long ticks;
 
-    private TimetableRun(Timetable timetable, long seed, boolean perturbed, boolean sampleTrajectories) {
+    private TimetableRun(Timetable timetable, DispatchingRules rules, long seed, boolean perturbed,
+                         boolean sampleTrajectories) {
         this.timetable = timetable;
         this.sampleTrajectories = sampleTrajectories;
         this.sim = new Simulation(seed);
         this.model = RailModel.create(sim, timetable.infrastructure().network());
+        model.dispatcher().setRules(rules);
         this.dynamics = sim.callAsCurrent(TrainDynamics::getInstance);
         timetable.infrastructure().registerTrackFeatures(dynamics);
         model.onDeadlock(d -> {
@@ -208,7 +212,7 @@ final class TimetableRun {
     }
 
     /**
-     * Runs a timetable once.
+     * Runs a timetable once, first come, first served.
      *
      * @param timetable the timetable
      * @param seed the replication's seed (its perturbations and its simulation's random)
@@ -217,7 +221,22 @@ final class TimetableRun {
      * @return what happened
      */
     static Outcome run(Timetable timetable, long seed, boolean perturbed, boolean sampleTrajectories) {
-        TimetableRun r = new TimetableRun(timetable, seed, perturbed, sampleTrajectories);
+        return run(timetable, DispatchingRules.firstComeFirstServed(), seed, perturbed, sampleTrajectories);
+    }
+
+    /**
+     * Runs a timetable once.
+     *
+     * @param timetable the timetable
+     * @param rules the dispatching rules
+     * @param seed the replication's seed (its perturbations and its simulation's random)
+     * @param perturbed false to run it as planned, without any primary delay
+     * @param sampleTrajectories whether to keep trajectory samples
+     * @return what happened
+     */
+    static Outcome run(Timetable timetable, DispatchingRules rules, long seed, boolean perturbed,
+                       boolean sampleTrajectories) {
+        TimetableRun r = new TimetableRun(timetable, rules, seed, perturbed, sampleTrajectories);
         return r.go();
     }
 
@@ -307,6 +326,8 @@ final class TimetableRun {
         double arrivalS;
         // the traction mode driven with, for a train with several
         String tractionMode;
+        // the planned time dispatching was told last (NaN: not yet)
+        double toldPlannedS = Double.NaN;
 
         Runner(RawTrain raw) {
             this.raw = raw;
@@ -326,6 +347,34 @@ final class TimetableRun {
             base = 0.0;
             mark = train.getRouteDistance();
             record(0);
+            tellDispatching();
+        }
+
+        /**
+         * Tells dispatching the train's priority and its planned time at the next point of its path ahead (a pass,
+         * the stop its move runs to, or its exit: where not planned, its departure from its last point), which
+         * orders trains of equal priority by the timetable.
+         */
+        void tellDispatching() {
+            double planned = Double.NaN;
+            for (int e = next; e < raw.events.size(); e++) {
+                RawEvent ev = raw.events.get(e);
+                if (ev.kind == TimetableEvent.Kind.PASS || ev.kind == TimetableEvent.Kind.ARRIVAL) {
+                    planned = ev.plannedS;
+                    break;
+                }
+                if (ev.kind == TimetableEvent.Kind.EXIT) {
+                    planned = ev.plannedS;
+                    for (int b = e - 1; Double.isNaN(planned) && b >= 0; b--) {
+                        planned = raw.events.get(b).plannedS;
+                    }
+                    break;
+                }
+            }
+            if (planned != toldPlannedS) {
+                toldPlannedS = planned;
+                model.dispatcher().setPriority(train, spec.priority(), planned);
+            }
         }
 
         TrainBlock<DynTrain> firstBlock() {
@@ -400,6 +449,7 @@ final class TimetableRun {
                 moveStartS = sim.time();
                 standingJ = pendingBase;
             }
+            tellDispatching();
         }
 
         /** The head's distance since the entry, m, continuous over the moves. */
@@ -466,6 +516,7 @@ final class TimetableRun {
                         ev.speedMps = speedAt(lastT, lastV, t, v, ev.actualS);
                         next = (int) p[1] + 1;
                         passes.remove(i);
+                        tellDispatching();
                     } else {
                         i++;
                     }

@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Objects;
 import java.util.TreeMap;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
@@ -13,13 +14,15 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntConsumer;
+import org.traindyn.dispatch.DispatchingRules;
 
 /**
  * Runs a timetable: one replication per seed, each in a simulation of its own (its own clock, random,
  * {@code RailModel} and {@code TrainDynamics}), so that replications can run in parallel threads and the
  * same seed gives the same result. Before any replication every train is run once alone and as planned;
  * its unhindered running times are what splits each delay into its primary part (what the train's own
- * perturbations cause) and the part caught from other trains.
+ * perturbations cause) and the part caught from other trains. The replications are dispatched by the rules of
+ * {@link #withDispatching} (first come, first served unless given); the runs alone keep the default. Immutable.
  */
 public final class TimetableSimulation {
 
@@ -28,10 +31,13 @@ public final class TimetableSimulation {
 
     private final Timetable timetable;
     /** Per train (by index): the actual time of each event when run alone and as planned, model time s. */
-    private final List<double[]> alone = new ArrayList<>();
+    private final List<double[]> alone;
+    private final DispatchingRules dispatching;
 
     private TimetableSimulation(Timetable timetable) {
         this.timetable = timetable;
+        this.alone = new ArrayList<>();
+        this.dispatching = DispatchingRules.firstComeFirstServed();
         Map<String, double[]> bySignature = new HashMap<>();
         for (TimetableTrain t : timetable.trains()) {
             // Trains of one type on one path run alike, whenever they run.
@@ -43,6 +49,12 @@ public final class TimetableSimulation {
             }
             alone.add(known);
         }
+    }
+
+    private TimetableSimulation(TimetableSimulation base, DispatchingRules dispatching) {
+        this.timetable = base.timetable;
+        this.alone = base.alone;
+        this.dispatching = dispatching;
     }
 
     /**
@@ -59,6 +71,24 @@ public final class TimetableSimulation {
     /** @return the timetable */
     public Timetable timetable() {
         return timetable;
+    }
+
+    /**
+     * The same simulation with other dispatching rules: how trains wanting the same single line are ordered (by
+     * priorities: the trains' {@link TimetableTrain#priority()}, then their planned times), or route reservation
+     * alone. The runs alone are not run again.
+     *
+     * @param rules the rules of every replication
+     * @return the copy
+     */
+    public TimetableSimulation withDispatching(DispatchingRules rules) {
+        Objects.requireNonNull(rules, "rules");
+        return rules.equals(dispatching) ? this : new TimetableSimulation(this, rules);
+    }
+
+    /** @return the dispatching rules of the replications */
+    public DispatchingRules dispatching() {
+        return dispatching;
     }
 
     private String signature(TimetableTrain t) {
@@ -118,7 +148,7 @@ public final class TimetableSimulation {
      */
     public Replication run(long seed, boolean perturbed, boolean sampleTrajectories) {
         long t0 = System.nanoTime();
-        TimetableRun.Outcome o = TimetableRun.run(timetable, seed, perturbed, sampleTrajectories);
+        TimetableRun.Outcome o = TimetableRun.run(timetable, dispatching, seed, perturbed, sampleTrajectories);
         List<TrainLog> logs = new ArrayList<>();
         for (int i = 0; i < o.trains.size(); i++) {
             logs.add(log(i, o.trains.get(i)));
