@@ -693,6 +693,11 @@ public class Train implements DispatchedTrain {
         }
 
         @Override
+        public double cruiseSpeedMps() {
+            return Math.min(moveCruiseMps, maxSpeedMps());
+        }
+
+        @Override
         public boolean runsOn() {
             return onArrival != null && !stopsAtTarget;
         }

@@ -19,7 +19,10 @@ public final class DispatchingRules {
         FIRST_COME_FIRST_SERVED,
         /**
          * The train of higher priority gets it first, between equal priorities the one planned earlier, if it comes
-         * within the hold time; otherwise first come, first served.
+         * within the hold time; otherwise first come, first served. So a train coming behind in the same direction
+         * that comes first by this order passes another at the passing place where that one stands (or is about to
+         * stand, fitting there): that one is held there, if the train behind can take another of the place's tracks
+         * and no train comes the other way towards the place or over the line beyond it.
          */
         PRIORITIES
     }

@@ -10,6 +10,7 @@ import java.util.Optional;
 import java.util.Set;
 import org.traindyn.network.Direction;
 import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.RailwaySwitch;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.TrackEndpoint;
 import org.traindyn.network.TrackRoute;
@@ -21,8 +22,9 @@ import org.traindyn.network.TrackUse;
  * of a passing place, a terminal track, its target), locked for it and its followers and closed to trains of the
  * other direction; at a passing place it is given a track that is free in its direction and that it fits, the
  * preferred one for its use; the last free track of a place is kept for the other direction while a train of that
- * direction heads there; and trains wanting the same single line at once are ordered by the rules. One per
- * simulation; not thread-safe.
+ * direction heads there; and trains wanting the same single line at once are ordered by the rules, under priorities
+ * a train of higher order coming behind passing another at the place where that one stands. One per simulation; not
+ * thread-safe.
  */
 final class Disposition {
 
@@ -711,11 +713,20 @@ final class Disposition {
                 indexA = n;
             }
         }
+        LineLayout.Section standsOn = priorities ? placeToStand(a, run) : null;
         for (int n = 0; n < trains.size(); n++) {
             DispatchedTrain t = trains.get(n);
             MovementAuthority u = t.getMovementAuthority();
             if (u == null || u == a || !u.isOnNetwork()) {
                 continue;
+            }
+            if (standsOn != null && overtakes(a, run, standsOn, u, now)) {
+                refusedBy.clear();
+                refusedBy.add(t);
+                refusal = String.format(Locale.ROOT, "%s, kept for %s, which %s and passes it at %s",
+                        describe(run, null), t, priority(t) != priority(a.train()) ? "has priority"
+                                : "is planned first", standsOn.name());
+                return false;
             }
             TrackRoute r = u.running().route();
             double head = u.running().headAt(now);
@@ -764,6 +775,171 @@ final class Disposition {
             return false;
         }
         return true;
+    }
+
+    /**
+     * The track of a passing place a train stands on, or will stand on if it is refused the run: the one its locks
+     * end on, just before the run's single line, if it fits there, up to the last signal for its way; else null.
+     */
+    private LineLayout.Section placeToStand(MovementAuthority a, Run run) {
+        TrackRoute route = run.route;
+        if (run.fromM <= EPS_M) {
+            return null;
+        }
+        int last = route.legIndexAt(Math.max(0.0, run.fromM - EPS_M));
+        LineLayout.Section x = layout.sectionOf(route.leg(last).track());
+        if (x.kind != LineLayout.Kind.PASSING || route.leg(last).endM() > run.fromM + EPS_M) {
+            return null;
+        }
+        int first = last;
+        while (first > 0 && layout.sectionOf(route.leg(first - 1).track()) == x) {
+            first--;
+        }
+        double usable = usableM(dispatcher.network(), route, first, last + 1);
+        return usable >= a.running().lengthM() - EPS_M ? x : null;
+    }
+
+    /**
+     * Under priorities: whether a train coming behind in the same direction is to pass the train at the passing
+     * place where that one stands (or will stand) before the run's single line. It does if its way runs through the
+     * place on another track (or it may still be given one, a free one: its route was found, and it holds none of
+     * the place yet), then on over that line the same way, it comes first by the order (higher priority, or equal
+     * and planned earlier), and at its cruise speed it gets to the line within the hold time.
+     */
+    private boolean overtakes(MovementAuthority a, Run run, LineLayout.Section standsOn, MovementAuthority u,
+                              double now) {
+        DispatchedTrain self = a.train();
+        DispatchedTrain other = u.train();
+        int pu = priority(other);
+        int pa = priority(self);
+        if (pu < pa || pu == pa && !(plannedS(other) < plannedS(self))) {
+            return false;
+        }
+        TrackRoute r = u.running().route();
+        double head = u.running().headAt(now);
+        double needed = u.running().neededUpToM();
+        int i = r.legIndexAt(Math.min(head, r.length()));
+        while (i < r.legCount() && r.leg(i).startM() < needed - EPS_M) {
+            LineLayout.Section s = layout.sectionOf(r.leg(i).track());
+            if (run.lines.contains(s)) {
+                // On the line already, or running onto it elsewhere: it does not pass the train at its place.
+                return false;
+            }
+            int j = i;
+            while (j < r.legCount() && layout.sectionOf(r.leg(j).track()) == s) {
+                j++;
+            }
+            if (s.kind == LineLayout.Kind.PASSING && i >= 1 && j < r.legCount()) {
+                TrackRoute.Leg before = r.leg(i - 1);
+                TrackRoute.Leg after = r.leg(j);
+                List<LineLayout.Section> alts = layout.alternatives(dispatcher.network(),
+                        before.track().endpoint(before.direction().exitEnd()),
+                        after.track().endpoint(after.direction().entryEnd()));
+                if (s == standsOn || alts.contains(standsOn)) {
+                    if (s == standsOn ? !mayTakeAnother(u, r, i, j, alts, standsOn)
+                            : taken(dispatcher.interlocking(), other, s, waysOn(r, i, j)) != Taken.FREE) {
+                        return false;
+                    }
+                    double gate = r.leg(j - 1).endM();
+                    if (meets(run, u, r, gate) <= 0) {
+                        return false;
+                    }
+                    double v = Math.max(1.0, Math.max(u.running().speedAt(now), u.running().cruiseSpeedMps()));
+                    return Math.max(0.0, gate - head) / v <= rules.holdS() && waitsAtMostFor(other, self)
+                            && !comesTheOtherWay(a, run, u, alts, standsOn);
+                }
+            }
+            i = j;
+        }
+        return false;
+    }
+
+    /**
+     * Whether a train other than these two comes the other way towards the place or over the run's single line: the
+     * train is then not held at the place (it would keep a track the other may need, and the line longer).
+     */
+    private boolean comesTheOtherWay(MovementAuthority a, Run run, MovementAuthority u, List<LineLayout.Section> alts,
+                                     LineLayout.Section standsOn) {
+        List<LineLayout.Section> place = new ArrayList<>(alts);
+        if (!place.contains(standsOn)) {
+            place.add(standsOn);
+        }
+        RailwayNetwork net = dispatcher.network();
+        RailwaySwitch entered = null;
+        for (TrackRoute.Leg leg : run.route.legs()) {
+            if (standsOn.tracks.contains(leg.track())) {
+                entered = net.switchAt(leg.track().endpoint(leg.direction().entryEnd())).orElse(null);
+                break;
+            }
+        }
+        double now = dispatcher.time();
+        List<? extends DispatchedTrain> trains = dispatcher.trains();
+        for (int n = 0; n < trains.size(); n++) {
+            MovementAuthority w = trains.get(n).getMovementAuthority();
+            if (w == null || w == a || w == u || !w.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = wayAhead(w);
+            double needed = r == w.running().route() ? w.running().neededUpToM() : r.length();
+            LineLayout.Section previous = null;
+            for (int i = r.legIndexAt(Math.min(w.running().headAt(now), r.length())); i < r.legCount(); i++) {
+                TrackRoute.Leg leg = r.leg(i);
+                if (leg.startM() >= needed - EPS_M) {
+                    break;
+                }
+                LineLayout.Section s = layout.sectionOf(leg.track());
+                int k = run.lines.indexOf(s);
+                if (k >= 0 && run.lineWays.get(k) != layout.signOf(leg.track()) * leg.direction().sign()) {
+                    return true;
+                }
+                if (s != previous && place.contains(s) && entered != null
+                        && net.switchAt(leg.track().endpoint(leg.direction().entryEnd())).orElse(null) != entered) {
+                    // It runs into the place from its other end.
+                    return true;
+                }
+                previous = s;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Whether a train standing for a route waits for nobody but another train (which is to clear its way), or does
+     * not stand waiting: a train held up by others does not come when its speed says.
+     */
+    private boolean waitsAtMostFor(DispatchedTrain t, DispatchedTrain other) {
+        if (!t.isWaitingForRoute() || t.getSpeedMps() > 0.0) {
+            return true;
+        }
+        Interlocking il = dispatcher.interlocking();
+        for (int i = 0, n = il.blockerCount(t); i < n; i++) {
+            if (il.blocker(t, i) != other) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * Whether a train whose way runs through a track of a place may still be given another: its route was found and
+     * runs on beyond the place, it holds nothing of the place yet, and another of its tracks nobody else holds.
+     */
+    private boolean mayTakeAnother(MovementAuthority u, TrackRoute r, int from, int to, List<LineLayout.Section> alts,
+                                   LineLayout.Section taken) {
+        if (!r.isFound() || r.endDistanceM() <= r.leg(to - 1).endM() + EPS_M) {
+            return false;
+        }
+        Interlocking il = dispatcher.interlocking();
+        double head = Math.min(u.running().headAt(dispatcher.time()), r.length());
+        double start = r.leg(from).startM();
+        if (il.lockedUpTo(u.train(), r, head) > start + EPS_M || il.reservedUpTo(u.train(), r, head) > start + EPS_M) {
+            return false;
+        }
+        List<LineLayout.Section> tracks = new ArrayList<>(alts);
+        if (!tracks.contains(taken)) {
+            tracks.add(taken);
+        }
+        return anotherFree(new PlaceOnRoute(tracks, taken, true), u.train());
     }
 
     /**

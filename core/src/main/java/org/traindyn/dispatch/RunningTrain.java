@@ -43,6 +43,9 @@ public interface RunningTrain {
     /** @return how far ahead of its head the train asks for its route, m: more than it needs to brake for it */
     double approachDistanceM();
 
+    /** @return the speed its present move runs at where nothing holds it back, m/s (line limits aside) */
+    double cruiseSpeedMps();
+
     /** @return true while a move that runs on past its target (without stopping there) is under way */
     boolean runsOn();
 
