@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import java.util.function.IntConsumer;
+import org.traindyn.dispatch.DispatchingRules;
 import org.traindyn.io.DataFormatException;
 import org.traindyn.io.DataFiles;
 import org.traindyn.io.OperationsOutput;
@@ -25,7 +26,9 @@ final class SimulateCommand {
     static final Set<String> FLAGS = Set.of("--help");
     /** The options that take a value. */
     static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--rolling-stock", "--replications", "--seed",
-            "--out", "--threads");
+            "--out", "--threads", "--dispatching", "--hold");
+    /** The names {@code --dispatching} takes. */
+    static final String RULES = "first-come-first-served, priorities or reservation-only";
     /** The most replications of one command: 10,000 days of the case study take hours already. */
     static final int MAX_REPLICATIONS = 10_000;
     /** The most threads. */
@@ -39,6 +42,8 @@ final class SimulateCommand {
     static void usage(PrintStream out) {
         out.println("usage: traindyn simulate --network FILE --timetable FILE [--rolling-stock DIR] [--replications N]");
         out.println("                         [--seed S] [--out DIR] [--threads T]");
+        out.println("                         [--dispatching first-come-first-served|priorities|reservation-only]");
+        out.println("                         [--hold SECONDS]");
         out.println("  --network FILE     network: TrainDyn network JSON (\"format\": \"traindyn-network/1\") or an OSRD");
         out.println("                     railjson 3.4 infrastructure, recognised from the content");
         out.println("  --timetable FILE   timetable: TrainDyn timetable JSON (\"format\": \"traindyn-timetable/1\"; its");
@@ -52,6 +57,13 @@ final class SimulateCommand {
         out.println("                     punctuality-trains.csv, propagation.csv, replications.csv, time-distance.svg");
         out.println("                     and delay-distribution.svg: all of them or none");
         out.println("  --threads T        parallel runs, 1 - " + MAX_THREADS + " (default: the number of processors)");
+        out.println("  --dispatching R    the order in which trains get single line: first-come-first-served (default),");
+        out.println("                     priorities (the timetable's priorities, higher first, then its planned times;");
+        out.println("                     a train of higher priority behind passes another at a passing place), or");
+        out.println("                     reservation-only (routes reserved as trains come, no direction locks)");
+        out.println("  --hold SECONDS     with priorities only: a train waits at most for one that comes to the single");
+        out.println("                     line within this time, >= 0 (default " + String.format(Locale.ROOT, "%.0f",
+                DispatchingRules.DEFAULT_HOLD_S) + ")");
         out.println("  --help             this text");
         out.println("Prints punctuality per station and per train and the delays passed on between trains. A run ended");
         out.println("stopped by a deadlock or by an error of the simulation (a collision it reports) is reported, counted");
@@ -89,13 +101,14 @@ final class SimulateCommand {
         if (rollingStock != null && !Files.isDirectory(rollingStock)) {
             throw new UsageException("--rolling-stock " + stockDir + " is not a directory");
         }
+        DispatchingRules rules = dispatching(args.optional("--dispatching"), args.optional("--hold"));
         args.rejectUnused();
 
         Infrastructure infra = DataFiles.readInfrastructure(networkFile);
         Timetable timetable = DataFiles.readTimetable(timetableFile, infra, rollingStock);
         TimetableSimulation simulation;
         try {
-            simulation = TimetableSimulation.of(timetable);
+            simulation = TimetableSimulation.of(timetable).withDispatching(rules);
         } catch (IllegalStateException | IllegalArgumentException e) {
             throw new DataFormatException(timetableFile, "trains", e.getMessage(), e);
         }
@@ -115,7 +128,7 @@ final class SimulateCommand {
         if (outDir != null) {
             OperationsOutput.write(Paths.get(outDir), timetable, runs, stats);
         }
-        out.print(OperationsOutput.summary(timetable, runs, stats));
+        out.print(OperationsOutput.summary(timetable, runs, stats, rules));
         double each = 0.0;
         for (Replication r : runs) {
             each += r.runTimeS();
@@ -126,6 +139,44 @@ final class SimulateCommand {
             out.println("wrote " + outDir + ": " + String.join(", ", OperationsOutput.FILES));
         }
         return runs.stream().allMatch(Replication::complete) ? 0 : 1;
+    }
+
+    /**
+     * The dispatching rules of {@code --dispatching} and {@code --hold}.
+     *
+     * @param name the value of {@code --dispatching}, or null (first come, first served)
+     * @param hold the value of {@code --hold}, or null (the default hold time)
+     * @return the rules
+     * @throws UsageException for an unknown name, a hold time that is no finite number of seconds &gt;= 0, or a hold
+     *     time without {@code --dispatching priorities}
+     */
+    static DispatchingRules dispatching(String name, String hold) {
+        DispatchingRules rules = DispatchingRules.firstComeFirstServed();
+        if (name != null) {
+            try {
+                rules = DispatchingRules.named(name.trim());
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("--dispatching must be " + RULES + ", was '" + Arguments.abbreviated(name) + "'");
+            }
+        }
+        if (hold == null) {
+            return rules;
+        }
+        if (!rules.dispatches() || rules.order() != DispatchingRules.Order.PRIORITIES) {
+            throw new UsageException("--hold goes with --dispatching priorities only (the dispatching is "
+                    + rules.name() + ")");
+        }
+        double s;
+        try {
+            s = Double.parseDouble(hold.trim());
+        } catch (NumberFormatException e) {
+            throw new UsageException("--hold must be a number of seconds, was '" + Arguments.abbreviated(hold) + "'");
+        }
+        if (!(s >= 0.0) || Double.isInfinite(s)) {
+            throw new UsageException(String.format(Locale.ROOT, "--hold must be a finite number of seconds >= 0, was %s",
+                    s));
+        }
+        return rules.withHoldS(s);
     }
 
     /** A progress line on stderr for runs that take a while, at most every two seconds. */

@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.traindyn.dispatch.DispatchingRules;
 import org.traindyn.operations.Punctuality;
 import org.traindyn.operations.Replication;
 import org.traindyn.operations.Timetable;
@@ -310,7 +311,8 @@ public final class OperationsOutput {
     }
 
     /**
-     * The console summary: punctuality per station and per train, and the delays passed on between trains.
+     * The console summary of replications dispatched first come, first served: see
+     * {@link #summary(Timetable, List, Punctuality, DispatchingRules)}.
      *
      * @param timetable the timetable
      * @param replications the replications
@@ -318,11 +320,33 @@ public final class OperationsOutput {
      * @return lines of text
      */
     public static String summary(Timetable timetable, List<Replication> replications, Punctuality p) {
+        return summary(timetable, replications, p, DispatchingRules.firstComeFirstServed());
+    }
+
+    /**
+     * The console summary: the dispatching rule in force, punctuality per station and per train, and the delays
+     * passed on between trains.
+     *
+     * @param timetable the timetable
+     * @param replications the replications
+     * @param p their statistics
+     * @param rules the dispatching rules they ran with
+     * @return lines of text
+     */
+    public static String summary(Timetable timetable, List<Replication> replications, Punctuality p,
+                                 DispatchingRules rules) {
         StringBuilder b = new StringBuilder();
         Replication first = replications.get(0);
         b.append(String.format(Locale.ROOT, "timetable \"%s\" on \"%s\": %d trains, %d replication%s (seeds %d to %d)%n",
                 timetable.name(), timetable.infrastructure().name(), timetable.trains().size(), replications.size(),
                 replications.size() == 1 ? "" : "s", first.seed(), replications.get(replications.size() - 1).seed()));
+        b.append("dispatching: ").append(rules.name());
+        if (rules.dispatches() && rules.order() == DispatchingRules.Order.PRIORITIES) {
+            double h = rules.holdS();
+            b.append(", hold ").append(h == Math.rint(h) && Math.abs(h) < 1e15 ? String.format(Locale.ROOT, "%.0f", h)
+                    : String.valueOf(h)).append(" s");
+        }
+        b.append('\n');
         int stopped = 0;
         int deadlocks = 0;
         int cannotObey = 0;

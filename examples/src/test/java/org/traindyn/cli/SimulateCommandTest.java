@@ -60,9 +60,73 @@ class SimulateCommandTest {
     void helpListsTheOptions() {
         String[] h = run("simulate", "--help");
         assertEquals("0", h[0]);
-        for (String o : new String[] {"--network", "--timetable", "--replications", "--seed", "--out", "--threads"}) {
+        for (String o : new String[] {"--network", "--timetable", "--replications", "--seed", "--out", "--threads",
+            "--dispatching first-come-first-served|priorities|reservation-only", "--hold SECONDS"}) {
             assertTrue(h[1].contains(o), o);
         }
         assertTrue(run("--help")[1].contains("simulate"));
+    }
+
+    /** The arrival at East of each train of the first replication, from events.csv: train id to actual time. */
+    static java.util.Map<String, String> arrivalsAtEast(Path out) throws IOException {
+        java.util.Map<String, String> m = new java.util.TreeMap<>();
+        for (String line : Files.readAllLines(out.resolve("events.csv"))) {
+            String[] f = line.split(",");
+            if (f.length > 8 && f[0].equals("1") && f[4].equals("arrival") && f[5].equals("East")) {
+                m.put(f[2], f[8]);
+            }
+        }
+        return m;
+    }
+
+    String[] overtaking(Path out, String... more) {
+        String[] base = {"simulate", "--network", "examples/data/passing-loop.network.json", "--timetable",
+            "examples/data/overtaking.timetable.json", "--out", out.toString()};
+        String[] all = new String[base.length + more.length];
+        System.arraycopy(base, 0, all, 0, base.length);
+        System.arraycopy(more, 0, all, base.length, more.length);
+        return run(all);
+    }
+
+    @Test
+    void theDispatchingRuleIsASettingAndTheSummaryNamesIt() throws IOException {
+        String[] fcfs = overtaking(tmp.resolve("fcfs"));
+        assertEquals("0", fcfs[0], fcfs[2]);
+        assertTrue(fcfs[1].contains("\ndispatching: first-come-first-served\n"), fcfs[1]);
+        String[] prio = overtaking(tmp.resolve("prio"), "--dispatching", "priorities");
+        assertEquals("0", prio[0], prio[2]);
+        assertTrue(prio[1].contains("\ndispatching: priorities, hold 300 s\n"), prio[1]);
+        String[] held = overtaking(tmp.resolve("held"), "--dispatching", "priorities", "--hold", "120");
+        assertEquals("0", held[0], held[2]);
+        assertTrue(held[1].contains("\ndispatching: priorities, hold 120 s\n"), held[1]);
+        String[] plain = overtaking(tmp.resolve("plain"), "--dispatching", "reservation-only");
+        assertEquals("0", plain[0], plain[2]);
+        assertTrue(plain[1].contains("\ndispatching: reservation-only\n"), plain[1]);
+        // By priorities the intercity overtakes the freight at the loop; otherwise it arrives after it.
+        java.util.Map<String, String> f = arrivalsAtEast(tmp.resolve("fcfs"));
+        java.util.Map<String, String> p = arrivalsAtEast(tmp.resolve("prio"));
+        java.util.Map<String, String> h = arrivalsAtEast(tmp.resolve("held"));
+        assertEquals(java.util.Map.of("F1", "6:22:27.5", "IC1", "6:26:50.8"), f);
+        assertEquals(java.util.Map.of("F1", "6:33:13", "IC1", "6:21:19.7"), p);
+        assertEquals(f, h, "held at most 120 s, the freight is not held for the intercity");
+    }
+
+    @Test
+    void aBadDispatchingRuleOrHoldTimeIsRefusedNamingTheOption() {
+        String[] unknown = run("simulate", "--network", "examples/data/passing-loop.network.json", "--timetable",
+                "examples/data/overtaking.timetable.json", "--dispatching", "fifo");
+        assertEquals("2", unknown[0]);
+        assertTrue(unknown[2].contains("--dispatching must be first-come-first-served, priorities or reservation-only,"
+                + " was 'fifo'"), unknown[2]);
+        String[] alone = run("simulate", "--network", "examples/data/passing-loop.network.json", "--timetable",
+                "examples/data/overtaking.timetable.json", "--hold", "60");
+        assertEquals("2", alone[0]);
+        assertTrue(alone[2].contains("--hold goes with --dispatching priorities only"), alone[2]);
+        for (String bad : new String[] {"-1", "NaN", "Infinity", "soon"}) {
+            String[] r = run("simulate", "--network", "examples/data/passing-loop.network.json", "--timetable",
+                    "examples/data/overtaking.timetable.json", "--dispatching", "priorities", "--hold", bad);
+            assertEquals("2", r[0], bad);
+            assertTrue(r[2].startsWith("traindyn: --hold must be a"), r[2]);
+        }
     }
 }

@@ -4,6 +4,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import org.traindyn.cli.Arguments;
+import org.traindyn.dispatch.DispatchingRules;
 
 /** Option values shared by the commands, checked as the library's command line checks its own. */
 final class Options {
@@ -38,6 +39,47 @@ final class Options {
                     max, n));
         }
         return n;
+    }
+
+    /**
+     * The dispatching rules of {@code --dispatching} and {@code --hold}, refused as {@code traindyn simulate} refuses
+     * them.
+     *
+     * @param args the arguments
+     * @return the rules (first come, first served when neither is given)
+     * @throws BadUsageException for an unknown name, a hold time that is no finite number of seconds &gt;= 0, or a
+     *     hold time without {@code --dispatching priorities}
+     */
+    static DispatchingRules dispatching(Arguments args) {
+        String name = args.optional("--dispatching");
+        String hold = args.optional("--hold");
+        DispatchingRules rules = DispatchingRules.firstComeFirstServed();
+        if (name != null) {
+            try {
+                rules = DispatchingRules.named(name.trim());
+            } catch (IllegalArgumentException e) {
+                throw new BadUsageException("--dispatching must be first-come-first-served, priorities or"
+                        + " reservation-only, was '" + Arguments.abbreviated(name) + "'");
+            }
+        }
+        if (hold == null) {
+            return rules;
+        }
+        if (!rules.dispatches() || rules.order() != DispatchingRules.Order.PRIORITIES) {
+            throw new BadUsageException("--hold goes with --dispatching priorities only (the dispatching is "
+                    + rules.name() + ")");
+        }
+        double s;
+        try {
+            s = Double.parseDouble(hold.trim());
+        } catch (NumberFormatException e) {
+            throw new BadUsageException("--hold must be a number of seconds, was '" + Arguments.abbreviated(hold) + "'");
+        }
+        if (!(s >= 0.0) || Double.isInfinite(s)) {
+            throw new BadUsageException(String.format(Locale.ROOT,
+                    "--hold must be a finite number of seconds >= 0, was %s", s));
+        }
+        return rules.withHoldS(s);
     }
 
     /**

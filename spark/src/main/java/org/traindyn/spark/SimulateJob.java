@@ -16,6 +16,7 @@ import org.apache.spark.sql.Dataset;
 import org.apache.spark.sql.Encoders;
 import org.apache.spark.sql.SparkSession;
 import org.traindyn.cli.Arguments;
+import org.traindyn.dispatch.DispatchingRules;
 import org.traindyn.io.OperationsOutput;
 import org.traindyn.operations.Punctuality;
 import org.traindyn.operations.Replication;
@@ -36,7 +37,7 @@ final class SimulateJob {
     static final Set<String> FLAGS = Set.of("--help");
     /** The options that take a value. */
     static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--rolling-stock", "--replications", "--seed",
-            "--out", "--master", "--per-task");
+            "--out", "--master", "--per-task", "--dispatching", "--hold");
     /** The most replications, as {@code traindyn simulate}: all of them come back to the driver for the files. */
     static final int MAX_REPLICATIONS = 10_000;
 
@@ -48,6 +49,7 @@ final class SimulateJob {
     private final String outDir;
     private final String master;
     private final int perTask;
+    private final DispatchingRules rules;
 
     private SimulateJob(Arguments args) {
         networkFile = Arguments.path(args.required("--network"), "--network");
@@ -72,6 +74,7 @@ final class SimulateJob {
         }
         master = args.optional("--master");
         perTask = (int) Options.integer(args, "--per-task", 1, MAX_REPLICATIONS, 1);
+        rules = Options.dispatching(args);
         args.rejectUnused();
     }
 
@@ -79,7 +82,10 @@ final class SimulateJob {
         out.println("usage: traindyn-spark simulate --network FILE --timetable FILE [--rolling-stock DIR]");
         out.println("                               [--replications N] [--seed S] [--out DIR] [--master URL]");
         out.println("                               [--per-task K]");
-        out.println("  --network, --timetable, --rolling-stock, --replications, --seed, --out: as traindyn simulate");
+        out.println("                               [--dispatching first-come-first-served|priorities|reservation-only]");
+        out.println("                               [--hold SECONDS]");
+        out.println("  --network, --timetable, --rolling-stock, --replications, --seed, --out, --dispatching, --hold:");
+        out.println("                     as traindyn simulate");
         out.println("                     (traindyn simulate --help); the same seed gives the same files, byte for byte");
         out.println("  --master URL       Spark master: local[N] runs N tasks at once on this machine (default: the");
         out.println("                     master spark-submit was given, else " + Sessions.DEFAULT_MASTER + ")");
@@ -139,15 +145,21 @@ final class SimulateJob {
      * @param firstSeed the seed of the first replication
      * @param count how many
      * @param perTask how many one task runs
+     * @param rules the dispatching rules of every replication
      * @return the records, not yet computed
      */
     static Dataset<ReplicationRecord> replications(SparkSession spark, TimetableScenario scenario, long firstSeed,
-                                                   int count, int perTask) {
+                                                   int count, int perTask, DispatchingRules rules) {
         Broadcast<TimetableScenario> shipped = JavaSparkContext.fromSparkContext(spark.sparkContext())
                 .broadcast(scenario);
         int tasks = (count + perTask - 1) / perTask;
+        // The rules go to the executors by name and hold time (they are not serializable themselves).
+        String rulesName = rules.name();
+        double holdS = rules.holdS();
         MapPartitionsFunction<Long, ReplicationRecord> run = indices -> {
-            TimetableSimulation simulation = shipped.value().simulation();
+            DispatchingRules named = DispatchingRules.named(rulesName);
+            TimetableSimulation simulation = shipped.value().simulation().withDispatching(
+                    named.order() == DispatchingRules.Order.PRIORITIES ? named.withHoldS(holdS) : named);
             List<ReplicationRecord> out = new ArrayList<>();
             while (indices.hasNext()) {
                 int i = indices.next().intValue();
@@ -169,7 +181,7 @@ final class SimulateJob {
         long seed = seedOption != null ? seedOption : timetable.seed();
         long t0 = System.nanoTime();
         List<ReplicationRecord> records = new ArrayList<>(
-                replications(spark, input.shipped(), seed, replications, perTask).collectAsList());
+                replications(spark, input.shipped(), seed, replications, perTask, rules).collectAsList());
         double wallS = (System.nanoTime() - t0) / 1e9;
         records.sort(Comparator.comparingInt(ReplicationRecord::getIndex));
         for (ReplicationRecord r : records) {
@@ -188,7 +200,7 @@ final class SimulateJob {
         if (outDir != null) {
             OperationsOutput.write(Paths.get(outDir), timetable, runs, stats);
         }
-        out.print(OperationsOutput.summary(timetable, runs, stats));
+        out.print(OperationsOutput.summary(timetable, runs, stats, rules));
         double each = 0.0;
         for (Replication r : runs) {
             each += r.runTimeS();

@@ -43,6 +43,15 @@ class MainTest {
         assertEquals("traindyn-spark: --per-task must be between 1 and 10000, was 0 (traindyn-spark simulate --help"
                 + " lists its options)\n", run(2, "simulate", "--network", "n.json", "--timetable", "t.json",
                 "--per-task", "0")[1]);
+        assertEquals("traindyn-spark: --dispatching must be first-come-first-served, priorities or reservation-only, was"
+                + " 'fifo' (traindyn-spark simulate --help lists its options)\n", run(2, "simulate", "--network", "n.json",
+                "--timetable", "t.json", "--dispatching", "fifo")[1]);
+        assertEquals("traindyn-spark: --hold goes with --dispatching priorities only (the dispatching is"
+                + " first-come-first-served) (traindyn-spark simulate --help lists its options)\n", run(2, "simulate",
+                "--network", "n.json", "--timetable", "t.json", "--hold", "60")[1]);
+        assertEquals("traindyn-spark: --hold must be a finite number of seconds >= 0, was -1.0 (traindyn-spark simulate"
+                + " --help lists its options)\n", run(2, "simulate", "--network", "n.json", "--timetable", "t.json",
+                "--dispatching", "priorities", "--hold", "-1")[1]);
         Path none = tmp.resolve("none.json");
         assertEquals("traindyn-spark: " + none + ": cannot read the file: it does not exist\n",
                 run(2, "simulate", "--network", none.toString(), "--timetable", none.toString())[1]);

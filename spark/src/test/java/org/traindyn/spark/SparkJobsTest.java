@@ -14,6 +14,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
@@ -106,6 +107,36 @@ class SparkJobsTest {
         // The console summary is the same too, but for the lines with the wall time and the folder written.
         assertEquals(withoutRunTime(one.out), withoutRunTime(many.out));
         assertTrue(many.out.contains("on Spark local[2] (3 tasks, 2 at once)"), many.out);
+    }
+
+    @Test
+    void simulateOnSparkDispatchesByTheRuleItIsGivenAsTraindynSimulateDoes(@TempDir Path tmp) throws IOException {
+        // The intercity overtakes the freight at the loop only by priorities, and only if the freight may wait long
+        // enough: the rule and the hold time reach the executors.
+        String network = "examples/data/passing-loop.network.json";
+        String timetable = "examples/data/overtaking.timetable.json";
+        for (String[] rule : new String[][] {{"--dispatching", "priorities"},
+            {"--dispatching", "priorities", "--hold", "120"}}) {
+            String name = String.join("-", rule).replace("--", "");
+            List<String> common = new ArrayList<>(List.of("simulate", "--network", network, "--timetable", timetable,
+                    "--replications", "2", "--seed", "3"));
+            common.addAll(List.of(rule));
+            List<String> one = new ArrayList<>(common);
+            one.addAll(List.of("--threads", "2", "--out", tmp.resolve("one-" + name).toString()));
+            List<String> many = new ArrayList<>(common);
+            many.addAll(List.of("--master", "local[2]", "--out", tmp.resolve("spark-" + name).toString()));
+            Run a = run(org.traindyn.cli.Main::run, one.toArray(new String[0]));
+            assertEquals(0, a.status, a.err);
+            Run b = run(Main::run, many.toArray(new String[0]));
+            assertEquals(0, b.status, b.err);
+            assertSameFiles(tmp.resolve("one-" + name), tmp.resolve("spark-" + name));
+            assertEquals(withoutRunTime(a.out), withoutRunTime(b.out));
+            assertTrue(b.out.contains(rule.length == 2 ? "dispatching: priorities, hold 300 s"
+                    : "dispatching: priorities, hold 120 s"), b.out);
+        }
+        assertTrue(!Arrays.equals(Files.readAllBytes(tmp.resolve("spark-dispatching-priorities").resolve("events.csv")),
+                Files.readAllBytes(tmp.resolve("spark-dispatching-priorities-hold-120").resolve("events.csv"))),
+                "the hold time changes the runs");
     }
 
     @Test
