@@ -968,6 +968,12 @@ case(N + "platform-without-stop.json", "network", "stations[0].platforms[0]", "a
      n(lambda d: d["stations"][0]["platforms"][0].pop("forwardStopM")))
 case(N + "platform-twice.json", "network", "stations[0].platforms[1].id", 'station "West" has platform "1" twice',
      nv(["stations", 0, "platforms", 1, "id"], "1"))
+case(N + "track-use-unknown.json", "network", "tracks[3].use",
+     'track "loop main": expected "through" (the main track, for trains running through) or "stopping"',
+     nv(["tracks", 3, "use"], "express"))
+case(N + "track-use-number.json", "network", "tracks[3].use", "expected a string, found", nv(["tracks", 3, "use"], 1))
+case(N + "track-use-upper-case.json", "network", "tracks[4].use", 'track "loop siding": expected "through"',
+     nv(["tracks", 4, "use"], "STOPPING"))
 case(N + "timetable-as-network.json", "network", "format", "(a timetable file)", TIMETABLE)
 
 T = "timetables/"
@@ -1064,6 +1070,16 @@ case(T + "entry-delay-stations.json", "timetable", "perturbations.entryDelay.sta
      tv(["perturbations", "entryDelay", "stations"], ["Loop"]))
 case(T + "performance-factor-three.json", "timetable", "trainTypes[0].performanceFactor", "must be between 0.1 and 2, was 3.0",
      tv(["trainTypes", 0, "performanceFactor"], 3))
+case(T + "priority-fraction.json", "timetable", "trainTypes[0].priority", "must be a whole number",
+     tv(["trainTypes", 0, "priority"], 1.5))
+case(T + "priority-string.json", "timetable", "trains[0].priority", 'expected a number, found the string "high"',
+     tv(["trains", 0, "priority"], "high"))
+case(T + "priority-too-high.json", "timetable", "trains[1].priority", "must lie between -1000 and 1000, was 5000",
+     tv(["trains", 1, "priority"], 5000))
+case(T + "priority-too-low.json", "timetable", "trainTypes[0].priority", "must lie between -1000 and 1000, was -1001",
+     tv(["trainTypes", 0, "priority"], -1001))
+case(T + "priority-huge.json", "timetable", "trains[0].priority", "must be a whole number (at most 9e15 in size)",
+     tv(["trains", 0, "priority"], 1e300))
 case(T + "period-zero.json", "timetable", "calculationPeriodS", "must be between 0.1 s and 60 s, was 0.0 s",
      tv(["calculationPeriodS"], 0))
 case(T + "trajectory-period-fraction.json", "timetable", "trajectoryPeriodS", "must be a whole multiple of calculationPeriodS",
@@ -1297,6 +1313,23 @@ case(A + "simulate-out-is-a-file", "args", "--out", "is not a directory",
      args="simulate --network {network} --timetable {timetable} --out {train}")
 case(A + "simulate-unknown", "args", "--speed", "unknown option --speed (traindyn simulate --help lists its options)",
      args=SIM + " --speed 3")
+case(A + "simulate-dispatching-unknown", "args", "--dispatching",
+     "--dispatching must be first-come-first-served, priorities or reservation-only, was 'fifo'",
+     args=SIM + " --dispatching fifo")
+case(A + "simulate-dispatching-no-value", "args", "--dispatching", "--dispatching needs a value",
+     args=SIM + " --dispatching")
+case(A + "simulate-hold-alone", "args", "--hold",
+     "--hold goes with --dispatching priorities only (the dispatching is first-come-first-served)",
+     args=SIM + " --hold 60")
+case(A + "simulate-hold-reservation-only", "args", "--hold", "(the dispatching is reservation-only)",
+     args=SIM + " --dispatching reservation-only --hold 60")
+case(A + "simulate-hold-negative", "args", "--hold", "--hold must be a finite number of seconds >= 0, was -5.0",
+     args=SIM + " --dispatching priorities --hold -5")
+case(A + "simulate-hold-nan", "args", "--hold", "--hold must be a finite number of seconds >= 0, was NaN",
+     args=SIM + " --dispatching priorities --hold NaN")
+case(A + "simulate-hold-infinity", "args", "--hold", "was Infinity", args=SIM + " --dispatching priorities --hold Infinity")
+case(A + "simulate-hold-word", "args", "--hold", "--hold must be a number of seconds, was 'long'",
+     args=SIM + " --dispatching priorities --hold long")
 
 # ---------------------------------------------------------------------------------------------------
 # OSRD railjson infrastructure and train schedules (`traindyn simulate`): good/osrd-infra.json is the synthetic

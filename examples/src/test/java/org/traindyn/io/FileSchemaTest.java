@@ -46,7 +46,7 @@ class FileSchemaTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"examples/data/passing-loop.timetable.json", "examples/data/case-study.timetable.json",
-        "examples/src/test/resources/bad-input/good/timetable.json"})
+        "examples/data/overtaking.timetable.json", "examples/src/test/resources/bad-input/good/timetable.json"})
     void theTimetableFilesAreValid(String file) throws IOException {
         assertEquals(List.of(), validate("traindyn-timetable-1.schema.json", Paths.get(file)), file);
     }
@@ -56,7 +56,8 @@ class FileSchemaTest {
     @ValueSource(strings = {"networks/format-route.json", "networks/unknown-field.json", "networks/track-one-point.json",
         "networks/switch-kind-unknown.json", "networks/tunnel-unknown.json", "networks/curve-fraction.json",
         "networks/joint-three-ends.json", "networks/crossing-without-b2.json", "networks/platform-without-stop.json",
-        "networks/signal-direction.json", "networks/station-no-chainage.json"})
+        "networks/signal-direction.json", "networks/station-no-chainage.json", "networks/track-use-unknown.json",
+        "networks/track-use-number.json"})
     void theSchemaRefusesBrokenNetworks(String file) throws IOException {
         assertFalse(validate("traindyn-network-1.schema.json", CORPUS.resolve(file)).isEmpty(), file);
     }
@@ -66,7 +67,8 @@ class FileSchemaTest {
         "timetables/type-and-file.json", "timetables/type-nor-file.json", "timetables/pass-with-arrival.json",
         "timetables/time-word.json", "timetables/time-three-days.json", "timetables/distribution-unknown.json",
         "timetables/share-above-one.json", "timetables/entry-station-and-track.json", "timetables/seed-fraction.json",
-        "timetables/entry-delay-stations.json"})
+        "timetables/entry-delay-stations.json", "timetables/priority-fraction.json", "timetables/priority-string.json",
+        "timetables/priority-too-high.json", "timetables/priority-too-low.json"})
     void theSchemaRefusesBrokenTimetables(String file) throws IOException {
         assertFalse(validate("traindyn-timetable-1.schema.json", CORPUS.resolve(file)).isEmpty(), file);
     }
