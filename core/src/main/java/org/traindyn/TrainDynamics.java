@@ -18,6 +18,7 @@ import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.ForceBreakdown;
 import org.traindyn.physics.MassModel;
 import org.traindyn.physics.integration.MotionIntegrator;
+import org.traindyn.units.Speed;
 
 /**
  * Moves trains by their dynamics (the paper's TrainDynamics): on every call of
@@ -225,6 +226,30 @@ public final class TrainDynamics {
      */
     public void setClosedForm(boolean on) {
         engine.setClosedForm(on);
+    }
+
+    /**
+     * Lets a follower on moving block drive as an ATO does, in closed form ({@link #setClosedForm}): its movement
+     * authority ends at the rear of the train ahead less a margin and grows as that train runs on. Without the rule
+     * a braking follower is planned again at every growth (behind a leader that speeds up it brakes, is released,
+     * brakes again). With it a braking piece is kept while the authority grows — it stops the train short of where
+     * it may now go, so it stays safe — until the speed that the braking curve to the end of the authority permits
+     * at the train's position exceeds the train's own speed by {@code margin}; then the train is planned again and
+     * accelerates. A stop point that comes nearer plans the train again at once, as without the rule; pieces of
+     * traction and cruising are kept as without it, while they stay clear of the braking curve. Without closed form
+     * the rule does nothing. Off by default.
+     *
+     * @param margin how far the permitted speed must exceed the train's before it is released; null turns the rule
+     *               off
+     */
+    public void setFollowerReleaseMargin(Speed margin) {
+        engine.setFollowerReleaseMarginMps(margin == null ? Double.NaN : margin.toMps());
+    }
+
+    /** @return the follower's release margin ({@link #setFollowerReleaseMargin}), or null while the rule is off */
+    public Speed getFollowerReleaseMargin() {
+        double m = engine.followerReleaseMarginMps();
+        return Double.isNaN(m) ? null : Speed.ofMps(m);
     }
 
     /**

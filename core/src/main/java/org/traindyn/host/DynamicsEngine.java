@@ -124,6 +124,24 @@ public final class DynamicsEngine {
         driver = null;
     }
 
+    /**
+     * The driving rule of a follower on moving block (an ATO's), in closed form: a braking piece is kept when the
+     * train's authority grows (its stop point moves further away: the piece is conservative, hence safe) until the
+     * speed the braking curve to the stop point as it is now permits at the train's position exceeds the train's own
+     * speed by the margin; then the train is planned again. A stop point that comes nearer re-plans at once.
+     *
+     * @param marginMps the margin, m/s, &gt;= 0; NaN turns the rule off (the default: a braking follower is planned
+     *                  again at every growth of its authority)
+     */
+    public void setFollowerReleaseMarginMps(double marginMps) {
+        settings = settings.withFollowerReleaseMarginMps(marginMps);
+    }
+
+    /** @return the follower's release margin, m/s, NaN while the rule is off ({@link #setFollowerReleaseMarginMps}) */
+    public double followerReleaseMarginMps() {
+        return settings.followerReleaseMarginMps();
+    }
+
     /** @return true if trains are planned in closed form ({@link #setClosedForm}) */
     public boolean isClosedForm() {
         return settings.closedForm();
@@ -315,7 +333,8 @@ public final class DynamicsEngine {
      * Asks for a re-plan of a train whose movement authority has grown, unless it holds its speed on a cruise that
      * nothing can end before the next calculation, or holds as a follower on the curve of its lead: a stop point
      * further away only lengthens such a cruise, and the next calculation checks the hold again; or unless the
-     * regular calculation of this instant is still to come, which plans it anyway.
+     * regular calculation of this instant is still to come, which plans it anyway. With the followers' release rule
+     * ({@link #setFollowerReleaseMarginMps}) a braking piece that still holds by that rule is kept too.
      *
      * @param st a registered train
      * @param timeS model time now, s
@@ -325,7 +344,8 @@ public final class DynamicsEngine {
         // that has run on only leaves it more room, and it is planned against the rear once a period.
         // A closed-form piece of traction or cruising that runs on is not ended by a stop point further away: the
         // re-plan at its end finds the new one.
-        if (st.pieceMode != DrivingMode.BRAKING && pieceHolds(st, timeS)) {
+        // With the follower's release rule a braking piece is kept as well, until the margin is exceeded.
+        if ((st.pieceMode != DrivingMode.BRAKING || followerRuleOn()) && pieceHolds(st, timeS)) {
             return;
         }
         if (!(st.holding && (st.leadHold || lastCalculationS + periodS <= st.holdUntilS - 1e-9))
@@ -362,11 +382,13 @@ public final class DynamicsEngine {
         double slack = 1e-9 * Math.max(1.0, Math.abs(s));
         double stopChange = toStop + travelled - st.pieceStopM;
         double targetChange = toTarget + travelled - st.pieceTargetM;
+        boolean nearer = !(stopChange >= -slack || toStop == st.pieceStopM)
+                || !(targetChange >= -slack || toTarget == st.pieceTargetM);
         boolean changed = st.pieceMode == DrivingMode.BRAKING
-                ? !(Math.abs(stopChange) <= slack || toStop == st.pieceStopM)
-                        || !(Math.abs(targetChange) <= slack || toTarget == st.pieceTargetM)
-                : !(stopChange >= -slack || toStop == st.pieceStopM)
-                        || !(targetChange >= -slack || toTarget == st.pieceTargetM);
+                ? (!(Math.abs(stopChange) <= slack || toStop == st.pieceStopM)
+                        || !(Math.abs(targetChange) <= slack || toTarget == st.pieceTargetM))
+                        && (nearer || !keepsBrakingAsFollower(st, toStop, train.speedMps()))
+                : nearer;
         if (changed || (toStop < toTarget - 1e-6) != (st.pieceStopM < st.pieceTargetM - 1e-6)) {
             st.pieceUntilS = Double.NaN;
             return false;
@@ -375,6 +397,32 @@ public final class DynamicsEngine {
         st.positionAtCalculation = s;
         st.speedAtCalculation = train.speedMps();
         return true;
+    }
+
+    /** Whether the follower's release rule is on: closed form, and a margin set. */
+    private boolean followerRuleOn() {
+        return settings.closedForm() && !Double.isNaN(settings.followerReleaseMarginMps());
+    }
+
+    /**
+     * The follower's release rule for a braking piece whose stop point has moved further away and whose stop target
+     * has come no nearer: keep it while the speed the braking curve to the stop point as it is now permits at the
+     * train's position exceeds its speed by no more than the margin. Only for a piece planned against a point that may
+     * move (the rear ahead: a curve of constant deceleration), and only while it is still such a point.
+     *
+     * @param toStop metres from the head to the stop point now
+     * @param speedMps the train's speed now, m/s
+     */
+    private boolean keepsBrakingAsFollower(HostedTrain st, double toStop, double speedMps) {
+        if (!followerRuleOn() || !(st.pieceStopM < st.pieceTargetM - 1e-6) || st.course == null) {
+            return false;
+        }
+        double b = st.course.stopDecelerationMps2();
+        if (!(b > 0.0) || toStop == Double.POSITIVE_INFINITY) {
+            return false;
+        }
+        double permitted = Math.sqrt(2.0 * b * Math.max(0.0, toStop));
+        return permitted <= Math.max(0.0, speedMps) + settings.followerReleaseMarginMps();
     }
 
     /**

@@ -16,21 +16,24 @@ final class DynamicsSettings {
 
     /** Röckl's standard gauge, point mass, RK4, steps of at most 1 s. */
     static final DynamicsSettings DEFAULTS = new DynamicsSettings(RocklCurveResistance.standardGauge(),
-            MassModel.POINT_MASS, RungeKutta4Integrator::new, 1.0, false);
+            MassModel.POINT_MASS, RungeKutta4Integrator::new, 1.0, false, Double.NaN);
 
     private final CurveResistanceFormula curveFormula;
     private final MassModel massModel;
     private final Supplier<MotionIntegrator> integratorFactory;
     private final double maxStepS;
     private final boolean closedForm;
+    private final double followerReleaseMarginMps;
 
     private DynamicsSettings(CurveResistanceFormula curveFormula, MassModel massModel,
-                             Supplier<MotionIntegrator> integratorFactory, double maxStepS, boolean closedForm) {
+                             Supplier<MotionIntegrator> integratorFactory, double maxStepS, boolean closedForm,
+                             double followerReleaseMarginMps) {
         this.curveFormula = curveFormula;
         this.massModel = massModel;
         this.integratorFactory = integratorFactory;
         this.maxStepS = maxStepS;
         this.closedForm = closedForm;
+        this.followerReleaseMarginMps = followerReleaseMarginMps;
     }
 
     /**
@@ -43,7 +46,23 @@ final class DynamicsSettings {
     }
 
     DynamicsSettings withClosedForm(boolean on) {
-        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, on);
+        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, on, followerReleaseMarginMps);
+    }
+
+    /**
+     * @return the driving rule of a follower on moving block in closed form: how far the speed its braking curve
+     *     permits at its position must exceed its own before a braking piece it keeps is given up and the train
+     *     planned again, m/s; NaN when the rule is off (a follower is planned again at every growth of its authority)
+     */
+    double followerReleaseMarginMps() {
+        return followerReleaseMarginMps;
+    }
+
+    DynamicsSettings withFollowerReleaseMarginMps(double marginMps) {
+        if (!Double.isNaN(marginMps)) {
+            Checks.notNegative("follower release margin (m/s)", marginMps);
+        }
+        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, closedForm, marginMps);
     }
 
     /** @return curve resistance as a function of radius */
@@ -68,21 +87,21 @@ final class DynamicsSettings {
 
     DynamicsSettings withCurveFormula(CurveResistanceFormula formula) {
         return new DynamicsSettings(Checks.notNull("curve formula", formula), massModel, integratorFactory, maxStepS,
-                closedForm);
+                closedForm, followerReleaseMarginMps);
     }
 
     DynamicsSettings withMassModel(MassModel model) {
         return new DynamicsSettings(curveFormula, Checks.notNull("mass model", model), integratorFactory, maxStepS,
-                closedForm);
+                closedForm, followerReleaseMarginMps);
     }
 
     DynamicsSettings withIntegrator(Supplier<MotionIntegrator> factory) {
         return new DynamicsSettings(curveFormula, massModel, Checks.notNull("integrator", factory), maxStepS,
-                closedForm);
+                closedForm, followerReleaseMarginMps);
     }
 
     DynamicsSettings withMaxStepS(double seconds) {
         return new DynamicsSettings(curveFormula, massModel, integratorFactory,
-                Checks.positive("max step (s)", seconds), closedForm);
+                Checks.positive("max step (s)", seconds), closedForm, followerReleaseMarginMps);
     }
 }
