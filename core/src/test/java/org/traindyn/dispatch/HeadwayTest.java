@@ -38,9 +38,23 @@ class HeadwayTest {
     private static final double BRAKING_MPS2 = 0.5;
     /** The period of the calculations, s. */
     private static final double PERIOD_S = 1.0;
+    /**
+     * How far ahead of its braking point a follower planned without a known period begins to brake, s (the driver's
+     * own lead, DrivingTolerances.MOVING_LEAD_S).
+     */
+    private static final double EVENT_DRIVEN_LEAD_S = 0.5;
 
     /** Runs a leader departing at 0 s and a follower at gapS; returns {leader's, follower's} running time. */
     private static double[] run(double gapS, boolean signals) {
+        return run(gapS, signals, false, null);
+    }
+
+    /**
+     * As {@link #run(double, boolean)}; event-driven: planned in closed form without the cyclic calculation, each
+     * train planned again at the end of each piece and when its authority grows, the followers by the release rule
+     * of the margin given (null: none).
+     */
+    private static double[] run(double gapS, boolean signals, boolean eventDriven, Speed releaseMargin) {
         Simulation sim = new Simulation(1);
         RailwayNetwork net = new RailwayNetwork();
         RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(LIMIT_KMH));
@@ -50,6 +64,12 @@ class HeadwayTest {
             }
         }
         RailModel model = RailModel.create(sim, net);
+        if (eventDriven) {
+            sim.runAsCurrent(() -> {
+                TrainDynamics.getInstance().setClosedForm(true);
+                TrainDynamics.getInstance().setFollowerReleaseMargin(releaseMargin);
+            });
+        }
         List<double[]> times = new ArrayList<>();
         TrainSource<DynTrain> source = new TrainSource<>(model, "source",
                 () -> new DynTrain(model, "t" + times.size(), TestTrains.osrdStandard()))
@@ -63,7 +83,9 @@ class HeadwayTest {
                     TrainDynamics.getInstance().removeTrain(t);
                     times.add(new double[] {sim.time()});
                 }));
-        sim.scheduleCyclic(0.0, PERIOD_S, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        if (!eventDriven) {
+            sim.scheduleCyclic(0.0, PERIOD_S, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        }
         sim.runUntil(3600.0);
         assertEquals(2, times.size(), "both trains ran through");
         return new double[] {times.get(0)[0] - 0.0, times.get(1)[0] - gapS};
@@ -71,11 +93,16 @@ class HeadwayTest {
 
     /** The smallest departure gap, s, at which the follower's running time is the leader's (to 1 ms). */
     private static double measuredMinimumHeadway(boolean signals) {
+        return measuredMinimumHeadway(signals, false, null);
+    }
+
+    /** As {@link #measuredMinimumHeadway(boolean)}, run as {@link #run(double, boolean, boolean, Speed)} runs. */
+    private static double measuredMinimumHeadway(boolean signals, boolean eventDriven, Speed releaseMargin) {
         double lo = 10.0;
         double hi = 600.0;
         while (hi - lo > 0.01) {
             double mid = 0.5 * (lo + hi);
-            double[] r = run(mid, signals);
+            double[] r = run(mid, signals, eventDriven, releaseMargin);
             if (r[1] - r[0] > 1e-3) {
                 lo = mid;
             } else {
@@ -159,11 +186,16 @@ class HeadwayTest {
      * H ≥ t(x + L + m + v·T + v²/2b) − t(x), until the leader has left at the end.
      */
     private static double analyticMovingBlock(Trajectory tr) {
+        return analyticMovingBlock(tr, PERIOD_S);
+    }
+
+    /** As {@link #analyticMovingBlock(Trajectory)}, with a lead of {@code leadS} in place of the period's run. */
+    private static double analyticMovingBlock(Trajectory tr, double leadS) {
         double worst = 0.0;
         double leaves = timeAt(tr, LINE_M);
         for (double x = LENGTH_M; x < LINE_M; x += 1.0) {
             double v = speedAt(tr, x);
-            double need = x + LENGTH_M + RailModel.DEFAULT_SAFETY_MARGIN_M + v * PERIOD_S
+            double need = x + LENGTH_M + RailModel.DEFAULT_SAFETY_MARGIN_M + v * leadS
                     + v * v / (2.0 * BRAKING_MPS2);
             double release = need >= LINE_M ? leaves : timeAt(tr, need);
             worst = Math.max(worst, release - timeAt(tr, x));
@@ -184,5 +216,25 @@ class HeadwayTest {
         // Issue 10 asks for 1 %.
         assertEquals(fixedAnalytic, fixedMeasured, 0.01 * fixedAnalytic, "fixed block");
         assertEquals(movingAnalytic, movingMeasured, 0.01 * movingAnalytic, "moving block");
+    }
+
+    /**
+     * Moving block without the cyclic calculation (closed form, each train planned at the end of each piece and when
+     * its authority grows), with and without the followers' release rule: the follower is planned against the rear
+     * ahead as it is at each supervision, keeping its run clear of the braking point by the driver's own lead of
+     * half a second, so the blocking time has that lead in place of the period's run. The rule only changes how a
+     * follower that brakes is released; at the minimum headway it never brakes, and the headway is the same.
+     */
+    @Test
+    void theMovingBlockHeadwayEventDrivenIsTheBlockingTimeHeadwayWithAndWithoutTheFollowersReleaseRule() {
+        Trajectory tr = leader();
+        double analytic = analyticMovingBlock(tr, EVENT_DRIVEN_LEAD_S);
+        double without = measuredMinimumHeadway(false, true, null);
+        double with = measuredMinimumHeadway(false, true, Speed.ofKmh(5));
+        System.out.printf(Locale.ROOT, "minimum headway, moving block, event-driven: simulation %.2f s, with the"
+                + " release rule (5 km/h) %.2f s; blocking time %.2f s (%.2f s with a period's run of 1 s)%n",
+                without, with, analytic, analyticMovingBlock(tr));
+        assertEquals(analytic, without, 0.01 * analytic, "event-driven");
+        assertEquals(analytic, with, 0.01 * analytic, "event-driven, with the release rule");
     }
 }
