@@ -130,7 +130,7 @@ public final class SumoLineScenario {
      * @return the model, not yet run
      */
     public static Run build(int trains, double signalSpacingM) {
-        return new Run(trains, signalSpacingM, false, false);
+        return new Run(trains, signalSpacingM, false, false, null);
     }
 
     /**
@@ -143,7 +143,7 @@ public final class SumoLineScenario {
      * @return the model, not yet run
      */
     public static Run build(int trains, double signalSpacingM, boolean closedForm) {
-        return new Run(trains, signalSpacingM, closedForm, false);
+        return new Run(trains, signalSpacingM, closedForm, false, null);
     }
 
     /**
@@ -156,7 +156,21 @@ public final class SumoLineScenario {
      * @return the model, not yet run
      */
     public static Run buildEventDriven(int trains, double signalSpacingM) {
-        return new Run(trains, signalSpacingM, true, true);
+        return new Run(trains, signalSpacingM, true, true, null);
+    }
+
+    /**
+     * As {@link #buildEventDriven(int, double)}, the followers on moving block driving by an ATO's rule
+     * ({@link TrainDynamics#setFollowerReleaseMargin}): a braking follower keeps braking as its authority grows until
+     * the speed its braking curve permits exceeds its own by the margin.
+     *
+     * @param trains how many trains the source makes
+     * @param signalSpacingM 0 for moving block, else the distance between signals, m
+     * @param releaseMargin the margin, or null for none (as {@link #buildEventDriven(int, double)})
+     * @return the model, not yet run
+     */
+    public static Run buildEventDriven(int trains, double signalSpacingM, Speed releaseMargin) {
+        return new Run(trains, signalSpacingM, true, true, releaseMargin);
     }
 
     /** One model of the scenario in its own simulation. */
@@ -168,7 +182,7 @@ public final class SumoLineScenario {
         private long calculations;
         private int disposed;
 
-        Run(int trains, double signalSpacingM, boolean closedForm, boolean eventDriven) {
+        Run(int trains, double signalSpacingM, boolean closedForm, boolean eventDriven, Speed releaseMargin) {
             if (trains < 1) {
                 throw new IllegalArgumentException("at least one train, was " + trains);
             }
@@ -186,6 +200,9 @@ public final class SumoLineScenario {
             RailModel model = RailModel.create(sim, net);
             if (closedForm) {
                 sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
+            }
+            if (releaseMargin != null) {
+                sim.runAsCurrent(() -> TrainDynamics.getInstance().setFollowerReleaseMargin(releaseMargin));
             }
             TrainCharacteristics ice1 = ice1();
             int[] made = {0};
@@ -245,9 +262,12 @@ public final class SumoLineScenario {
 
     /**
      * Runs the scenario and prints train-steps, wall time and train-steps per second; with {@code --exits FILE}
-     * writes every train's exit time to it, with {@code --check FILE} compares them with a file written so.
+     * writes every train's exit time to it, with {@code --check FILE} compares them with a file written so;
+     * {@code --ato MARGIN_KMH} runs it event-driven with the followers' release rule of that margin
+     * ({@code bench/sumo/exit-times-moving-block-ato.csv} is {@code --ato 5}'s).
      *
-     * @param args {@code [--trains N] [--signals M] [--closed-form] [--event-driven] [--repeat K] [--exits FILE] [--check FILE]}
+     * @param args {@code [--trains N] [--signals M] [--closed-form] [--event-driven] [--ato MARGIN_KMH] [--repeat K]
+     *     [--exits FILE] [--check FILE]}
      * @throws IOException if a file cannot be read or written
      */
     public static void main(String[] args) throws IOException {
@@ -255,6 +275,7 @@ public final class SumoLineScenario {
         double signals = 0.0;
         boolean closedForm = false;
         boolean eventDriven = false;
+        Speed ato = null;
         int repeat = 1;
         Path exitsOut = null;
         Path check = null;
@@ -264,11 +285,12 @@ public final class SumoLineScenario {
                 case "--signals": signals = Double.parseDouble(args[++i]); break;
                 case "--closed-form": closedForm = true; break;
                 case "--event-driven": eventDriven = true; break;
+                case "--ato": ato = Speed.ofKmh(Double.parseDouble(args[++i])); eventDriven = true; break;
                 case "--repeat": repeat = Integer.parseInt(args[++i]); break;
                 case "--exits": exitsOut = Paths.get(args[++i]); break;
                 case "--check": check = Paths.get(args[++i]); break;
                 default: throw new IllegalArgumentException("unknown option " + args[i]
-                        + "; usage: [--trains N] [--signals M] [--closed-form] [--event-driven] [--repeat K] [--exits FILE] [--check FILE]");
+                        + "; usage: [--trains N] [--signals M] [--closed-form] [--event-driven] [--ato MARGIN_KMH] [--repeat K] [--exits FILE] [--check FILE]");
             }
         }
         PrintStream out = System.out;
@@ -276,12 +298,14 @@ public final class SumoLineScenario {
         for (int k = 0; k < repeat; k++) {
             long t0 = System.nanoTime();
             long cpu0 = cpuNanos();
-            r = eventDriven ? buildEventDriven(trains, signals).run() : build(trains, signals, closedForm).run();
+            r = eventDriven ? buildEventDriven(trains, signals, ato).run() : build(trains, signals, closedForm).run();
             double wall = (System.nanoTime() - t0) * 1e-9;
             double cpu = (cpuNanos() - cpu0) * 1e-9;
             out.printf(Locale.ROOT, "traindyn: %d trains, %s, last exit %.3f s, %d train-steps in %.3f s"
                             + " (%.3f s CPU): %.0f train-steps/s%n", trains,
-                    signals > 0 ? "signals every " + signals + " m" : "moving block", r.endS(), r.trainSteps(), wall,
+                    (signals > 0 ? "signals every " + signals + " m" : "moving block")
+                            + (ato != null ? ", release margin " + ato.toKmh() + " km/h" : ""), r.endS(),
+                    r.trainSteps(), wall,
                     cpu, r.trainSteps() / wall);
             out.printf(Locale.ROOT, "plans: %d, %.3f per train-step%n", r.plans(),
                     (double) r.plans() / Math.max(1, r.trainSteps()));

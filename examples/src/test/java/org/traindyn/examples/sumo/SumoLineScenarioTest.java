@@ -113,4 +113,28 @@ class SumoLineScenarioTest {
         assertTrue(largest <= 0.002, "exits within " + largest + " s of the recorded run");
         assertTrue(r.plans() < 0.06 * r.trainSteps(), r.plans() + " plans for " + r.trainSteps() + " train-steps");
     }
+
+    /**
+     * Event-driven on moving block with the followers' release rule of 5 km/h ({@code SumoLineScenario --ato 5}):
+     * twenty trains leave when the recorded run of 400 (bench/sumo/exit-times-moving-block-ato.csv) says, to the
+     * millisecond (a train's run depends only on the trains ahead), planned far less often than without the rule.
+     */
+    @Test
+    void onMovingBlockWithTheReleaseRuleTheTrainsLeaveAsRecorded() throws java.io.IOException {
+        SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 0.0,
+                org.traindyn.units.Speed.ofKmh(5)).run();
+        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
+                java.nio.file.Paths.get("bench/sumo/exit-times-moving-block-ato.csv"));
+        java.util.List<String> lines = SumoLineScenario.exitLines(r);
+        for (int i = 1; i < lines.size(); i++) {
+            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
+        }
+        SumoLineScenario.Result without = SumoLineScenario.buildEventDriven(20, 0.0).run();
+        System.out.printf(java.util.Locale.ROOT, "event-driven, moving block, release margin 5 km/h, 20 trains: exits"
+                + " as recorded to the ms, %d plans for %d train-steps (%d without the rule)%n", r.plans(),
+                r.trainSteps(), without.plans());
+        assertEquals(1580.178, r.exitTimesS()[0], PRINTED_TO_MS_S, "the leader, alone on the line");
+        assertTrue(r.plans() < 0.6 * without.plans(), r.plans() + " plans with the rule, " + without.plans()
+                + " without");
+    }
 }
