@@ -86,4 +86,70 @@ class RemaindersTest {
         assertEquals(Double.POSITIVE_INFINITY, Remainders.log1pOverX(-1.0));
         assertTrue(ulps(Remainders.log1pOverX(0.3), log1p(0.3).divide(new BigDecimal(0.3), MC)) <= 2.0);
     }
+
+    private static BigDecimal expm1(double x) {
+        BigDecimal bx = new BigDecimal(x);
+        BigDecimal term = bx;
+        BigDecimal sum = BigDecimal.ZERO;
+        BigDecimal small = TINY.multiply(bx.abs(), MC);
+        for (int k = 2; term.abs().compareTo(small) > 0; k++) {
+            sum = sum.add(term, MC);
+            term = term.multiply(bx, MC).divide(BigDecimal.valueOf(k), MC);
+        }
+        return sum;
+    }
+
+    /** log1p(y) = 2·atanh(y/(2 + y)) to 40 digits relative to y, however small. */
+    private static BigDecimal log1pRelative(double y) {
+        BigDecimal by = new BigDecimal(y);
+        BigDecimal z = by.divide(by.add(BigDecimal.valueOf(2)), MC);
+        BigDecimal zz = z.multiply(z, MC);
+        BigDecimal power = z;
+        BigDecimal sum = BigDecimal.ZERO;
+        BigDecimal small = TINY.multiply(z.abs(), MC);
+        for (int k = 0; power.abs().compareTo(small) > 0; k++) {
+            sum = sum.add(power.divide(BigDecimal.valueOf(2 * k + 1), MC), MC);
+            power = power.multiply(zz, MC);
+        }
+        return sum.multiply(BigDecimal.valueOf(2), MC);
+    }
+
+    @Test
+    void log1pAndExpm1KeepTheirDigitsOnBothSidesOfTheirSeries() {
+        // Series below |y| = 1/4 (log1p) and |x| = 1/2 (expm1), the library's functions or the intrinsic log and
+        // exp above: checked on a grid, at both sides of each switch, and from 1e-300 up.
+        double worstLog = 0.0;
+        double worstExp = 0.0;
+        java.util.List<Double> xs = new java.util.ArrayList<>();
+        for (double y = -0.95; y < 4.0; y += 0.00123) {
+            xs.add(y);
+        }
+        for (double b : new double[] {0.25, 0.5}) {
+            for (double sign : new double[] {-1.0, 1.0}) {
+                xs.add(sign * b * (1 + 1e-12));
+                xs.add(sign * b * (1 - 1e-12));
+                xs.add(sign * Math.nextDown(b));
+            }
+        }
+        for (double x = 1e-300; x < 0.5; x *= 1.7) {
+            xs.add(x);
+            xs.add(-x);
+        }
+        for (double x : xs) {
+            if (x == 0.0) {
+                continue;
+            }
+            worstLog = Math.max(worstLog, ulps(Remainders.log1p(x), log1pRelative(x)));
+            if (Math.abs(x) < 3.0) {
+                worstExp = Math.max(worstExp, ulps(Remainders.expm1(x), expm1(x)));
+            }
+        }
+        System.out.printf(Locale.ROOT, "log1p: largest error %.2f ulps; expm1: %.2f ulps%n", worstLog, worstExp);
+        assertTrue(worstLog <= 2.0, "log1p within 2 ulps: " + worstLog);
+        assertTrue(worstExp <= 1.5, "expm1 within 1.5 ulps: " + worstExp);
+        assertEquals(0.0, Remainders.log1p(0.0));
+        assertEquals(-0.0, Remainders.log1p(-0.0));
+        assertEquals(-0.0, Remainders.expm1(-0.0));
+        assertEquals(Double.NEGATIVE_INFINITY, Remainders.log1p(-1.0));
+    }
 }
