@@ -28,7 +28,8 @@ import org.traindyn.units.Speed;
 /**
  * {@code TrainDynamics.calculateSpeeds} over 1, 100 and 10,000 trains of two types, each on its own track with
  * a curve or a gradient registered on some, required speeds changing every minute so that trains
- * accelerate, cruise and brake. One operation is one calculation of all trains (1 s of model time);
+ * accelerate, cruise and brake ({@code required=changing}), or set once so that the plans hold once the trains have
+ * reached them ({@code required=steady}). One operation is one calculation of all trains (1 s of model time);
  * train-steps per second = trains × operations per second. The baseline is one RK4 step.
  */
 @State(Scope.Thread)
@@ -40,10 +41,18 @@ public class CalculateSpeedsBenchmark {
     @Param({"1", "100", "10000"})
     public int trains;
 
+    /**
+     * "changing": every train's required speed changes once a minute (so that trains accelerate, cruise and brake);
+     * "steady": set once, so that after a few minutes every train holds its speed and its plan holds.
+     */
+    @Param({"changing"})
+    public String required;
+
     private TrainDynamics dynamics;
     private BenchHost[] hosts;
     private double time;
     private long calls;
+    private boolean steady;
     private MotionEquation equation;
     private final MotionIntegrator rk4 = new RungeKutta4Integrator();
     private final double[] y = new double[MotionIntegrator.STATE_SIZE];
@@ -71,6 +80,10 @@ public class CalculateSpeedsBenchmark {
     @Setup(Level.Trial)
     public void setUp() {
         dynamics = new TrainDynamics();
+        if (!required.equals("changing") && !required.equals("steady")) {
+            throw new IllegalArgumentException("required must be changing or steady, was " + required);
+        }
+        steady = required.equals("steady");
         hosts = new BenchHost[trains];
         // Trains of a model come in a few types that share their characteristics.
         TrainCharacteristics[] types = {characteristics(0), characteristics(1)};
@@ -96,7 +109,7 @@ public class CalculateSpeedsBenchmark {
         for (BenchHost h : hosts) {
             h.clock = time;
         }
-        if (++calls % 60 == 0) {
+        if (++calls % 60 == 0 && !steady) {
             for (int i = 0; i < hosts.length; i++) {
                 dynamics.accelerate(hosts[i], 5.0 + (calls / 60 + i) % 25);
             }
