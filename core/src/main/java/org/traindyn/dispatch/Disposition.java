@@ -158,12 +158,43 @@ final class Disposition {
                 refuse(run);
                 return g;
             }
-            if (standsInTheWayOnward(a, run) || leadsIntoDeadlock(a, run) || !precedes(a, run)) {
+            if (behindATrainWithoutTheRun(a, run, headM) || standsInTheWayOnward(a, run) || leadsIntoDeadlock(a, run)
+                    || !precedes(a, run)) {
                 return g;
             }
             grant(a, run);
         }
         return lockedUpTo(a, a.running().route(), headM);
+    }
+
+    /**
+     * Whether a train ahead on the route, before the run's single line, stands in the way without holding that line
+     * itself: this train cannot get to the line before it, and locking the line and the place beyond now would keep
+     * room there for a train that cannot use it first (the one ahead was then refused it for want of room).
+     */
+    private boolean behindATrainWithoutTheRun(MovementAuthority a, Run run, double headM) {
+        NetworkOccupancy occ = dispatcher.occupancy();
+        double gap = run.fromM - headM;
+        if (run.lines.isEmpty() || !(gap > EPS_M) || !occ.isOccupying(a.train())) {
+            return false;
+        }
+        double free = occ.freeDistanceAhead(run.route, headM, gap, a.train());
+        DispatchedTrain ahead = occ.lastOccupantAhead();
+        if (!(free < gap - EPS_M) || ahead == null) {
+            return false;
+        }
+        List<DispatchedTrain> owners = new ArrayList<>();
+        for (RailwayTrack t : run.lines.get(0).tracks) {
+            dispatcher.interlocking().locksOn(t, owners);
+        }
+        if (owners.contains(ahead)) {
+            // The train ahead holds the line in this direction: this one may follow it.
+            return false;
+        }
+        refusedBy.clear();
+        refusedBy.add(ahead);
+        refusal = String.format(Locale.ROOT, "%s: behind %s, which has not got it yet", describe(run, null), ahead);
+        return true;
     }
 
     /** Where the train's locks from a point on end, skipping track that needs none. */
@@ -368,6 +399,14 @@ final class Disposition {
             }
         }
         Interlocking il = dispatcher.interlocking();
+        // A track that a train coming the other way must take (its route through the place is given) is left to it
+        // where another will do: taking it would leave the two no place to pass.
+        boolean[] needed = new boolean[alts.size()];
+        if (mayChoose) {
+            for (int k : order) {
+                needed[k] = mustTakeComingTheOtherWay(a, alts.get(k), ways.get(k));
+            }
+        }
         order.sort((x, y) -> {
             LineLayout.Section sx = alts.get(x);
             LineLayout.Section sy = alts.get(y);
@@ -382,6 +421,9 @@ final class Disposition {
             if (tx != ty) {
                 return tx - ty;
             }
+            if (needed[x] != needed[y]) {
+                return needed[x] ? 1 : -1;
+            }
             int px = preference(net, sx);
             int py = preference(net, sy);
             if (px != py) {
@@ -393,6 +435,35 @@ final class Disposition {
             out.add(new Candidate(alts.get(k), routes.get(k), ways.get(k), alts, ways, usable.get(k)));
         }
         return out;
+    }
+
+    /**
+     * Whether a train on the network coming the other way has its way ahead given through a track of a passing place
+     * (it may not be given another there).
+     */
+    private boolean mustTakeComingTheOtherWay(MovementAuthority a, LineLayout.Section s, Map<RailwayTrack, Direction> mine) {
+        double now = dispatcher.time();
+        List<? extends DispatchedTrain> trains = dispatcher.trains();
+        for (int n = 0; n < trains.size(); n++) {
+            MovementAuthority u = trains.get(n).getMovementAuthority();
+            if (u == null || u == a || !u.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = wayAhead(u);
+            for (int i = r.legIndexAt(Math.min(Math.max(0.0, u.running().headAt(now) - u.running().lengthM()),
+                    r.length())); i < r.legCount(); i++) {
+                TrackRoute.Leg leg = r.leg(i);
+                Direction d = mine.get(leg.track());
+                if (d != null && d != leg.direction()) {
+                    // Given there: its route was given, or it ends on the place.
+                    if (!(r.isFound() && r.endDistanceM() > leg.endM() + EPS_M)) {
+                        return true;
+                    }
+                    break;
+                }
+            }
+        }
+        return false;
     }
 
     /**
@@ -601,6 +672,17 @@ final class Disposition {
             }
         }
         return out;
+    }
+
+    /** Adds the trains standing on a section's tracks that hold no lock there to a list of its holders. */
+    private void addStanding(LineLayout.Section s, DispatchedTrain self, List<DispatchedTrain> out) {
+        for (RailwayTrack t : s.tracks) {
+            for (DispatchedTrain o : dispatcher.occupancy().occupantsOn(t)) {
+                if (o != self && !out.contains(o)) {
+                    out.add(o);
+                }
+            }
+        }
     }
 
     /**
@@ -1011,6 +1093,21 @@ final class Disposition {
         }
     }
 
+    /**
+     * The places of a way joined of a move and the next (a stop, then on), the place where the move ends taken as
+     * given: the train stops on that track, whatever the rest of its way may choose.
+     */
+    private static List<PlaceOnRoute> stoppingAt(List<PlaceOnRoute> places, TrackRoute move) {
+        RailwayTrack end = move.lastLeg().track();
+        for (int k = 0; k < places.size(); k++) {
+            PlaceOnRoute p = places.get(k);
+            if (p.mayChoose && p.taken.tracks.contains(end)) {
+                places.set(k, new PlaceOnRoute(p.tracks, p.taken, false));
+            }
+        }
+        return places;
+    }
+
     /** The passing places a route runs through from a distance on (between its first and its last leg), in order. */
     private List<PlaceOnRoute> placesAhead(TrackRoute r, double fromM, double neededM) {
         List<PlaceOnRoute> out = new ArrayList<>();
@@ -1062,7 +1159,7 @@ final class Disposition {
             try {
                 TrackRoute both = dispatcher.network().concat(run.route.withMarks(run.route.startDistanceM(),
                         run.route.length()), onwardOfMine);
-                mine = placesAhead(both, run.fromM, both.length());
+                mine = stoppingAt(placesAhead(both, run.fromM, both.length()), run.route);
                 myWay = both;
             } catch (RuntimeException e) {
                 // not joined: the move alone
@@ -1082,17 +1179,27 @@ final class Disposition {
         double now = dispatcher.time();
         for (int k = first + 1; k < mine.size(); k++) {
             PlaceOnRoute further = mine.get(k);
-            for (DispatchedTrain o : holders(further.taken, a.train())) {
+            List<DispatchedTrain> there = holders(further.taken, a.train());
+            int locking = there.size();
+            addStanding(further.taken, a.train(), there);
+            for (int n = 0; n < there.size(); n++) {
+                DispatchedTrain o = there.get(n);
                 MovementAuthority u = o.getMovementAuthority();
-                if (u == null || !u.isOnNetwork() || !lockedOtherWay(il, o, further.taken, myWay)) {
+                // A train holding the track against this way, or standing on it (at a stop, where its locks have
+                // ended): whether they can pass is decided by their ways ahead.
+                if (u == null || !u.isOnNetwork() || n < locking && !lockedOtherWay(il, o, further.taken, myWay)) {
                     continue;
                 }
                 if (further.mayChoose && anotherFree(further, a.train())) {
                     continue;
                 }
+                // Their whole way ahead, not only what they need now: a train standing at its place needs little.
                 TrackRoute r = wayAhead(u);
                 List<PlaceOnRoute> theirs = placesAhead(r, u.running().headAt(now) - u.running().lengthM(),
-                        r == u.running().route() ? u.running().neededUpToM() : r.length());
+                        r.length());
+                if (r != u.running().route()) {
+                    stoppingAt(theirs, u.running().route());
+                }
                 if (!canPass(mine.subList(first, k + 1), theirs)) {
                     refusedBy.clear();
                     refusedBy.add(o);

@@ -1,6 +1,7 @@
 package org.traindyn.dispatch;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
@@ -348,6 +349,32 @@ class RandomTrafficTest {
             assertEquals(o.fingerprint(), run(kept.seed, extended, rules).fingerprint(),
                     kept + " (" + rules.name() + ") runs the same twice");
         }
+    }
+
+    /**
+     * Extended seed 2515 (found by the 10,000-network run): eastbound E0, its route given through S0 a and S1 a,
+     * westbound W1 finding its own. W1 was given S1 a, the track E0 must take, though S1 b was free, and the two
+     * stood head to head between S0 a and S1 a: a reported deadlock. A train choosing a place's track now leaves the
+     * one a train coming the other way must take, where another will do.
+     */
+    @Test
+    void aTrainChoosingATrackLeavesTheOneATrainComingTheOtherWayMustTake() {
+        Outcome o = run(2515, true, DispatchingRules.firstComeFirstServed());
+        assertNull(o.deadlock, String.valueOf(o.deadlock));
+        assertEquals(o.trains, o.left);
+    }
+
+    /**
+     * Extended seed 4627: E0 stood behind E1 at S0 a and had locked the line to S1 a, its stop, where there was room
+     * for one of them only; E1, ahead, was then refused that line for want of room behind E0, and E0 waited for E1:
+     * a reported deadlock. A train no longer locks a line ahead of a train standing in front of it that has not got
+     * the line itself.
+     */
+    @Test
+    void aTrainLocksNoLineAheadOfTheTrainInFrontOfItThatHasNotGotIt() {
+        Outcome o = run(4627, true, DispatchingRules.firstComeFirstServed());
+        assertNull(o.deadlock, String.valueOf(o.deadlock));
+        assertEquals(o.trains, o.left);
     }
 
     @Test
