@@ -137,7 +137,11 @@ final class CruiseHold {
             }
             st.holdUntilS = time + horizonS;
         }
-        st.mode = DrivingMode.CRUISING;
+        if (st.mode != DrivingMode.CRUISING) {
+            // Only when it changes: a reference stored into an object of the old generation is a write barrier's
+            // work under G1 (a card to refine), which at 10,000 held trains cost ten times the whole check.
+            st.mode = DrivingMode.CRUISING;
+        }
         st.lastTimeS = time;
         st.positionAtCalculation = s;
         st.speedAtCalculation = v;
