@@ -441,7 +441,8 @@ final class Disposition {
      * Whether a train on the network coming the other way has its way ahead given through a track of a passing place
      * (it may not be given another there).
      */
-    private boolean mustTakeComingTheOtherWay(MovementAuthority a, LineLayout.Section s, Map<RailwayTrack, Direction> mine) {
+    private boolean mustTakeComingTheOtherWay(MovementAuthority a, LineLayout.Section s,
+                                              Map<RailwayTrack, Direction> mine) {
         double now = dispatcher.time();
         List<? extends DispatchedTrain> trains = dispatcher.trains();
         for (int n = 0; n < trains.size(); n++) {
