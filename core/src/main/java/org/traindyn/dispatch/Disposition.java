@@ -404,7 +404,7 @@ final class Disposition {
         boolean[] needed = new boolean[alts.size()];
         if (mayChoose) {
             for (int k : order) {
-                needed[k] = mustTakeComingTheOtherWay(a, alts.get(k), ways.get(k));
+                needed[k] = mustTakeComingTheOtherWay(a, ways.get(k));
             }
         }
         order.sort((x, y) -> {
@@ -440,9 +440,12 @@ final class Disposition {
     /**
      * Whether a train on the network coming the other way has its way ahead given through a track of a passing place
      * (it may not be given another there).
+     *
+     * @param a the train choosing
+     * @param mine the ways it would run the candidate track's pieces
+     * @return true if such a train must take that track
      */
-    private boolean mustTakeComingTheOtherWay(MovementAuthority a, LineLayout.Section s,
-                                              Map<RailwayTrack, Direction> mine) {
+    private boolean mustTakeComingTheOtherWay(MovementAuthority a, Map<RailwayTrack, Direction> mine) {
         double now = dispatcher.time();
         List<? extends DispatchedTrain> trains = dispatcher.trains();
         for (int n = 0; n < trains.size(); n++) {
