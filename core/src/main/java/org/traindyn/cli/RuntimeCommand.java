@@ -13,6 +13,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Set;
+import java.util.function.Supplier;
 import org.traindyn.TrainCharacteristics;
 import org.traindyn.io.AtomicFiles;
 import org.traindyn.io.DataFiles;
@@ -24,10 +25,7 @@ import org.traindyn.operations.Infrastructure;
 import org.traindyn.operations.NetworkPath;
 import org.traindyn.physics.MassModel;
 import org.traindyn.physics.PhysicalRange;
-import org.traindyn.physics.integration.ClosedFormIntegrator;
-import org.traindyn.physics.integration.DormandPrinceIntegrator;
-import org.traindyn.physics.integration.PaperEulerIntegrator;
-import org.traindyn.physics.integration.RungeKutta4Integrator;
+import org.traindyn.physics.integration.MotionIntegrator;
 import org.traindyn.runtime.Route;
 import org.traindyn.runtime.RunningTimeCalculator;
 import org.traindyn.runtime.RunningTimeException;
@@ -191,23 +189,11 @@ final class RuntimeCommand {
         }
         String integrator = args.optional("--integrator");
         if (integrator != null) {
-            switch (integrator) {
-                case "exact":
-                    calc = calc.withIntegrator(ClosedFormIntegrator::new);
-                    break;
-                case "rk4":
-                    calc = calc.withIntegrator(RungeKutta4Integrator::new);
-                    break;
-                case "euler":
-                    calc = calc.withIntegrator(PaperEulerIntegrator::new);
-                    break;
-                case "dp":
-                    calc = calc.withIntegrator(DormandPrinceIntegrator::new);
-                    break;
-                default:
-                    throw new UsageException("--integrator must be exact, rk4, euler or dp, was '"
-                            + Arguments.abbreviated(integrator) + "'");
+            Supplier<MotionIntegrator> factory = IntegratorNames.named(integrator);
+            if (factory == null) {
+                throw new UsageException(IntegratorNames.refusal(integrator));
             }
+            calc = calc.withIntegrator(factory);
         }
         return calc;
     }

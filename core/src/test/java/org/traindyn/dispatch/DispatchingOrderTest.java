@@ -119,7 +119,7 @@ class DispatchingOrderTest {
         // The regional stands in the loop, its head at the loop's west turnout (the line's east end), until the
         // intercity has come off the line; the intercity never waits.
         assertEquals("L1 4000 m", run.waitedOn.get("regional"), run.waitedOn.toString());
-        assertTrue(run.waitedS.get("regional") > 60.0, run.waitedS.toString());
+        assertEquals(105.0, run.waitedS.get("regional"), 1.0, run.waitedS.toString());
         assertTrue(!run.waitedOn.containsKey("intercity"), run.waitedOn.toString());
     }
 

@@ -59,8 +59,8 @@ class TrainCannotObeyTest {
         assertTrue(e.onRoute(), e.getMessage());
         assertTrue(e.timeS() >= 0.0 && e.timeS() < 10.0, e.getMessage());
         assertTrue(e.speedMps() >= 0.0, e.getMessage());
-        // Braking fully on the fall: (9.80665 · 0.03 · 400 t − 44 kN) / 440 t = 0.167 m/s².
-        assertEquals((9.80665 * 0.03 * 400e3 - 0.1 * 440e3) / 440e3, e.accelerationMps2(), 1e-3, e.getMessage());
+        // Braking fully on the fall: (9.80665 · 0.03 · 400 t − 44 kN) / 440 t = 0.167 m/s², to rounding.
+        assertEquals((9.80665 * 0.03 * 400e3 - 0.1 * 440e3) / 440e3, e.accelerationMps2(), 1e-12, e.getMessage());
         assertTrue(e.getMessage().contains("its brakes are weaker than the fall there")
                 && e.getMessage().contains("braking fully it still speeds up by"), e.getMessage());
     }

@@ -2,11 +2,9 @@ package org.traindyn.spark;
 
 import java.io.Serializable;
 import org.traindyn.cli.Arguments;
+import org.traindyn.cli.IntegratorNames;
 import org.traindyn.physics.MassModel;
 import org.traindyn.physics.PhysicalRange;
-import org.traindyn.physics.integration.DormandPrinceIntegrator;
-import org.traindyn.physics.integration.PaperEulerIntegrator;
-import org.traindyn.physics.integration.RungeKutta4Integrator;
 import org.traindyn.runtime.RunningTimeCalculator;
 
 /**
@@ -54,10 +52,8 @@ final class CalculatorSettings implements Serializable {
             }
         }
         String integrator = args.optional("--integrator");
-        if (integrator != null && !integrator.equals("exact") && !integrator.equals("rk4") && !integrator.equals("euler")
-                && !integrator.equals("dp")) {
-            throw new BadUsageException("--integrator must be exact, rk4, euler or dp, was '"
-                    + Arguments.abbreviated(integrator) + "'");
+        if (integrator != null && IntegratorNames.named(integrator) == null) {
+            throw new BadUsageException(IntegratorNames.refusal(integrator));
         }
         return new CalculatorSettings(model, h, integrator);
     }
@@ -72,19 +68,7 @@ final class CalculatorSettings implements Serializable {
             calc = calc.withStepS(stepS);
         }
         if (integrator != null) {
-            switch (integrator) {
-                case "euler":
-                    calc = calc.withIntegrator(PaperEulerIntegrator::new);
-                    break;
-                case "dp":
-                    calc = calc.withIntegrator(DormandPrinceIntegrator::new);
-                    break;
-                case "rk4":
-                    calc = calc.withIntegrator(RungeKutta4Integrator::new);
-                    break;
-                default:
-                    // exact: the default calculation's own
-            }
+            calc = calc.withIntegrator(IntegratorNames.named(integrator));
         }
         return calc;
     }
