@@ -3,7 +3,7 @@
 # track, ICE1 trains one every 30 s from 0 m/s (SUMO's built-in ICE1 tables on both sides), 1 s step; moving block
 # (no signals), and fixed block with a signal every 2 km (SUMO: a rail_signal node every 2 km, 50 edges). Ours runs
 # the paper's way (calculateSpeeds on a cyclic event of 1 s, RK4) and event-driven (planned in closed form, each
-# train re-planned only at the end of a piece or when its authority grows; the supervision still cyclic), and on
+# train re-planned only at the end of a piece or when its authority grows, supervised at events), and on
 # moving block event-driven with the followers' release rule at 5 km/h (--ato 5).
 #
 # For each variant it prints each side's own run time (SUMO's "Duration", our time inside the run) and their ratio

@@ -24,6 +24,12 @@ final class Motion {
     private MotionPiece exact;
     /** The distance the closed-form piece runs by endS, m. */
     private double exactEndM;
+    /**
+     * The last time asked of a closed-form piece's position and the answer: the occupancy, the releases and the
+     * authority each ask where the head is at the same instant, and each answer costs an exponential or a logarithm.
+     */
+    private double askedS = Double.NaN;
+    private double askedPositionM;
 
     Motion(double t0, double s0, double v0, double a, double vEnd) {
         set(t0, s0, v0, a, vEnd);
@@ -37,6 +43,7 @@ final class Motion {
      */
     Motion set(double t0, double s0, double v0, double a, double vEnd) {
         this.exact = null;
+        this.askedS = Double.NaN;
         double target = Math.max(0.0, vEnd);
         double reach = a == 0.0 ? 0.0 : (target - v0) / a;
         this.t0 = t0;
@@ -69,6 +76,7 @@ final class Motion {
         this.t0 = t0;
         this.s0 = s0;
         this.exact = piece;
+        this.askedS = Double.NaN;
         this.v0 = piece.initialSpeedMps();
         this.a = Double.NaN;
         this.reachS = durationS;
@@ -85,7 +93,13 @@ final class Motion {
     double positionAt(double t) {
         double dt = t - t0;
         if (exact != null) {
-            return t < endS ? s0 + exact.distanceAtM(Math.max(0.0, dt)) : s0 + exactEndM + vEnd * (dt - reachS);
+            if (t == askedS) {
+                return askedPositionM;
+            }
+            double s = t < endS ? s0 + exact.distanceAtM(Math.max(0.0, dt)) : s0 + exactEndM + vEnd * (dt - reachS);
+            askedS = t;
+            askedPositionM = s;
+            return s;
         }
         if (t < endS) {
             return s0 + v0 * dt + 0.5 * a * dt * dt;

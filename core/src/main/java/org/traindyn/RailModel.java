@@ -36,12 +36,16 @@ public final class RailModel {
     /** The driver of the trains planned at constant rates, made when the first is. */
     private Driver constantRateDriving;
     private final CyclicEvent supervision;
+    private final double supervisionPeriodS;
+    /** The watch of the supervision at events, once {@link #superviseAtEvents()} has been called. */
+    private CyclicEvent watch;
 
     private RailModel(Simulation simulation, RailwayNetwork network, double supervisionPeriodS) {
         this.simulation = simulation;
         this.network = network;
         this.dispatcher = new Dispatcher(simulation, network, trains, DEFAULT_SAFETY_MARGIN_M);
         this.supervision = simulation.scheduleCyclic(0.0, supervisionPeriodS, dispatcher::supervise);
+        this.supervisionPeriodS = supervisionPeriodS;
     }
 
     /**
@@ -147,6 +151,33 @@ public final class RailModel {
      */
     public void onSupervision(Runnable hook) {
         dispatcher.onSupervision(hook);
+    }
+
+    /**
+     * Supervises the trains at events from now on rather than every one every period: a train asks for more of its
+     * route when its head reaches its approach distance short of the end of its authority (as its motion says it
+     * will), when its motion or its move changes, and, waiting for track, when some is released; the deadlock search
+     * runs whenever a train standing waiting is refused again or halts. Every supervision period there remains a
+     * watch: the trains whose authority ends at another train's moving reservation (moving block), those held back by
+     * dispatching's order, those faster than their cruise speed, and the blocks' hooks (sources, moves waiting to
+     * start). With trains
+     * planned event-driven ({@link TrainDynamics#setClosedForm}, hosts re-planned) a train whose plan holds then
+     * costs nothing between its events. Calling it again does nothing.
+     */
+    public void superviseAtEvents() {
+        if (watch != null) {
+            return;
+        }
+        supervision.cancel();
+        dispatcher.superviseAtEvents(supervisionPeriodS);
+        double now = simulation.time();
+        double next = Math.ceil(now / supervisionPeriodS) * supervisionPeriodS;
+        watch = simulation.scheduleCyclic(next - now, supervisionPeriodS, dispatcher::watch);
+    }
+
+    /** @return true once the trains are supervised at events ({@link #superviseAtEvents()}) */
+    public boolean supervisesAtEvents() {
+        return watch != null;
     }
 
     /** @return the dispatching of this model's trains: its rules, the trains' priorities */

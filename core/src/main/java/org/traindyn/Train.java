@@ -135,7 +135,7 @@ public class Train implements DispatchedTrain {
         this.cruiseMps = positive("cruise speed (m/s)", speedMps);
         this.moveCruiseMps = cruiseMps;
         if (onNetwork) {
-            planning.changed(this);
+            changed();
         }
     }
 
@@ -295,7 +295,7 @@ public class Train implements DispatchedTrain {
         onArrival = null;
         onNetwork = true;
         model.added(this);
-        planning.changed(this);
+        changed();
     }
 
     /**
@@ -415,7 +415,7 @@ public class Train implements DispatchedTrain {
         authority.newRoute(newRoute, newHead);
         updateOccupancy();
         updateAuthority();
-        planning.changed(this);
+        changed();
         checkArrival();
     }
 
@@ -578,6 +578,13 @@ public class Train implements DispatchedTrain {
     private void milestoneReached() {
         updateOccupancy();
         planning.milestone(this);
+        authority.milestone();
+    }
+
+    /** Something the plan depends on changed: the planning is told, and the authority asks again when it must. */
+    private void changed() {
+        planning.changed(this);
+        authority.scheduleSupervision();
     }
 
     /** Schedules the milestone where the present piece needs one, if none is pending (the dynamics' trains). */
@@ -630,7 +637,7 @@ public class Train implements DispatchedTrain {
             if (onNetwork && onArrival == null && route == before && !stopsAtTarget) {
                 // Ran onto nothing: stand at the end of the route rather than run off it.
                 stopTargetM = route.length();
-                planning.changed(this);
+                changed();
             }
         }
     }

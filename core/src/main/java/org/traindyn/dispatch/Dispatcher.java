@@ -1,11 +1,13 @@
 package org.traindyn.dispatch;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
 import org.traindyn.kernel.Simulation;
+import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.TrackRoute;
 
@@ -33,6 +35,22 @@ public final class Dispatcher {
     private DispatchedTrain[] round = new DispatchedTrain[16];
     private final List<Runnable> supervisionHooks = new ArrayList<>();
     private double safetyMarginM;
+    /** Supervision at events (see {@link #superviseAtEvents(double)}) rather than of every train every period. */
+    private boolean atEvents;
+    private long looks;
+    /** The period of the watch at events: what still needs looking at every period, s. */
+    private double watchPeriodS = Double.NaN;
+    /** The trains that ask to be looked at every period while supervised at events, in the order they asked. */
+    private final List<MovementAuthority> periodic = new ArrayList<>();
+    private MovementAuthority[] periodicRound = new MovementAuthority[16];
+    /** Lets waiting trains ask again once the event that released track is over (supervision at events). */
+    private TimeoutEvent retryRound;
+    /** The trains that released track since the last retry round, and the round's copies. */
+    private final List<DispatchedTrain> releasers = new ArrayList<>();
+    private DispatchedTrain[] releasedBy = new DispatchedTrain[4];
+    private DispatchedTrain[] retryRoundTrains = new DispatchedTrain[16];
+    /** Looks for a deadlock once the event in which a train began to stand waiting is over. */
+    private TimeoutEvent deadlockCheck;
 
     /**
      * @param simulation the simulation whose clock and events the dispatching uses
@@ -146,6 +164,169 @@ public final class Dispatcher {
         supervisionHooks.add(Objects.requireNonNull(hook, "hook"));
     }
 
+    /**
+     * Supervises the trains at events rather than every one every period: a train's authority is looked at when its
+     * head reaches the point where it must ask for more (its approach distance short of the authority's end), when its
+     * motion changes, and, waiting for track, when some is released; only a train whose authority ends at another
+     * train's moving reservation (moving block), one refused by dispatching's order, and one running faster than its
+     * cruise speed are looked at every period; the deadlock search runs whenever a train standing waiting is refused
+     * again or halts; the blocks' hooks run every period. Call {@link #watch()} every period from then on instead of
+     * {@link #supervise()}.
+     *
+     * @param periodS the period of the watch, s, &gt; 0
+     */
+    public void superviseAtEvents(double periodS) {
+        if (!(periodS > 0.0) || Double.isInfinite(periodS)) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "watch period must be a finite number of seconds > 0, was %s", periodS));
+        }
+        atEvents = true;
+        watchPeriodS = periodS;
+        retryRound = new TimeoutEvent(simulation, this::retryReleased);
+        deadlockCheck = new TimeoutEvent(simulation, this::lookForDeadlock);
+        for (int i = 0; i < trains.size(); i++) {
+            authorityOf(trains.get(i)).scheduleSupervision();
+        }
+    }
+
+    /** @return how many times a train's authority has been looked at (a request for more of its route) so far */
+    public long authorityLooks() {
+        return looks;
+    }
+
+    void countLook() {
+        looks++;
+    }
+
+    /** @return true if the trains are supervised at events ({@link #superviseAtEvents(double)}) */
+    public boolean supervisesAtEvents() {
+        return atEvents;
+    }
+
+    /** @return the period of the watch at events, s (NaN while the supervision is cyclic) */
+    double watchPeriodS() {
+        return watchPeriodS;
+    }
+
+    /**
+     * The watch every period of the supervision at events: the trains that asked to be looked at every period (their
+     * records first, then each one's authority, as the cyclic supervision does for all), then the blocks' hooks.
+     */
+    public void watch() {
+        int n = periodic.size();
+        if (periodicRound.length < n) {
+            periodicRound = new MovementAuthority[Math.max(n, 2 * periodicRound.length)];
+        }
+        periodic.toArray(periodicRound);
+        for (int i = 0; i < n; i++) {
+            periodicRound[i].updateOccupancy();
+            periodicRound[i].releaseBehindRear();
+        }
+        for (int i = 0; i < n; i++) {
+            MovementAuthority a = periodicRound[i];
+            periodicRound[i] = null;
+            if (a.isOnNetwork() && a.isPeriodic()) {
+                a.superviseAtEvent();
+            }
+        }
+        for (int i = 0; i < supervisionHooks.size(); i++) {
+            supervisionHooks.get(i).run();
+        }
+    }
+
+    /** A train asks to be looked at every period of the watch, or no longer. */
+    void setPeriodic(MovementAuthority a, boolean every) {
+        if (every) {
+            periodic.add(a);
+        } else {
+            periodic.remove(a);
+        }
+    }
+
+    /**
+     * A train released track at an event (supervision at events): once the event is over, the trains waiting for what
+     * it held ask again (those whose refusal named nobody ask at every release).
+     */
+    void released(DispatchedTrain releaser) {
+        if (!atEvents) {
+            return;
+        }
+        if (!containsIdentity(releasers, releaser)) {
+            releasers.add(releaser);
+        }
+        if (!retryRound.isScheduled()) {
+            retryRound.scheduleAt(simulation.time());
+        }
+    }
+
+    /** The retry round of the supervision at events: the waiting trains that a release may let on ask again. */
+    private void retryReleased() {
+        while (!releasers.isEmpty()) {
+            int r = releasers.size();
+            if (releasedBy.length < r) {
+                releasedBy = new DispatchedTrain[Math.max(r, 2 * releasedBy.length)];
+            }
+            releasers.toArray(releasedBy);
+            releasers.clear();
+            int n = trains.size();
+            if (retryRoundTrains.length < n) {
+                retryRoundTrains = new DispatchedTrain[Math.max(n, 2 * retryRoundTrains.length)];
+            }
+            trains.toArray(retryRoundTrains);
+            for (int i = 0; i < n; i++) {
+                DispatchedTrain t = retryRoundTrains[i];
+                retryRoundTrains[i] = null;
+                MovementAuthority a = authorityOf(t);
+                // A train looked at every period is not asked in between, as on the cyclic way.
+                if (a.isWaitingForRoute() && !a.isPeriodic() && refusedByAnyOf(t, r)) {
+                    a.retry();
+                }
+            }
+            Arrays.fill(releasedBy, 0, r, null);
+        }
+    }
+
+    private boolean refusedByAnyOf(DispatchedTrain t, int r) {
+        int n = interlocking.blockerCount(t);
+        if (n == 0) {
+            return true;
+        }
+        for (int i = 0; i < n; i++) {
+            DispatchedTrain b = interlocking.blocker(t, i);
+            for (int k = 0; k < r; k++) {
+                if (releasedBy[k] == b) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    private static boolean containsIdentity(List<DispatchedTrain> list, DispatchedTrain o) {
+        for (int i = 0; i < list.size(); i++) {
+            if (list.get(i) == o) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * A train stands waiting, refused again (supervision at events): the deadlock search runs once the event is over.
+     */
+    void standsWaiting() {
+        if (atEvents && !deadlockCheck.isScheduled()) {
+            deadlockCheck.scheduleAt(simulation.time());
+        }
+    }
+
+    private void lookForDeadlock() {
+        Deadlock d = deadlocks.find(simulation.time(), trains);
+        if (d != null) {
+            deadlockHandler.accept(d);
+        }
+    }
+
     /** Lets every train waiting for a route ask again: some were released just now. */
     void routesReleased() {
         if (retrying) {
@@ -212,7 +393,7 @@ public final class Dispatcher {
         }
     }
 
-    private static MovementAuthority authorityOf(DispatchedTrain t) {
+    static MovementAuthority authorityOf(DispatchedTrain t) {
         return t.getMovementAuthority();
     }
 

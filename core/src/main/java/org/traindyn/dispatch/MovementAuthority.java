@@ -38,6 +38,12 @@ public final class MovementAuthority {
     private boolean waitingForRoute;
     /** Since when the train has stood waiting for a route, s (NaN while it is not). */
     private double waitingSinceS = Double.NaN;
+    /** True while dispatching's order (not a reservation) holds the authority short. */
+    private boolean refusedByGate;
+    /** When the train next asks for authority, supervised at events (made then: the cyclic way needs none). */
+    private TimeoutEvent supervision;
+    /** True while the train asks to be looked at every period, supervised at events. */
+    private boolean periodic;
 
     /**
      * A train's authority, empty until it enters the network.
@@ -90,7 +96,9 @@ public final class MovementAuthority {
         signalsM = dispatcher.network().signalDistancesAlong(route);
         double rear = Math.max(0.0, headM - running.lengthM());
         Interlocking il = dispatcher.interlocking();
-        il.retainAhead(train, route, rear);
+        if (il.retainAhead(train, route, rear)) {
+            dispatcher.released(train);
+        }
         retainedRoute = null;
         authorityM = Math.max(headM, il.reservedUpTo(train, route, rear));
         authorityFixed = true;
@@ -105,6 +113,11 @@ public final class MovementAuthority {
         release.cancel();
         waitingForRoute = false;
         dispatcher.disposition().forget(train);
+        if (supervision != null) {
+            supervision.cancel();
+        }
+        setPeriodic(false);
+        dispatcher.released(train);
     }
 
     /**
@@ -122,6 +135,92 @@ public final class MovementAuthority {
     /** The cyclic supervision of the train: its authority brought up to date, then the train told. */
     void supervise() {
         running.supervised(update());
+    }
+
+    /**
+     * The supervision of the train at an event (supervised at events): its authority brought up to date, the train
+     * told, and the next time it must ask found.
+     */
+    void superviseAtEvent() {
+        running.supervised(update());
+        scheduleSupervision();
+    }
+
+    /**
+     * Finds when the train must next be looked at, supervised at events: where its head reaches the approach
+     * distance short of the end of its authority (when its plan holds until then); never while it waits for track
+     * that a reservation holds (a release asks it again) or while its authority runs to where it needs; every period
+     * of the watch while its authority ends at another train's moving reservation, while dispatching's order holds it
+     * short, or while it runs faster than its cruise speed (its approach distance then shrinks as it slows).
+     * Asked at every supervision, every new motion piece and every change of its move; does nothing while the
+     * supervision is cyclic.
+     */
+    public void scheduleSupervision() {
+        if (!dispatcher.supervisesAtEvents()) {
+            return;
+        }
+        if (!running.isOnNetwork()) {
+            if (supervision != null) {
+                supervision.cancel();
+            }
+            setPeriodic(false);
+            return;
+        }
+        double now = dispatcher.time();
+        boolean shortOfNeed = authorityM < running.neededUpToM() - EPS_M;
+        boolean every = shortOfNeed && (!authorityFixed || refusedByGate
+                || running.speedAt(now) > running.cruiseSpeedMps());
+        setPeriodic(every);
+        if (supervision == null) {
+            supervision = new TimeoutEvent(dispatcher.simulation(), this::superviseAtEvent);
+        }
+        double t = every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY : approachTime();
+        if (t <= now && request.timeS == now) {
+            // Asked at this instant already and nothing more was needed (the approach point found to within
+            // rounding): asked again a period on.
+            t = now + dispatcher.watchPeriodS();
+        }
+        if (Double.isFinite(t)) {
+            supervision.rescheduleAtUnlessDue(Math.max(t, now));
+        } else {
+            supervision.cancel();
+        }
+    }
+
+    /** When the head reaches the point from which the train asks for more authority, as it now moves, s. */
+    private double approachTime() {
+        // The request is made once the horizon lies more than EPS_M beyond the authority's end.
+        return running.timeAtHead(authorityM - running.approachDistanceM() + 2 * EPS_M);
+    }
+
+    private void setPeriodic(boolean every) {
+        if (every != periodic) {
+            periodic = every;
+            dispatcher.setPeriodic(this, every);
+        }
+    }
+
+    /** @return true while the train asks to be looked at every period, supervised at events */
+    boolean isPeriodic() {
+        return periodic;
+    }
+
+    /**
+     * The train's milestone (the end of a piece of its motion, a halt): supervised at events, a train that now stands
+     * waiting for track may close a deadlock, and its next request is found again.
+     */
+    public void milestone() {
+        if (!dispatcher.supervisesAtEvents() || !running.isOnNetwork()) {
+            return;
+        }
+        double now = dispatcher.time();
+        if (waitingForRoute && running.speedAt(now) == 0.0) {
+            if (Double.isNaN(waitingSinceS)) {
+                waitingSinceS = now;
+            }
+            dispatcher.standsWaiting();
+        }
+        scheduleSupervision();
     }
 
     /** Asks the train's route ahead again once other trains have released some (it was waiting). */
@@ -151,13 +250,20 @@ public final class MovementAuthority {
         if (!running.isOnNetwork()) {
             return false;
         }
+        dispatcher.countLook();
         Interlocking il = dispatcher.interlocking();
         double now = dispatcher.time();
         TrackRoute route = running.route();
         double s = running.headAt(now);
         releaseBehindRear();
         double before = authorityM;
-        double horizon = Math.min(running.neededUpToM(), s + running.approachDistanceM());
+        double ahead = running.approachDistanceM();
+        if (signalsM.length == 0 && dispatcher.supervisesAtEvents()) {
+            // On moving block asked at events rather than every period: a period's run at cruise speed further, so
+            // that the next request falls about a period later rather than at once.
+            ahead += running.cruiseSpeedMps() * dispatcher.watchPeriodS();
+        }
+        double horizon = Math.min(running.neededUpToM(), s + ahead);
         if (request.sameAs(this, route, now, horizon)) {
             // Asked already at this instant, nothing released or moved anywhere since: the same answer (the
             // supervision asks, then the calculation at the same second).
@@ -180,6 +286,11 @@ public final class MovementAuthority {
                 double upTo = Math.min(horizon, gate);
                 double reach = upTo > authorityM + EPS_M ? il.reserveAsFarAsFree(train, route, authorityM, upTo)
                         : authorityM;
+                if (reach < upTo - EPS_M && dispatcher.supervisesAtEvents() && refreshBlockers(il)) {
+                    // The trains in the way are looked at only at their own events: where they are now may leave
+                    // more free.
+                    reach = Math.max(reach, il.reserveAsFarAsFree(train, route, reach, upTo));
+                }
                 boolean cut = reach < upTo - EPS_M;
                 byGate = !cut && upTo < horizon - EPS_M;
                 blocked = cut || byGate;
@@ -205,14 +316,33 @@ public final class MovementAuthority {
             disposition.noteRefusal(this);
         }
         waitingForRoute = blocked;
+        refusedByGate = byGate;
         request.remember(this, route, now, horizon, blocked);
         if (!blocked || running.speedAt(dispatcher.time()) > 0.0) {
             waitingSinceS = Double.NaN;
-        } else if (Double.isNaN(waitingSinceS)) {
-            waitingSinceS = dispatcher.time();
+        } else {
+            if (Double.isNaN(waitingSinceS)) {
+                waitingSinceS = dispatcher.time();
+            }
+            // Standing, refused again: what it waits for may now close a cycle.
+            dispatcher.standsWaiting();
         }
         scheduleRelease();
         return authorityM > before + EPS_M || rerouted;
+    }
+
+    /** Brings the records of the trains that refused this one its reservation up to now: true if that released any. */
+    private boolean refreshBlockers(Interlocking il) {
+        boolean any = false;
+        for (int i = 0, n = il.blockerCount(train); i < n; i++) {
+            DispatchedTrain b = il.blocker(train, i);
+            MovementAuthority other = b == null || b == train ? null : b.getMovementAuthority();
+            if (other != null && other.running.isOnNetwork()) {
+                other.updateOccupancy();
+                any |= other.retainBehindRear();
+            }
+        }
+        return any;
     }
 
     /** The next signal beyond a route distance, or the route's end: where the block from there ends. */
@@ -261,10 +391,12 @@ public final class MovementAuthority {
             if (Double.isFinite(t)) {
                 // Asked at every supervision and every new motion piece, mostly for the same instant.
                 release.rescheduleAtUnlessDue(Math.max(t, dispatcher.time()));
+                scheduleSupervision();
                 return;
             }
         }
         release.cancel();
+        scheduleSupervision();
     }
 
     private void rearPassedReleasePoint() {
@@ -272,8 +404,12 @@ public final class MovementAuthority {
             return;
         }
         updateOccupancy();
-        if (releaseBehindRear()) {
-            dispatcher.routesReleased();
+        if (retainBehindRear()) {
+            if (dispatcher.supervisesAtEvents()) {
+                dispatcher.released(train);
+            } else {
+                dispatcher.routesReleased();
+            }
         }
         scheduleRelease();
     }
@@ -286,6 +422,15 @@ public final class MovementAuthority {
      * @return true if anything was released
      */
     boolean releaseBehindRear() {
+        if (retainBehindRear()) {
+            dispatcher.released(train);
+            return true;
+        }
+        return false;
+    }
+
+    /** As {@link #releaseBehindRear()}, telling nobody. */
+    private boolean retainBehindRear() {
         if (!running.isOnNetwork()) {
             return false;
         }

@@ -78,6 +78,17 @@ class RandomTrafficTest {
      * @return what happened
      */
     static Outcome run(long seed, boolean extended, DispatchingRules rules) {
+        return run(seed, extended, rules, false);
+    }
+
+    /**
+     * @param seed the network's and the traffic's seed
+     * @param extended the extended generator
+     * @param rules the dispatching rules
+     * @param atEvents true to supervise the trains at events ({@link RailModel#superviseAtEvents()})
+     * @return what happened
+     */
+    static Outcome run(long seed, boolean extended, DispatchingRules rules, boolean atEvents) {
         Random r = new Random(seed);
         Simulation sim = new Simulation(seed);
         RailwayNetwork net = new RailwayNetwork();
@@ -148,6 +159,9 @@ class RandomTrafficTest {
         }
         RailModel model = RailModel.create(sim, net);
         model.dispatcher().setRules(rules);
+        if (atEvents) {
+            model.superviseAtEvents();
+        }
         Outcome out = new Outcome();
         out.model = model;
         model.onDeadlock(d -> {

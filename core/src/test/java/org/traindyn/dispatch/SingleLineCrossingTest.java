@@ -42,12 +42,20 @@ class SingleLineCrossingTest {
     }
 
     static Run run(DispatchingRules rules) {
+        return run(rules, false);
+    }
+
+    /** @param atEvents true to supervise at events ({@link RailModel#superviseAtEvents()}) */
+    static Run run(DispatchingRules rules, boolean atEvents) {
         Run run = new Run();
         Simulation sim = new Simulation(1);
         OneLoopLine line = new OneLoopLine(500, 4000);
         RailwayNetwork net = line.net;
         RailModel model = RailModel.create(sim, net);
         model.dispatcher().setRules(rules);
+        if (atEvents) {
+            model.superviseAtEvents();
+        }
         model.onDeadlock(d -> {
             run.deadlock = new DeadlockException(d).getMessage();
             sim.stop();

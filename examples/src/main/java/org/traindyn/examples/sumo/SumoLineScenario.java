@@ -130,7 +130,7 @@ public final class SumoLineScenario {
      * @return the model, not yet run
      */
     public static Run build(int trains, double signalSpacingM) {
-        return new Run(trains, signalSpacingM, false, false, null);
+        return new Run(trains, signalSpacingM, false, false, null, false);
     }
 
     /**
@@ -143,20 +143,21 @@ public final class SumoLineScenario {
      * @return the model, not yet run
      */
     public static Run build(int trains, double signalSpacingM, boolean closedForm) {
-        return new Run(trains, signalSpacingM, closedForm, false, null);
+        return new Run(trains, signalSpacingM, closedForm, false, null, false);
     }
 
     /**
      * The scenario without the cyclic calculation: the dynamics plans in closed form, each DynTrain re-planned at the
-     * end of each piece and when its movement authority grows (the kernel's trains need no calculation period). The
-     * cyclic event of 1 s then only counts the trains on the network, as SUMO counts its updates.
+     * end of each piece and when its movement authority grows (the kernel's trains need no calculation period), and
+     * the rail model supervises the trains at events ({@link RailModel#superviseAtEvents()}). The cyclic event of 1 s
+     * then only counts the trains on the network, as SUMO counts its updates.
      *
      * @param trains how many trains the source makes
      * @param signalSpacingM 0 for moving block, else the distance between signals, m
      * @return the model, not yet run
      */
     public static Run buildEventDriven(int trains, double signalSpacingM) {
-        return new Run(trains, signalSpacingM, true, true, null);
+        return new Run(trains, signalSpacingM, true, true, null, true);
     }
 
     /**
@@ -170,7 +171,22 @@ public final class SumoLineScenario {
      * @return the model, not yet run
      */
     public static Run buildEventDriven(int trains, double signalSpacingM, Speed releaseMargin) {
-        return new Run(trains, signalSpacingM, true, true, releaseMargin);
+        return new Run(trains, signalSpacingM, true, true, releaseMargin, true);
+    }
+
+    /**
+     * As {@link #buildEventDriven(int, double, Speed)}, the supervision at events or cyclic (every train every second,
+     * as the paper's way).
+     *
+     * @param trains how many trains the source makes
+     * @param signalSpacingM 0 for moving block, else the distance between signals, m
+     * @param releaseMargin the followers' release margin, or null for none
+     * @param supervisionAtEvents true to supervise at events, false for the cyclic supervision
+     * @return the model, not yet run
+     */
+    public static Run buildEventDriven(int trains, double signalSpacingM, Speed releaseMargin,
+                                       boolean supervisionAtEvents) {
+        return new Run(trains, signalSpacingM, true, true, releaseMargin, supervisionAtEvents);
     }
 
     /** One model of the scenario in its own simulation. */
@@ -182,7 +198,8 @@ public final class SumoLineScenario {
         private long calculations;
         private int disposed;
 
-        Run(int trains, double signalSpacingM, boolean closedForm, boolean eventDriven, Speed releaseMargin) {
+        Run(int trains, double signalSpacingM, boolean closedForm, boolean eventDriven, Speed releaseMargin,
+            boolean atEvents) {
             if (trains < 1) {
                 throw new IllegalArgumentException("at least one train, was " + trains);
             }
@@ -198,6 +215,9 @@ public final class SumoLineScenario {
                 }
             }
             RailModel model = RailModel.create(sim, net);
+            if (atEvents) {
+                model.superviseAtEvents();
+            }
             if (closedForm) {
                 sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
             }
@@ -264,10 +284,11 @@ public final class SumoLineScenario {
      * Runs the scenario and prints train-steps, wall time and train-steps per second; with {@code --exits FILE}
      * writes every train's exit time to it, with {@code --check FILE} compares them with a file written so;
      * {@code --ato MARGIN_KMH} runs it event-driven with the followers' release rule of that margin
-     * ({@code bench/sumo/exit-times-moving-block-ato.csv} is {@code --ato 5}'s).
+     * ({@code bench/sumo/exit-times-moving-block-ato.csv} is {@code --ato 5}'s); event-driven runs are supervised
+     * at events unless {@code --cyclic-supervision}.
      *
-     * @param args {@code [--trains N] [--signals M] [--closed-form] [--event-driven] [--ato MARGIN_KMH] [--repeat K]
-     *     [--exits FILE] [--check FILE]}
+     * @param args {@code [--trains N] [--signals M] [--closed-form] [--event-driven] [--cyclic-supervision]
+     *     [--ato MARGIN_KMH] [--repeat K] [--exits FILE] [--check FILE]}
      * @throws IOException if a file cannot be read or written
      */
     public static void main(String[] args) throws IOException {
@@ -275,6 +296,7 @@ public final class SumoLineScenario {
         double signals = 0.0;
         boolean closedForm = false;
         boolean eventDriven = false;
+        boolean cyclicSupervision = false;
         Speed ato = null;
         int repeat = 1;
         Path exitsOut = null;
@@ -285,12 +307,14 @@ public final class SumoLineScenario {
                 case "--signals": signals = Double.parseDouble(args[++i]); break;
                 case "--closed-form": closedForm = true; break;
                 case "--event-driven": eventDriven = true; break;
+                case "--cyclic-supervision": cyclicSupervision = true; break;
                 case "--ato": ato = Speed.ofKmh(Double.parseDouble(args[++i])); eventDriven = true; break;
                 case "--repeat": repeat = Integer.parseInt(args[++i]); break;
                 case "--exits": exitsOut = Paths.get(args[++i]); break;
                 case "--check": check = Paths.get(args[++i]); break;
                 default: throw new IllegalArgumentException("unknown option " + args[i]
-                        + "; usage: [--trains N] [--signals M] [--closed-form] [--event-driven] [--ato MARGIN_KMH] [--repeat K] [--exits FILE] [--check FILE]");
+                        + "; usage: [--trains N] [--signals M] [--closed-form] [--event-driven] [--cyclic-supervision]"
+                        + " [--ato MARGIN_KMH] [--repeat K] [--exits FILE] [--check FILE]");
             }
         }
         PrintStream out = System.out;
@@ -298,13 +322,16 @@ public final class SumoLineScenario {
         for (int k = 0; k < repeat; k++) {
             long t0 = System.nanoTime();
             long cpu0 = cpuNanos();
-            r = eventDriven ? buildEventDriven(trains, signals, ato).run() : build(trains, signals, closedForm).run();
+            r = eventDriven ? buildEventDriven(trains, signals, ato, !cyclicSupervision).run()
+                    : build(trains, signals, closedForm).run();
             double wall = (System.nanoTime() - t0) * 1e-9;
             double cpu = (cpuNanos() - cpu0) * 1e-9;
             out.printf(Locale.ROOT, "traindyn: %d trains, %s, last exit %.3f s, %d train-steps in %.3f s"
                             + " (%.3f s CPU): %.0f train-steps/s%n", trains,
                     (signals > 0 ? "signals every " + signals + " m" : "moving block")
-                            + (ato != null ? ", release margin " + ato.toKmh() + " km/h" : ""), r.endS(),
+                            + (ato != null ? ", release margin " + ato.toKmh() + " km/h" : "")
+                            + (eventDriven ? cyclicSupervision ? ", cyclic supervision" : ", supervised at events" : ""),
+                    r.endS(),
                     r.trainSteps(), wall,
                     cpu, r.trainSteps() / wall);
             out.printf(Locale.ROOT, "plans: %d, %.3f per train-step%n", r.plans(),

@@ -1,0 +1,171 @@
+package org.traindyn.dispatch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.util.Arrays;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+import org.traindyn.DynTrain;
+import org.traindyn.RailModel;
+import org.traindyn.TrainCharacteristics;
+import org.traindyn.TrainDynamics;
+import org.traindyn.blocks.TrainDispose;
+import org.traindyn.blocks.TrainMoveTo;
+import org.traindyn.blocks.TrainSource;
+import org.traindyn.io.TrainCatalogue;
+import org.traindyn.kernel.Simulation;
+import org.traindyn.network.Direction;
+import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.RailwayTrack;
+import org.traindyn.network.ShapePolyLine;
+
+/**
+ * The supervision at events ({@link RailModel#superviseAtEvents()}) against the cyclic one: the same trains on the
+ * same line, planned event-driven in closed form (no cyclic calculation), the rail model supervising every train every
+ * second or only at its events.
+ */
+class SupervisionAtEventsTest {
+
+    /** What a run of the line gave. */
+    static final class Line {
+        final double[] exitsS;
+        long looks;
+        long trainSteps;
+
+        Line(int trains) {
+            exitsS = new double[trains];
+            Arrays.fill(exitsS, Double.NaN);
+        }
+    }
+
+    /**
+     * A 20 km line, an RB425 every 60 s from rest at 200 m, each to the line's end at speed; a signal every 2 km or
+     * none (moving block).
+     */
+    static Line run(int trains, boolean signals, boolean atEvents) {
+        Line out = new Line(trains);
+        Simulation sim = new Simulation(3);
+        RailwayNetwork net = new RailwayNetwork();
+        RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, 20_000, 0));
+        for (int k = 1; signals && k < 10; k++) {
+            net.addSignal("S" + k, line, 2_000.0 * k, Direction.FORWARD);
+        }
+        RailModel model = RailModel.create(sim, net);
+        if (atEvents) {
+            model.superviseAtEvents();
+        }
+        model.occupancy().onCollision(c -> fail("collision at " + sim.time() + " s: " + c));
+        sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
+        TrainCharacteristics emu = TrainCatalogue.find("RB425").orElseThrow();
+        int[] made = {0};
+        int[] left = {0};
+        new TrainSource<DynTrain>(model, "west", () -> new DynTrain(model, String.valueOf(made[0]++), emu))
+                .entry(line, 200, Direction.FORWARD).interarrival(60).maxArrivals(trains)
+                .onExit(t -> TrainDynamics.getInstance().addTrain(t))
+                .connect(new TrainMoveTo<DynTrain>(model, "to the end").target(line)
+                        .finish(TrainMoveTo.Finish.DO_NOT_STOP))
+                .connect(new TrainDispose<DynTrain>(model, "east").onEnter(t -> {
+                    TrainDynamics.getInstance().removeTrain(t);
+                    out.exitsS[Integer.parseInt(t.getName())] = sim.time();
+                    if (++left[0] == trains) {
+                        sim.stop();
+                    }
+                }));
+        sim.scheduleCyclic(0.0, 1.0, () -> out.trainSteps += model.trains().size());
+        sim.runUntil(6 * 3600);
+        out.looks = model.dispatcher().authorityLooks();
+        return out;
+    }
+
+    private static double largestDifference(double[] a, double[] b) {
+        double d = 0.0;
+        for (int i = 0; i < a.length; i++) {
+            assertTrue(Double.isFinite(a[i]) && Double.isFinite(b[i]), "train " + i + " left: " + a[i] + ", " + b[i]);
+            d = Math.max(d, Math.abs(a[i] - b[i]));
+        }
+        return d;
+    }
+
+    /**
+     * With a signal every 2 km each train asks for its next block when its approach distance reaches the end of its
+     * authority, rather than at every second: the trains leave when they leave supervised every second to a few
+     * milliseconds (the block is granted before any train would brake for it, or at the release that frees it in both;
+     * what remains is the re-plans at other instants: the leader 3.6 ms, the others 0.7 ms), and their authorities are
+     * looked at a twentieth of the times.
+     */
+    @Test
+    void onASignalledLineTheTrainsLeaveAsSupervisedEverySecondAfterAFractionOfTheLooks() {
+        Line cyclic = run(8, true, false);
+        Line events = run(8, true, true);
+        double d = largestDifference(cyclic.exitsS, events.exitsS);
+        System.out.printf(Locale.ROOT, "signals every 2 km, 8 trains: exits at events within %.1e s of every second's"
+                        + " supervision; authority looked at %d times (%d every second, %d train-steps)%n", d,
+                events.looks, cyclic.looks, cyclic.trainSteps);
+        assertTrue(d <= 0.004, "exits within " + d + " s");
+        assertTrue(cyclic.looks >= cyclic.trainSteps, cyclic.looks + " looks every second");
+        assertTrue(events.looks < 0.06 * cyclic.looks, events.looks + " looks at events, " + cyclic.looks + " cyclic");
+    }
+
+    /**
+     * On moving block a follower whose authority ends at the reservation of the train ahead is looked at every second
+     * as before; the leader asking at its approach point (a second's run further) instead of every second, and the
+     * re-plans at other instants that follow, move the exits by a tenth of a second (the leader 0.115 s earlier, the
+     * others 0.033 s), and no two trains ever meet.
+     */
+    @Test
+    void onMovingBlockTheTrainsLeaveWithinASecondOfTheCyclicSupervisionAndNeverMeet() {
+        Line cyclic = run(8, false, false);
+        Line events = run(8, false, true);
+        double d = largestDifference(cyclic.exitsS, events.exitsS);
+        System.out.printf(Locale.ROOT, "moving block, 8 trains: exits at events within %.3f s of every second's"
+                + " supervision%n", d);
+        assertTrue(d < 0.12, "exits within " + d + " s");
+    }
+
+    /**
+     * The issue's single line at events: dispatched, all six trains leave as supervised every second (to the tenth of
+     * a second printed there); reservation alone, the deadlock is reported with the same two trains as soon as the
+     * second of them stands refused, not at the next whole second.
+     */
+    @Test
+    void onTheSingleLineDispatchingKeepsTrafficMovingAndTheDeadlockIsReportedAtOnce() {
+        SingleLineCrossingTest.Run cyclic = SingleLineCrossingTest.run(DispatchingRules.firstComeFirstServed(), false);
+        SingleLineCrossingTest.Run events = SingleLineCrossingTest.run(DispatchingRules.firstComeFirstServed(), true);
+        assertNull(events.deadlock);
+        assertEquals(cyclic.left, events.left);
+        assertEquals(cyclic.loopTrack, events.loopTrack);
+        SingleLineCrossingTest.Run stuck = SingleLineCrossingTest.run(DispatchingRules.reservationOnly(), true);
+        System.out.println("single line, reservation only, at events: " + stuck.deadlock);
+        assertTrue(stuck.deadlock != null && stuck.deadlock.contains("train 'eb0'")
+                && stuck.deadlock.contains("train 'wb0'"), String.valueOf(stuck.deadlock));
+    }
+
+    /**
+     * The random single lines of {@link RandomTrafficTest} (plain trains and the dynamics' trains, calculated every
+     * second) supervised at events: safety checked after every event, every run ends with every train gone or in a
+     * reported deadlock whose trains stand in a cycle, none stuck unreported.
+     */
+    @Test
+    void randomSingleLinesSupervisedAtEventsEndAllGoneOrInAReportedDeadlock() {
+        int allLeft = 0;
+        int deadlocks = 0;
+        for (long seed = 1; seed <= 150; seed++) {
+            RandomTrafficTest.Outcome o = RandomTrafficTest.run(seed, true, DispatchingRules.firstComeFirstServed(),
+                    true);
+            if (o.end() == RandomTrafficTest.End.STUCK) {
+                fail("seed " + seed + " stuck: " + RandomTrafficTest.describe(o.model));
+            }
+            if (o.end() == RandomTrafficTest.End.ALL_LEFT) {
+                allLeft++;
+            } else {
+                deadlocks++;
+            }
+        }
+        System.out.printf(Locale.ROOT, "random single lines (extended) at events: %d of 150 all left, %d deadlocks"
+                + " reported%n", allLeft, deadlocks);
+        assertTrue(allLeft >= 145, allLeft + " of 150 all left");
+    }
+}
