@@ -31,6 +31,8 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
     private TrackPosition entry;
     /** The tracks under a train at its entry when they are more than the head's: the head at its end mark. */
     private TrackRoute entryRoute;
+    /** The route along the entry track from the entry, for the checks of the place (made at the first). */
+    private TrackRoute entryTrackRoute;
     private double initialSpeedMps;
     private Consumer<? super T> onExit = t -> { };
     private long maxArrivals = Long.MAX_VALUE;
@@ -59,6 +61,7 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
     public TrainSource<T> entry(RailwayTrack track, double offsetM, Direction direction) {
         this.entry = TrackPosition.of(track, offsetM, direction);
         this.entryRoute = null;
+        this.entryTrackRoute = null;
         return this;
     }
 
@@ -245,7 +248,10 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         if (!model().occupancy().isFree(entry.track(), tail, head, null)) {
             return false;
         }
-        TrackRoute r = model().network().route(entry.direction(), List.of(entry.track()));
+        if (entryTrackRoute == null) {
+            entryTrackRoute = model().network().route(entry.direction(), List.of(entry.track()));
+        }
+        TrackRoute r = entryTrackRoute;
         double s = entry.direction() == Direction.FORWARD ? entry.offsetM() : entry.track().length() - entry.offsetM();
         // Nor locked for a train coming the other way (it heads for this track to end there).
         return model().interlocking().isFree(train, r, s - train.getLengthM(), s, false)
