@@ -116,8 +116,9 @@ class SumoLineScenarioTest {
 
     /**
      * Event-driven on moving block with the followers' release rule of 5 km/h ({@code SumoLineScenario --ato 5}):
-     * twenty trains leave when the recorded run of 400 (bench/sumo/exit-times-moving-block-ato.csv) says, to the
-     * millisecond (a train's run depends only on the trains ahead), planned far less often than without the rule.
+     * twenty trains leave when the recorded run of 400 (bench/sumo/exit-times-moving-block-ato.csv, supervised at
+     * events) says, to the millisecond (a train's run depends only on the trains ahead), planned far less often than
+     * without the rule.
      */
     @Test
     void onMovingBlockWithTheReleaseRuleTheTrainsLeaveAsRecorded() throws java.io.IOException {
