@@ -48,7 +48,9 @@ public final class Dispatcher {
     /** The trains that released track since the last retry round, and the round's copies. */
     private final List<DispatchedTrain> releasers = new ArrayList<>();
     private DispatchedTrain[] releasedBy = new DispatchedTrain[4];
-    private DispatchedTrain[] retryRoundTrains = new DispatchedTrain[16];
+    private MovementAuthority[] retryRoundTrains = new MovementAuthority[16];
+    /** The trains that wait for a release to ask again, supervised at events, in the order they began to wait. */
+    private final List<MovementAuthority> waitingForRelease = new ArrayList<>();
     /** Looks for a deadlock once the event in which a train began to stand waiting is over. */
     private TimeoutEvent deadlockCheck;
 
@@ -234,6 +236,15 @@ public final class Dispatcher {
         }
     }
 
+    /** A train waits for a release to ask again (supervision at events), or no longer. */
+    void setWaitingForRelease(MovementAuthority a, boolean waits) {
+        if (waits) {
+            waitingForRelease.add(a);
+        } else {
+            waitingForRelease.remove(a);
+        }
+    }
+
     /** A train asks to be looked at every period of the watch, or no longer. */
     void setPeriodic(MovementAuthority a, boolean every) {
         if (every) {
@@ -268,17 +279,17 @@ public final class Dispatcher {
             }
             releasers.toArray(releasedBy);
             releasers.clear();
-            int n = trains.size();
+            // Only the trains waiting for a release (a train looked at every period is not asked in between, as on
+            // the cyclic way), in the order they began to wait.
+            int n = waitingForRelease.size();
             if (retryRoundTrains.length < n) {
-                retryRoundTrains = new DispatchedTrain[Math.max(n, 2 * retryRoundTrains.length)];
+                retryRoundTrains = new MovementAuthority[Math.max(n, 2 * retryRoundTrains.length)];
             }
-            trains.toArray(retryRoundTrains);
+            waitingForRelease.toArray(retryRoundTrains);
             for (int i = 0; i < n; i++) {
-                DispatchedTrain t = retryRoundTrains[i];
+                MovementAuthority a = retryRoundTrains[i];
                 retryRoundTrains[i] = null;
-                MovementAuthority a = authorityOf(t);
-                // A train looked at every period is not asked in between, as on the cyclic way.
-                if (a.isWaitingForRoute() && !a.isPeriodic() && refusedByAnyOf(t, r)) {
+                if (a.isWaitingForRelease() && refusedByAnyOf(a.train(), r)) {
                     a.retry();
                 }
             }

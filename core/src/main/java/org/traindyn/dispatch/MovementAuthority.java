@@ -44,6 +44,8 @@ public final class MovementAuthority {
     private TimeoutEvent supervision;
     /** True while the train asks to be looked at every period, supervised at events. */
     private boolean periodic;
+    /** True while it waits for track a reservation holds and asks again at releases, supervised at events. */
+    private boolean waitingForRelease;
 
     /**
      * A train's authority, empty until it enters the network.
@@ -117,6 +119,7 @@ public final class MovementAuthority {
             supervision.cancel();
         }
         setPeriodic(false);
+        setWaitingForRelease(false);
         dispatcher.released(train);
     }
 
@@ -164,6 +167,7 @@ public final class MovementAuthority {
                 supervision.cancel();
             }
             setPeriodic(false);
+            setWaitingForRelease(false);
             return;
         }
         double now = dispatcher.time();
@@ -174,6 +178,7 @@ public final class MovementAuthority {
         if (supervision == null) {
             supervision = new TimeoutEvent(dispatcher.simulation(), this::superviseAtEvent);
         }
+        setWaitingForRelease(waitingForRoute && !every);
         double t = every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY : approachTime();
         if (t <= now && request.timeS == now) {
             // Asked at this instant already and nothing more was needed (the approach point found to within
@@ -191,6 +196,18 @@ public final class MovementAuthority {
     private double approachTime() {
         // The request is made once the horizon lies more than EPS_M beyond the authority's end.
         return running.timeAtHead(authorityM - running.approachDistanceM() + 2 * EPS_M);
+    }
+
+    private void setWaitingForRelease(boolean waits) {
+        if (waits != waitingForRelease) {
+            waitingForRelease = waits;
+            dispatcher.setWaitingForRelease(this, waits);
+        }
+    }
+
+    /** @return true while the train waits for a release to ask again, supervised at events */
+    boolean isWaitingForRelease() {
+        return waitingForRelease;
     }
 
     private void setPeriodic(boolean every) {
