@@ -69,7 +69,32 @@ public class ReadmeJavaExampleTest {
 
     @Test
     void theUseFromJavaModelCompilesAndRuns() throws Exception {
+        assertEquals("3 trains ran", run(program("ReadmeModel", Paths.get("README.md"))));
+    }
+
+    /**
+     * The README's model event-driven: its lines for that after {@code RailModel.create}, and the cyclic calculation
+     * left out, as the README says.
+     */
+    @Test
+    void theUseFromJavaModelRunsEventDrivenWithoutACyclicEvent() throws Exception {
+        String readme = Files.readString(Paths.get("README.md"));
+        int start = readme.indexOf("<!-- use-from-java-events:start -->");
+        int end = readme.indexOf("<!-- use-from-java-events:end -->");
+        assertTrue(start >= 0 && end > start, "README markers missing");
+        String block = readme.substring(start, end);
+        String events = block.substring(block.indexOf("```java") + 7, block.lastIndexOf("```"));
+        String create = "RailModel model = RailModel.create(sim, net);";
+        String cyclic = "sim.scheduleCyclic(0, 1, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));";
         String source = program("ReadmeModel", Paths.get("README.md"));
+        assertTrue(source.contains(create) && source.contains(cyclic), "the model creates its rail model and calculates"
+                + " every second");
+        source = source.replace(create, create + "\n" + events).replace(cyclic, "");
+        assertEquals("3 trains ran", run(source));
+    }
+
+    /** Compiles a program for Java 11 and runs its main method: the last line it printed. */
+    private String run(String source) throws Exception {
         Path src = tmp.resolve("ReadmeModel.java");
         Files.writeString(src, source);
         JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
@@ -88,6 +113,6 @@ public class ReadmeJavaExampleTest {
             System.setOut(original);
         }
         List<String> lines = out.toString(StandardCharsets.UTF_8).lines().collect(java.util.stream.Collectors.toList());
-        assertEquals("3 trains ran", lines.get(lines.size() - 1));
+        return lines.isEmpty() ? "" : lines.get(lines.size() - 1);
     }
 }

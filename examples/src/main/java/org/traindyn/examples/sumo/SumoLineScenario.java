@@ -297,6 +297,7 @@ public final class SumoLineScenario {
         boolean closedForm = false;
         boolean eventDriven = false;
         boolean cyclicSupervision = false;
+        boolean atEvents = false;
         Speed ato = null;
         int repeat = 1;
         Path exitsOut = null;
@@ -308,6 +309,7 @@ public final class SumoLineScenario {
                 case "--closed-form": closedForm = true; break;
                 case "--event-driven": eventDriven = true; break;
                 case "--cyclic-supervision": cyclicSupervision = true; break;
+                case "--at-events": atEvents = true; break;
                 case "--ato": ato = Speed.ofKmh(Double.parseDouble(args[++i])); eventDriven = true; break;
                 case "--repeat": repeat = Integer.parseInt(args[++i]); break;
                 case "--exits": exitsOut = Paths.get(args[++i]); break;
@@ -323,14 +325,15 @@ public final class SumoLineScenario {
             long t0 = System.nanoTime();
             long cpu0 = cpuNanos();
             r = eventDriven ? buildEventDriven(trains, signals, ato, !cyclicSupervision).run()
-                    : build(trains, signals, closedForm).run();
+                    : new Run(trains, signals, closedForm, false, null, atEvents).run();
             double wall = (System.nanoTime() - t0) * 1e-9;
             double cpu = (cpuNanos() - cpu0) * 1e-9;
             out.printf(Locale.ROOT, "traindyn: %d trains, %s, last exit %.3f s, %d train-steps in %.3f s"
                             + " (%.3f s CPU): %.0f train-steps/s%n", trains,
                     (signals > 0 ? "signals every " + signals + " m" : "moving block")
                             + (ato != null ? ", release margin " + ato.toKmh() + " km/h" : "")
-                            + (eventDriven ? cyclicSupervision ? ", cyclic supervision" : ", supervised at events" : ""),
+                            + (eventDriven ? cyclicSupervision ? ", cyclic supervision" : ", supervised at events"
+                                    : atEvents ? ", calculated every second, supervised at events" : ""),
                     r.endS(),
                     r.trainSteps(), wall,
                     cpu, r.trainSteps() / wall);
