@@ -37,7 +37,8 @@ import org.traindyn.physics.integration.RungeKutta4Integrator;
 /**
  * The cost of one train-step of a whole simulation through the public API as the number of trains grows:
  * 10, 100, 1,000 and 10,000 {@link DynTrain}s (SUMO's ICE1) on moving block, with {@code calculateSpeeds} in a
- * cyclic event of 1 s (the paper's usage) and the rail model's supervision, either all on one line (one track,
+ * cyclic event of 1 s (the paper's usage) and the rail model's supervision (cyclic, or at events: {@code
+ * supervision=events}), either all on one line (one track,
  * 4 km apart) or on a network of ten lines, each a chain of 50 km tracks joined at joints (trains cross from
  * track to track: reservations of switches, releases behind the rear). Every train changes its required
  * speed once a minute (20 to 40 m/s in steps of 5, a sixtieth of the trains each second), so that at any
@@ -80,6 +81,10 @@ public class ScalingBenchmark {
         @Param({"line", "network"})
         public String layout;
 
+        /** {@code cyclic}: every train supervised every second; {@code events}: {@link RailModel#superviseAtEvents()}. */
+        @Param({"cyclic", "events"})
+        public String supervision;
+
         private Simulation sim;
         private final List<DynTrain> all = new ArrayList<>();
         private long startNanos;
@@ -106,8 +111,8 @@ public class ScalingBenchmark {
             sim.runUntil(1.0); // the first calculation and supervision: every train planned, every list made
             if (!memoryPrinted) {
                 memoryPrinted = true;
-                System.out.printf(Locale.ROOT, "%n%d trains (%s): %.0f bytes of heap retained per train%n", trains, layout,
-                        (usedHeap() - heapBefore) / (double) trains);
+                System.out.printf(Locale.ROOT, "%n%d trains (%s, %s): %.0f bytes of heap retained per train%n", trains,
+                        layout, supervision, (usedHeap() - heapBefore) / (double) trains);
             }
             startBytes = allocatedBytes();
             startCpuNanos = cpuNanos();
@@ -121,8 +126,9 @@ public class ScalingBenchmark {
             double cpu = cpuNanos() - startCpuNanos;
             double bytes = allocatedBytes() - startBytes;
             double steps = (double) trains * SECONDS;
-            System.out.printf(Locale.ROOT, "%n%d trains (%s): %.1f ns per train-step (%.1f ns of CPU), %.0f train-steps/s"
-                    + " (%.0f per CPU second), %.1f bytes per train-step%n", trains, layout, ns / steps, cpu / steps,
+            System.out.printf(Locale.ROOT, "%n%d trains (%s, %s): %.1f ns per train-step (%.1f ns of CPU), %.0f"
+                    + " train-steps/s (%.0f per CPU second), %.1f bytes per train-step%n", trains, layout, supervision,
+                    ns / steps, cpu / steps,
                     steps / (ns * 1e-9), steps / (cpu * 1e-9), bytes / steps);
             sim = null;
             all.clear();
@@ -150,6 +156,9 @@ public class ScalingBenchmark {
                 tracks.add(line);
             }
             RailModel model = RailModel.create(sim, net);
+            if (supervision.equals("events")) {
+                model.superviseAtEvents();
+            }
             sim.runAsCurrent(() -> {
                 TrainDynamics td = TrainDynamics.getInstance();
                 int made = 0;
