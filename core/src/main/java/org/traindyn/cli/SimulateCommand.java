@@ -26,7 +26,7 @@ final class SimulateCommand {
     static final Set<String> FLAGS = Set.of("--help");
     /** The options that take a value. */
     static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--rolling-stock", "--replications", "--seed",
-            "--out", "--threads", "--dispatching", "--hold");
+            "--out", "--threads", "--dispatching", "--hold", "--supervision");
     /** The names {@code --dispatching} takes. */
     static final String RULES = "first-come-first-served, priorities or reservation-only";
     /** The most replications of one command: 10,000 days of the case study take hours already. */
@@ -43,7 +43,7 @@ final class SimulateCommand {
         out.println("usage: traindyn simulate --network FILE --timetable FILE [--rolling-stock DIR] [--replications N]");
         out.println("                         [--seed S] [--out DIR] [--threads T]");
         out.println("                         [--dispatching first-come-first-served|priorities|reservation-only]");
-        out.println("                         [--hold SECONDS]");
+        out.println("                         [--hold SECONDS] [--supervision every-period|at-events]");
         out.println("  --network FILE     network: TrainDyn network JSON (\"format\": \"traindyn-network/1\") or an OSRD");
         out.println("                     railjson 3.4 infrastructure, recognised from the content");
         out.println("  --timetable FILE   timetable: TrainDyn timetable JSON (\"format\": \"traindyn-timetable/1\"; its");
@@ -64,6 +64,9 @@ final class SimulateCommand {
         out.println("  --hold SECONDS     with priorities only: a train waits at most for one that comes to the single");
         out.println("                     line within this time, >= 0 (default " + String.format(Locale.ROOT, "%.0f",
                 DispatchingRules.DEFAULT_HOLD_S) + ")");
+        out.println("  --supervision S    every-period (default): every train's authority looked at every calculation");
+        out.println("                     period; at-events: when it must ask for more, when its motion changes, and");
+        out.println("                     at the release of what it waits for (deadlocks reported when they form)");
         out.println("  --help             this text");
         out.println("Prints punctuality per station and per train and the delays passed on between trains. A run ended");
         out.println("stopped by a deadlock or by an error of the simulation (a collision it reports) is reported, counted");
@@ -102,13 +105,14 @@ final class SimulateCommand {
             throw new UsageException("--rolling-stock " + stockDir + " is not a directory");
         }
         DispatchingRules rules = dispatching(args.optional("--dispatching"), args.optional("--hold"));
+        boolean atEvents = supervisionAtEvents(args.optional("--supervision"));
         args.rejectUnused();
 
         Infrastructure infra = DataFiles.readInfrastructure(networkFile);
         Timetable timetable = DataFiles.readTimetable(timetableFile, infra, rollingStock);
         TimetableSimulation simulation;
         try {
-            simulation = TimetableSimulation.of(timetable).withDispatching(rules);
+            simulation = TimetableSimulation.of(timetable).withDispatching(rules).withSupervisionAtEvents(atEvents);
         } catch (IllegalStateException | IllegalArgumentException e) {
             throw new DataFormatException(timetableFile, "trains", e.getMessage(), e);
         }
@@ -129,6 +133,9 @@ final class SimulateCommand {
             OperationsOutput.write(Paths.get(outDir), timetable, runs, stats);
         }
         out.print(OperationsOutput.summary(timetable, runs, stats, rules));
+        if (atEvents) {
+            out.println("supervision: at events");
+        }
         double each = 0.0;
         for (Replication r : runs) {
             each += r.runTimeS();
@@ -139,6 +146,24 @@ final class SimulateCommand {
             out.println("wrote " + outDir + ": " + String.join(", ", OperationsOutput.FILES));
         }
         return runs.stream().allMatch(Replication::complete) ? 0 : 1;
+    }
+
+    /**
+     * Whether {@code --supervision} asks for the supervision at events.
+     *
+     * @param value the option's value, or null (every period)
+     * @return true for {@code at-events}
+     * @throws UsageException naming the values it takes
+     */
+    static boolean supervisionAtEvents(String value) {
+        if (value == null || value.trim().equals("every-period")) {
+            return false;
+        }
+        if (value.trim().equals("at-events")) {
+            return true;
+        }
+        throw new UsageException("--supervision must be every-period or at-events, was '"
+                + Arguments.abbreviated(value) + "'");
     }
 
     /**

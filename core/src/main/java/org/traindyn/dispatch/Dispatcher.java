@@ -215,6 +215,7 @@ public final class Dispatcher {
      * records first, then each one's authority, as the cyclic supervision does for all), then the blocks' hooks.
      */
     public void watch() {
+        compact(periodic, true);
         int n = periodic.size();
         if (periodicRound.length < n) {
             periodicRound = new MovementAuthority[Math.max(n, 2 * periodicRound.length)];
@@ -236,22 +237,31 @@ public final class Dispatcher {
         }
     }
 
-    /** A train waits for a release to ask again (supervision at events), or no longer. */
-    void setWaitingForRelease(MovementAuthority a, boolean waits) {
-        if (waits) {
-            waitingForRelease.add(a);
-        } else {
-            waitingForRelease.remove(a);
-        }
+    /** A train waits for a release to ask again (supervision at events); kept until a retry round finds it not. */
+    void addWaitingForRelease(MovementAuthority a) {
+        waitingForRelease.add(a);
     }
 
-    /** A train asks to be looked at every period of the watch, or no longer. */
-    void setPeriodic(MovementAuthority a, boolean every) {
-        if (every) {
-            periodic.add(a);
-        } else {
-            periodic.remove(a);
+    /** A train asks to be looked at every period of the watch; kept until the watch finds it no longer does. */
+    void addPeriodic(MovementAuthority a) {
+        periodic.add(a);
+    }
+
+    /** Drops from a list of trains those no longer in it by their own flag, keeping the order of the others. */
+    private static void compact(List<MovementAuthority> list, boolean periodicList) {
+        int k = 0;
+        for (int i = 0; i < list.size(); i++) {
+            MovementAuthority a = list.get(i);
+            boolean stays = a.isOnNetwork() && (periodicList ? a.isPeriodic() : a.isWaitingForRelease());
+            if (stays) {
+                list.set(k++, a);
+            } else if (periodicList) {
+                a.leftPeriodicList();
+            } else {
+                a.leftReleaseList();
+            }
         }
+        list.subList(k, list.size()).clear();
     }
 
     /**
@@ -281,6 +291,7 @@ public final class Dispatcher {
             releasers.clear();
             // Only the trains waiting for a release (a train looked at every period is not asked in between, as on
             // the cyclic way), in the order they began to wait.
+            compact(waitingForRelease, false);
             int n = waitingForRelease.size();
             if (retryRoundTrains.length < n) {
                 retryRoundTrains = new MovementAuthority[Math.max(n, 2 * retryRoundTrains.length)];

@@ -46,6 +46,9 @@ public final class MovementAuthority {
     private boolean periodic;
     /** True while it waits for track a reservation holds and asks again at releases, supervised at events. */
     private boolean waitingForRelease;
+    /** Whether the dispatcher's lists of periodic trains and of trains waiting for a release hold this one. */
+    private boolean inPeriodicList;
+    private boolean inReleaseList;
 
     /**
      * A train's authority, empty until it enters the network.
@@ -186,7 +189,12 @@ public final class MovementAuthority {
             t = now + dispatcher.watchPeriodS();
         }
         if (Double.isFinite(t)) {
-            supervision.rescheduleAtUnlessDue(Math.max(t, now));
+            t = Math.max(t, now);
+            // A look due no later is kept: early, it finds nothing to ask and sets the next (a train calculated every
+            // period gets a new motion each period, and the heap would otherwise move its event each time).
+            if (!(supervision.isScheduled() && supervision.time() <= t)) {
+                supervision.rescheduleAtUnlessDue(t);
+            }
         } else {
             supervision.cancel();
         }
@@ -199,9 +207,10 @@ public final class MovementAuthority {
     }
 
     private void setWaitingForRelease(boolean waits) {
-        if (waits != waitingForRelease) {
-            waitingForRelease = waits;
-            dispatcher.setWaitingForRelease(this, waits);
+        waitingForRelease = waits;
+        if (waits && !inReleaseList) {
+            inReleaseList = true;
+            dispatcher.addWaitingForRelease(this);
         }
     }
 
@@ -211,10 +220,23 @@ public final class MovementAuthority {
     }
 
     private void setPeriodic(boolean every) {
-        if (every != periodic) {
-            periodic = every;
-            dispatcher.setPeriodic(this, every);
+        periodic = every;
+        if (every && !inPeriodicList) {
+            inPeriodicList = true;
+            dispatcher.addPeriodic(this);
         }
+    }
+
+    /**
+     * Called by the dispatcher as it drops the train from its list of periodic trains (it no longer is one), or of
+     * those waiting for a release: the lists keep a train until they next walk past it, so that leaving costs nothing.
+     */
+    void leftPeriodicList() {
+        inPeriodicList = false;
+    }
+
+    void leftReleaseList() {
+        inReleaseList = false;
     }
 
     /** @return true while the train asks to be looked at every period, supervised at events */

@@ -33,11 +33,13 @@ public final class TimetableSimulation {
     /** Per train (by index): the actual time of each event when run alone and as planned, model time s. */
     private final List<double[]> alone;
     private final DispatchingRules dispatching;
+    private final boolean atEvents;
 
     private TimetableSimulation(Timetable timetable) {
         this.timetable = timetable;
         this.alone = new ArrayList<>();
         this.dispatching = DispatchingRules.firstComeFirstServed();
+        this.atEvents = false;
         Map<String, double[]> bySignature = new HashMap<>();
         for (TimetableTrain t : timetable.trains()) {
             // Trains of one type on one path run alike, whenever they run.
@@ -51,10 +53,11 @@ public final class TimetableSimulation {
         }
     }
 
-    private TimetableSimulation(TimetableSimulation base, DispatchingRules dispatching) {
+    private TimetableSimulation(TimetableSimulation base, DispatchingRules dispatching, boolean atEvents) {
         this.timetable = base.timetable;
         this.alone = base.alone;
         this.dispatching = dispatching;
+        this.atEvents = atEvents;
     }
 
     /**
@@ -83,7 +86,25 @@ public final class TimetableSimulation {
      */
     public TimetableSimulation withDispatching(DispatchingRules rules) {
         Objects.requireNonNull(rules, "rules");
-        return rules.equals(dispatching) ? this : new TimetableSimulation(this, rules);
+        return rules.equals(dispatching) ? this : new TimetableSimulation(this, rules, atEvents);
+    }
+
+    /**
+     * The same simulation with the trains of every replication supervised at events
+     * ({@link org.traindyn.RailModel#superviseAtEvents()}) or every calculation period (the default): a train's
+     * authority is then looked at when it must ask for more, rather than every period. The runs alone are not run
+     * again (they are the same either way: a train alone is never refused).
+     *
+     * @param supervisionAtEvents true to supervise at events
+     * @return the copy
+     */
+    public TimetableSimulation withSupervisionAtEvents(boolean supervisionAtEvents) {
+        return supervisionAtEvents == atEvents ? this : new TimetableSimulation(this, dispatching, supervisionAtEvents);
+    }
+
+    /** @return true if the replications' trains are supervised at events */
+    public boolean supervisesAtEvents() {
+        return atEvents;
     }
 
     /** @return the dispatching rules of the replications */
@@ -148,7 +169,8 @@ public final class TimetableSimulation {
      */
     public Replication run(long seed, boolean perturbed, boolean sampleTrajectories) {
         long t0 = System.nanoTime();
-        TimetableRun.Outcome o = TimetableRun.run(timetable, dispatching, seed, perturbed, sampleTrajectories);
+        TimetableRun.Outcome o = TimetableRun.run(timetable, dispatching, atEvents, seed, perturbed,
+                sampleTrajectories);
         List<TrainLog> logs = new ArrayList<>();
         for (int i = 0; i < o.trains.size(); i++) {
             logs.add(log(i, o.trains.get(i)));

@@ -61,7 +61,8 @@ class SimulateCommandTest {
         String[] h = run("simulate", "--help");
         assertEquals("0", h[0]);
         for (String o : new String[] {"--network", "--timetable", "--replications", "--seed", "--out", "--threads",
-            "--dispatching first-come-first-served|priorities|reservation-only", "--hold SECONDS"}) {
+            "--dispatching first-come-first-served|priorities|reservation-only", "--hold SECONDS",
+            "--supervision every-period|at-events"}) {
             assertTrue(h[1].contains(o), o);
         }
         assertTrue(run("--help")[1].contains("simulate"));
@@ -109,6 +110,32 @@ class SimulateCommandTest {
         assertEquals(java.util.Map.of("F1", "6:22:27.5", "IC1", "6:26:50.8"), f);
         assertEquals(java.util.Map.of("F1", "6:33:13", "IC1", "6:21:19.7"), p);
         assertEquals(f, h, "held at most 120 s, the freight is not held for the intercity");
+    }
+
+    /**
+     * {@code --supervision at-events}: the trains' authorities looked at when they must ask for more rather than every
+     * second; the passing-loop day keeps every event's time to the tenth of a second printed, the overtaking by
+     * priorities still happens, and the summary says how the trains were supervised.
+     */
+    @Test
+    void theSupervisionAtEventsIsASettingThatKeepsTheDay() throws IOException {
+        String[] every = simulate(tmp.resolve("every"), "--replications", "2", "--seed", "5");
+        String[] events = simulate(tmp.resolve("events"), "--replications", "2", "--seed", "5", "--supervision",
+                "at-events");
+        assertEquals("0", events[0], events[2]);
+        assertTrue(events[1].contains("\nsupervision: at events\n"), events[1]);
+        assertTrue(!every[1].contains("supervision:"), every[1]);
+        List<String> a = Files.readAllLines(tmp.resolve("every").resolve("events.csv"));
+        List<String> b = Files.readAllLines(tmp.resolve("events").resolve("events.csv"));
+        assertEquals(a, b, "every event of both replications at the same time");
+        String[] prio = overtaking(tmp.resolve("prio-events"), "--dispatching", "priorities", "--supervision",
+                "at-events");
+        assertEquals("0", prio[0], prio[2]);
+        java.util.Map<String, String> p = arrivalsAtEast(tmp.resolve("prio-events"));
+        assertTrue(p.get("IC1").compareTo(p.get("F1")) < 0, "the intercity overtakes the freight: " + p);
+        String[] bad = overtaking(tmp.resolve("bad"), "--supervision", "sometimes");
+        assertEquals("2", bad[0]);
+        assertTrue(bad[2].contains("--supervision must be every-period or at-events, was 'sometimes'"), bad[2]);
     }
 
     @Test
