@@ -1,7 +1,6 @@
 package org.traindyn.dispatch;
 
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
@@ -47,7 +46,8 @@ public final class Dispatcher {
     private TimeoutEvent retryRound;
     /** The trains that released track since the last retry round, and the round's copies. */
     private final List<DispatchedTrain> releasers = new ArrayList<>();
-    private DispatchedTrain[] releasedBy = new DispatchedTrain[4];
+    /** The number of the retry round the releases now are noted for. */
+    private long retryRoundNumber;
     private MovementAuthority[] retryRoundTrains = new MovementAuthority[16];
     /** The trains that wait for a release to ask again, supervised at events, in the order they began to wait. */
     private final List<MovementAuthority> waitingForRelease = new ArrayList<>();
@@ -269,25 +269,25 @@ public final class Dispatcher {
      * it held ask again (those whose refusal named nobody ask at every release).
      */
     void released(DispatchedTrain releaser) {
-        if (!atEvents) {
+        if (!atEvents || waitingForRelease.isEmpty()) {
+            // Nobody waits for a release: nobody to ask again (the periodic trains are asked every period anyway).
             return;
-        }
-        if (!containsIdentity(releasers, releaser)) {
-            releasers.add(releaser);
         }
         if (!retryRound.isScheduled()) {
             retryRound.scheduleAt(simulation.time());
+        }
+        MovementAuthority a = authorityOf(releaser);
+        if (a.releasedInRound != retryRoundNumber) {
+            a.releasedInRound = retryRoundNumber;
+            releasers.add(releaser);
         }
     }
 
     /** The retry round of the supervision at events: the waiting trains that a release may let on ask again. */
     private void retryReleased() {
         while (!releasers.isEmpty()) {
-            int r = releasers.size();
-            if (releasedBy.length < r) {
-                releasedBy = new DispatchedTrain[Math.max(r, 2 * releasedBy.length)];
-            }
-            releasers.toArray(releasedBy);
+            // The releases noted so far are this round's; those its retries make are the next one's.
+            long round = retryRoundNumber++;
             releasers.clear();
             // Only the trains waiting for a release (a train looked at every period is not asked in between, as on
             // the cyclic way), in the order they began to wait.
@@ -300,33 +300,22 @@ public final class Dispatcher {
             for (int i = 0; i < n; i++) {
                 MovementAuthority a = retryRoundTrains[i];
                 retryRoundTrains[i] = null;
-                if (a.isWaitingForRelease() && refusedByAnyOf(a.train(), r)) {
+                if (a.isWaitingForRelease() && refusedByOneThatReleasedIn(a.train(), round)) {
                     a.retry();
                 }
             }
-            Arrays.fill(releasedBy, 0, r, null);
         }
     }
 
-    private boolean refusedByAnyOf(DispatchedTrain t, int r) {
+    /** Whether a train's last refusal named a train that released track in the round (or named nobody). */
+    private boolean refusedByOneThatReleasedIn(DispatchedTrain t, long round) {
         int n = interlocking.blockerCount(t);
         if (n == 0) {
             return true;
         }
         for (int i = 0; i < n; i++) {
             DispatchedTrain b = interlocking.blocker(t, i);
-            for (int k = 0; k < r; k++) {
-                if (releasedBy[k] == b) {
-                    return true;
-                }
-            }
-        }
-        return false;
-    }
-
-    private static boolean containsIdentity(List<DispatchedTrain> list, DispatchedTrain o) {
-        for (int i = 0; i < list.size(); i++) {
-            if (list.get(i) == o) {
+            if (b != null && authorityOf(b).releasedInRound == round) {
                 return true;
             }
         }

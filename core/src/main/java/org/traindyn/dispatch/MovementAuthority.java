@@ -46,6 +46,8 @@ public final class MovementAuthority {
     private boolean periodic;
     /** True while it waits for track a reservation holds and asks again at releases, supervised at events. */
     private boolean waitingForRelease;
+    /** The dispatcher's retry round this train's last release was noted for (supervision at events). */
+    long releasedInRound = -1;
     /** Whether the dispatcher's lists of periodic trains and of trains waiting for a release hold this one. */
     private boolean inPeriodicList;
     private boolean inReleaseList;

@@ -42,6 +42,25 @@ final class Options {
     }
 
     /**
+     * Whether {@code --supervision} asks for the supervision at events, refused as {@code traindyn simulate} refuses it.
+     *
+     * @param args the arguments
+     * @return true for {@code at-events}; false for {@code every-period} or none
+     * @throws BadUsageException for another value
+     */
+    static boolean supervisionAtEvents(Arguments args) {
+        String value = args.optional("--supervision");
+        if (value == null || value.trim().equals("every-period")) {
+            return false;
+        }
+        if (value.trim().equals("at-events")) {
+            return true;
+        }
+        throw new BadUsageException("--supervision must be every-period or at-events, was '"
+                + Arguments.abbreviated(value) + "'");
+    }
+
+    /**
      * The dispatching rules of {@code --dispatching} and {@code --hold}, refused as {@code traindyn simulate} refuses
      * them.
      *

@@ -37,7 +37,7 @@ final class SimulateJob {
     static final Set<String> FLAGS = Set.of("--help");
     /** The options that take a value. */
     static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--rolling-stock", "--replications", "--seed",
-            "--out", "--master", "--per-task", "--dispatching", "--hold");
+            "--out", "--master", "--per-task", "--dispatching", "--hold", "--supervision");
     /** The most replications, as {@code traindyn simulate}: all of them come back to the driver for the files. */
     static final int MAX_REPLICATIONS = 10_000;
 
@@ -50,6 +50,7 @@ final class SimulateJob {
     private final String master;
     private final int perTask;
     private final DispatchingRules rules;
+    private final boolean atEvents;
 
     private SimulateJob(Arguments args) {
         networkFile = Arguments.path(args.required("--network"), "--network");
@@ -75,6 +76,7 @@ final class SimulateJob {
         master = args.optional("--master");
         perTask = (int) Options.integer(args, "--per-task", 1, MAX_REPLICATIONS, 1);
         rules = Options.dispatching(args);
+        atEvents = Options.supervisionAtEvents(args);
         args.rejectUnused();
     }
 
@@ -83,8 +85,9 @@ final class SimulateJob {
         out.println("                               [--replications N] [--seed S] [--out DIR] [--master URL]");
         out.println("                               [--per-task K]");
         out.println("                               [--dispatching first-come-first-served|priorities|reservation-only]");
-        out.println("                               [--hold SECONDS]");
-        out.println("  --network, --timetable, --rolling-stock, --replications, --seed, --out, --dispatching, --hold:");
+        out.println("                               [--hold SECONDS] [--supervision every-period|at-events]");
+        out.println("  --network, --timetable, --rolling-stock, --replications, --seed, --out, --dispatching, --hold,");
+        out.println("  --supervision:");
         out.println("                     as traindyn simulate");
         out.println("                     (traindyn simulate --help); the same seed gives the same files, byte for byte");
         out.println("  --master URL       Spark master: local[N] runs N tasks at once on this machine (default: the");
@@ -150,6 +153,25 @@ final class SimulateJob {
      */
     static Dataset<ReplicationRecord> replications(SparkSession spark, TimetableScenario scenario, long firstSeed,
                                                    int count, int perTask, DispatchingRules rules) {
+        return replications(spark, scenario, firstSeed, count, perTask, rules, false);
+    }
+
+    /**
+     * As {@link #replications(SparkSession, TimetableScenario, long, int, int, DispatchingRules)}, the trains
+     * supervised at events or every period.
+     *
+     * @param spark the session
+     * @param scenario what the executors read the timetable from
+     * @param firstSeed the seed of the first replication
+     * @param count how many
+     * @param perTask how many one task runs
+     * @param rules the dispatching rules of every replication
+     * @param atEvents true to supervise the trains at events
+     * @return the records, not yet computed
+     */
+    static Dataset<ReplicationRecord> replications(SparkSession spark, TimetableScenario scenario, long firstSeed,
+                                                   int count, int perTask, DispatchingRules rules,
+                                                   boolean atEvents) {
         Broadcast<TimetableScenario> shipped = JavaSparkContext.fromSparkContext(spark.sparkContext())
                 .broadcast(scenario);
         int tasks = (count + perTask - 1) / perTask;
@@ -159,7 +181,8 @@ final class SimulateJob {
         MapPartitionsFunction<Long, ReplicationRecord> run = indices -> {
             DispatchingRules named = DispatchingRules.named(rulesName);
             TimetableSimulation simulation = shipped.value().simulation().withDispatching(
-                    named.order() == DispatchingRules.Order.PRIORITIES ? named.withHoldS(holdS) : named);
+                    named.order() == DispatchingRules.Order.PRIORITIES ? named.withHoldS(holdS) : named)
+                    .withSupervisionAtEvents(atEvents);
             List<ReplicationRecord> out = new ArrayList<>();
             while (indices.hasNext()) {
                 int i = indices.next().intValue();
@@ -181,7 +204,7 @@ final class SimulateJob {
         long seed = seedOption != null ? seedOption : timetable.seed();
         long t0 = System.nanoTime();
         List<ReplicationRecord> records = new ArrayList<>(
-                replications(spark, input.shipped(), seed, replications, perTask, rules).collectAsList());
+                replications(spark, input.shipped(), seed, replications, perTask, rules, atEvents).collectAsList());
         double wallS = (System.nanoTime() - t0) / 1e9;
         records.sort(Comparator.comparingInt(ReplicationRecord::getIndex));
         for (ReplicationRecord r : records) {
@@ -201,6 +224,9 @@ final class SimulateJob {
             OperationsOutput.write(Paths.get(outDir), timetable, runs, stats);
         }
         out.print(OperationsOutput.summary(timetable, runs, stats, rules));
+        if (atEvents) {
+            out.println("supervision: at events");
+        }
         double each = 0.0;
         for (Replication r : runs) {
             each += r.runTimeS();

@@ -52,6 +52,9 @@ class MainTest {
         assertEquals("traindyn-spark: --hold must be a finite number of seconds >= 0, was -1.0 (traindyn-spark simulate"
                 + " --help lists its options)\n", run(2, "simulate", "--network", "n.json", "--timetable", "t.json",
                 "--dispatching", "priorities", "--hold", "-1")[1]);
+        assertEquals("traindyn-spark: --supervision must be every-period or at-events, was 'sometimes' (traindyn-spark"
+                + " simulate --help lists its options)\n", run(2, "simulate", "--network", "n.json", "--timetable",
+                "t.json", "--supervision", "sometimes")[1]);
         Path none = tmp.resolve("none.json");
         assertEquals("traindyn-spark: " + none + ": cannot read the file: it does not exist\n",
                 run(2, "simulate", "--network", none.toString(), "--timetable", none.toString())[1]);

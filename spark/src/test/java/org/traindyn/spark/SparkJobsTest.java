@@ -116,7 +116,8 @@ class SparkJobsTest {
         String network = "examples/data/passing-loop.network.json";
         String timetable = "examples/data/overtaking.timetable.json";
         for (String[] rule : new String[][] {{"--dispatching", "priorities"},
-            {"--dispatching", "priorities", "--hold", "120"}}) {
+            {"--dispatching", "priorities", "--hold", "120"},
+            {"--dispatching", "priorities", "--supervision", "at-events"}}) {
             String name = String.join("-", rule).replace("--", "");
             List<String> common = new ArrayList<>(List.of("simulate", "--network", network, "--timetable", timetable,
                     "--replications", "2", "--seed", "3"));
@@ -131,8 +132,10 @@ class SparkJobsTest {
             assertEquals(0, b.status, b.err);
             assertSameFiles(tmp.resolve("one-" + name), tmp.resolve("spark-" + name));
             assertEquals(withoutRunTime(a.out), withoutRunTime(b.out));
-            assertTrue(b.out.contains(rule.length == 2 ? "dispatching: priorities, hold 300 s"
-                    : "dispatching: priorities, hold 120 s"), b.out);
+            assertTrue(b.out.contains(Arrays.asList(rule).contains("--hold") ? "dispatching: priorities, hold 120 s"
+                    : "dispatching: priorities, hold 300 s"), b.out);
+            assertEquals(Arrays.asList(rule).contains("--supervision"), b.out.contains("\nsupervision: at events\n"),
+                    b.out);
         }
         assertTrue(!Arrays.equals(Files.readAllBytes(tmp.resolve("spark-dispatching-priorities").resolve("events.csv")),
                 Files.readAllBytes(tmp.resolve("spark-dispatching-priorities-hold-120").resolve("events.csv"))),
