@@ -846,7 +846,7 @@ final class Disposition {
             } else {
                 first = meets < 0 && requesting && (keyU < keyA || (keyU == keyA && n < indexA));
             }
-            if (!first) {
+            if (!first || waitsFor(u, a)) {
                 continue;
             }
             Run theirs = planRun(u, r, g, u.running().neededUpToM(), true, contested);
@@ -861,6 +861,23 @@ final class Disposition {
             return false;
         }
         return true;
+    }
+
+    /**
+     * Whether a train is waiting and its last refusal named the other: the line is then not kept for it against that
+     * other, which is in its way (it could not use the line first, and keeping it would close a cycle of waits).
+     */
+    private boolean waitsFor(MovementAuthority u, MovementAuthority other) {
+        if (!u.isWaitingForRoute()) {
+            return false;
+        }
+        Interlocking il = dispatcher.interlocking();
+        for (int i = 0, n = il.blockerCount(u.train()); i < n; i++) {
+            if (il.blocker(u.train(), i) == other.train()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**

@@ -391,6 +391,18 @@ class RandomTrafficTest {
         assertEquals(o.trains, o.left);
     }
 
+    /**
+     * Extended seed 157, supervised at events (found by the 10,000-network run at events): westbound W0 was refused
+     * line 0, kept for E1, which came first; E1 was refused it too, for W0 held its way on beyond: a reported
+     * deadlock at 1,939.5 s. The line is no longer kept for a train that is itself waiting for the one asking.
+     */
+    @Test
+    void aLineIsNotKeptForATrainThatWaitsForTheTrainAskingForIt() {
+        Outcome o = run(157, true, DispatchingRules.firstComeFirstServed(), true);
+        assertNull(o.deadlock, String.valueOf(o.deadlock));
+        assertEquals(o.trains, o.left);
+    }
+
     @Test
     void randomTrafficNeverOverlapsReportsEveryDeadlockAndLetsEveryOtherTrainLeave() {
         int runs = Integer.getInteger("traindyn.randomTraffic", 200);

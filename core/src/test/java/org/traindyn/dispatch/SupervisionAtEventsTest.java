@@ -166,6 +166,6 @@ class SupervisionAtEventsTest {
         }
         System.out.printf(Locale.ROOT, "random single lines (extended) at events: %d of 150 all left, %d deadlocks"
                 + " reported%n", allLeft, deadlocks);
-        assertTrue(allLeft >= 145, allLeft + " of 150 all left");
+        assertTrue(allLeft >= 149, allLeft + " of 150 all left");
     }
 }
