@@ -23,7 +23,8 @@ import org.traindyn.physics.integration.RungeKutta4Integrator;
 
 /**
  * The scenario of issue 11 without SUMO (bench/vs-sumo.sh runs it beside SUMO): one 100 km single track, 400
- * ICE1 one every 30 s from 0 m/s, a calculation every second, on moving block or with a signal every 2 km.
+ * ICE1 one every 30 s from 0 m/s, a calculation every second or event-driven ({@code way}), on moving block or
+ * with a signal every 2 km.
  * One operation is the whole run from a fresh model (built outside the measurement) until the last train has
  * left; each iteration prints its train-steps (trains on the network summed over the calculations, as SUMO counts
  * vehicle updates), train-steps per second and bytes allocated per train-step. The baseline is one RK4 step.
@@ -43,6 +44,14 @@ public class SumoScenarioBenchmark {
         @Param({"0", "2000"})
         public double signalSpacingM;
 
+        /**
+         * {@code cyclic}: the paper's way (a calculation every second, RK4, every train supervised every second);
+         * {@code event-driven}: planned in closed form, no calculation, supervised at events; {@code
+         * event-driven-cyclic-supervision}: the same, every train supervised every second.
+         */
+        @Param({"cyclic", "event-driven", "event-driven-cyclic-supervision"})
+        public String way;
+
         SumoLineScenario.Run run;
         SumoLineScenario.Result result;
         private long startNanos;
@@ -51,7 +60,9 @@ public class SumoScenarioBenchmark {
         /** Builds the model; the measurement starts after it. */
         @Setup(Level.Iteration)
         public void setUp() {
-            run = SumoLineScenario.build(SumoLineScenario.TRAINS, signalSpacingM);
+            run = way.equals("cyclic") ? SumoLineScenario.build(SumoLineScenario.TRAINS, signalSpacingM)
+                    : SumoLineScenario.buildEventDriven(SumoLineScenario.TRAINS, signalSpacingM, null,
+                            way.equals("event-driven"));
             startBytes = ScalingBenchmark.allocatedBytes();
             startNanos = System.nanoTime();
         }
@@ -62,9 +73,9 @@ public class SumoScenarioBenchmark {
             double ns = System.nanoTime() - startNanos;
             double bytes = ScalingBenchmark.allocatedBytes() - startBytes;
             long steps = result.trainSteps();
-            System.out.printf(Locale.ROOT, "%n%s: last exit %.3f s, %d train-steps, %.0f train-steps/s, %.1f bytes per"
-                            + " train-step%n", signalSpacingM > 0 ? "signals every " + signalSpacingM + " m" : "moving block",
-                    result.endS(), steps, steps / (ns * 1e-9), bytes / steps);
+            System.out.printf(Locale.ROOT, "%n%s, %s: last exit %.3f s, %d train-steps, %.0f train-steps/s, %.1f bytes"
+                            + " per train-step%n", signalSpacingM > 0 ? "signals every " + signalSpacingM + " m"
+                            : "moving block", way, result.endS(), steps, steps / (ns * 1e-9), bytes / steps);
         }
     }
 
