@@ -55,6 +55,13 @@ public final class ClosedFormIntegrator implements MotionIntegrator {
     /** The tractive effort of the cached piece as F_r + F_b·(v − v_r), N and N·s/m; F_r NaN if not linear. */
     private double cachedForceN = Double.NaN;
     private double cachedForceSlope;
+    /**
+     * Full power on each segment of the table at the track resistance last asked about, built when first asked (a law
+     * is the same object every time the train is at full power on that segment and gradient).
+     */
+    private MotionLaw[] fullPowerLaws = new MotionLaw[0];
+    private TrainMotionLaws fullPowerLawsOf;
+    private double fullPowerPermille = Double.NaN;
 
     @Override
     public void step(MotionEquation equation, DrivingMode mode, double[] y, double stepS) {
@@ -220,12 +227,36 @@ public final class ClosedFormIntegrator implements MotionIntegrator {
         return Math.abs(law.accelerationMps2(v) - a) <= AGREEMENT * scale ? law : null;
     }
 
+    /** {@link TrainMotionLaws#fullPower}, each segment's law kept for the track resistance last asked about. */
+    private MotionLaw fullPower(TrainMotionLaws l, double permille, double v) {
+        if (!l.tractionInClosedForm()) {
+            return null;
+        }
+        if (l != fullPowerLawsOf || !(permille == fullPowerPermille)) {
+            int n = l.tablePoints() + 1;
+            if (fullPowerLaws.length != n) {
+                fullPowerLaws = new MotionLaw[n];
+            } else {
+                java.util.Arrays.fill(fullPowerLaws, null);
+            }
+            fullPowerLawsOf = l;
+            fullPowerPermille = permille;
+        }
+        int segment = l.fullPowerSegment(permille, v);
+        MotionLaw law = fullPowerLaws[segment + 1];
+        if (law == null) {
+            law = l.fullPowerOnSegment(permille, segment);
+            fullPowerLaws[segment + 1] = law;
+        }
+        return law;
+    }
+
     private MotionLaw candidateLaw(MotionEquation equation, DrivingMode mode, double s, double v) {
         TrainMotionLaws l = lawsOf(equation.train());
         double permille = equation.track().specificResistance(s);
         switch (mode) {
             case ACCELERATING:
-                return l.fullPower(permille, v);
+                return fullPower(l, permille, v);
             case COASTING:
                 return l.coasting(permille);
             case BRAKING:
@@ -235,7 +266,7 @@ public final class ClosedFormIntegrator implements MotionIntegrator {
                 if (a == 0.0) {
                     return MotionLaw.holding();
                 }
-                return equation.resistanceN(s, v) >= 0.0 ? l.fullPower(permille, v) : l.braking(permille);
+                return equation.resistanceN(s, v) >= 0.0 ? fullPower(l, permille, v) : l.braking(permille);
             default:
                 return null;
         }

@@ -126,6 +126,11 @@ public final class TrainMotionLaws {
         return speedsMps == null ? new double[0] : speedsMps.clone();
     }
 
+    /** @return the number of points of the tractive-effort table (0 without one) */
+    public int tablePoints() {
+        return speedsMps == null ? 0 : speedsMps.length;
+    }
+
     /** @return the tractive effort at each of {@link #tableSpeedsMps}, N (a copy; empty without a table) */
     public double[] tableForcesN() {
         return forcesN == null ? new double[0] : forcesN.clone();
@@ -149,18 +154,30 @@ public final class TrainMotionLaws {
         if (!tractionInClosedForm()) {
             return null;
         }
+        return fullPowerOnSegment(trackPermille, fullPowerSegment(trackPermille, speedMps));
+    }
+
+    /**
+     * The segment of the tractive-effort table whose law {@link #fullPower} gives at a speed.
+     *
+     * @param trackPermille specific track resistance, N/kN
+     * @param speedMps speed, m/s, not negative
+     * @return −1 below the first point, i between points i and i + 1, the last index above the last point
+     * @throws IllegalStateException if full traction has no closed form
+     */
+    public int fullPowerSegment(double trackPermille, double speedMps) {
+        if (!tractionInClosedForm()) {
+            throw new IllegalStateException("full traction has no closed form for this train");
+        }
         Checks.finite("track resistance (permille)", trackPermille);
         Checks.notNegative("speed (m/s)", speedMps);
         int k = Arrays.binarySearch(speedsMps, speedMps);
-        int segment;
         if (k >= 0) {
             // On a table point: both neighbours give the same force there, so the acceleration decides.
             double r = resistanceN(speedMps) + trackPermille * newtonsPerPermille;
-            segment = forcesN[k] - r < 0.0 ? k - 1 : k;
-        } else {
-            segment = -k - 2;
+            return forcesN[k] - r < 0.0 ? k - 1 : k;
         }
-        return fullPowerOnSegment(trackPermille, segment);
+        return -k - 2;
     }
 
     /**
