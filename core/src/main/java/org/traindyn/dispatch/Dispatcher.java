@@ -6,7 +6,6 @@ import java.util.Locale;
 import java.util.Objects;
 import java.util.function.Consumer;
 import org.traindyn.kernel.Simulation;
-import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.TrackRoute;
 
@@ -34,25 +33,9 @@ public final class Dispatcher {
     private DispatchedTrain[] round = new DispatchedTrain[16];
     private final List<Runnable> supervisionHooks = new ArrayList<>();
     private double safetyMarginM;
-    /** Supervision at events (see {@link #superviseAtEvents(double)}) rather than of every train every period. */
-    private boolean atEvents;
+    /** The supervision at events ({@link #superviseAtEvents(double)}), or null while it is cyclic. */
+    private SupervisionAtEvents atEvents;
     private long looks;
-    /** The period of the watch at events: what still needs looking at every period, s. */
-    private double watchPeriodS = Double.NaN;
-    /** The trains that ask to be looked at every period while supervised at events, in the order they asked. */
-    private final List<MovementAuthority> periodic = new ArrayList<>();
-    private MovementAuthority[] periodicRound = new MovementAuthority[16];
-    /** Lets waiting trains ask again once the event that released track is over (supervision at events). */
-    private TimeoutEvent retryRound;
-    /** The trains that released track since the last retry round, and the round's copies. */
-    private final List<DispatchedTrain> releasers = new ArrayList<>();
-    /** The number of the retry round the releases now are noted for. */
-    private long retryRoundNumber;
-    private MovementAuthority[] retryRoundTrains = new MovementAuthority[16];
-    /** The trains that wait for a release to ask again, supervised at events, in the order they began to wait. */
-    private final List<MovementAuthority> waitingForRelease = new ArrayList<>();
-    /** Looks for a deadlock once the event in which a train began to stand waiting is over. */
-    private TimeoutEvent deadlockCheck;
 
     /**
      * @param simulation the simulation whose clock and events the dispatching uses
@@ -182,10 +165,7 @@ public final class Dispatcher {
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "watch period must be a finite number of seconds > 0, was %s", periodS));
         }
-        atEvents = true;
-        watchPeriodS = periodS;
-        retryRound = new TimeoutEvent(simulation, this::retryReleased);
-        deadlockCheck = new TimeoutEvent(simulation, this::lookForDeadlock);
+        atEvents = new SupervisionAtEvents(simulation, periodS, this::lookForDeadlock);
         for (int i = 0; i < trains.size(); i++) {
             authorityOf(trains.get(i)).scheduleSupervision();
         }
@@ -202,12 +182,12 @@ public final class Dispatcher {
 
     /** @return true if the trains are supervised at events ({@link #superviseAtEvents(double)}) */
     public boolean supervisesAtEvents() {
-        return atEvents;
+        return atEvents != null;
     }
 
-    /** @return the period of the watch at events, s (NaN while the supervision is cyclic) */
-    double watchPeriodS() {
-        return watchPeriodS;
+    /** @return the supervision at events, or null while the supervision is cyclic */
+    SupervisionAtEvents atEvents() {
+        return atEvents;
     }
 
     /**
@@ -215,119 +195,25 @@ public final class Dispatcher {
      * records first, then each one's authority, as the cyclic supervision does for all), then the blocks' hooks.
      */
     public void watch() {
-        compact(periodic, true);
-        int n = periodic.size();
-        if (periodicRound.length < n) {
-            periodicRound = new MovementAuthority[Math.max(n, 2 * periodicRound.length)];
-        }
-        periodic.toArray(periodicRound);
-        for (int i = 0; i < n; i++) {
-            periodicRound[i].updateOccupancy();
-            periodicRound[i].releaseBehindRear();
-        }
-        for (int i = 0; i < n; i++) {
-            MovementAuthority a = periodicRound[i];
-            periodicRound[i] = null;
-            if (a.isOnNetwork() && a.isPeriodic()) {
-                a.superviseAtEvent();
-            }
+        if (atEvents != null) {
+            atEvents.lookAtPeriodicTrains();
         }
         for (int i = 0; i < supervisionHooks.size(); i++) {
             supervisionHooks.get(i).run();
         }
     }
 
-    /** A train waits for a release to ask again (supervision at events); kept until a retry round finds it not. */
-    void addWaitingForRelease(MovementAuthority a) {
-        waitingForRelease.add(a);
-    }
-
-    /** A train asks to be looked at every period of the watch; kept until the watch finds it no longer does. */
-    void addPeriodic(MovementAuthority a) {
-        periodic.add(a);
-    }
-
-    /** Drops from a list of trains those no longer in it by their own flag, keeping the order of the others. */
-    private static void compact(List<MovementAuthority> list, boolean periodicList) {
-        int k = 0;
-        for (int i = 0; i < list.size(); i++) {
-            MovementAuthority a = list.get(i);
-            boolean stays = a.isOnNetwork() && (periodicList ? a.isPeriodic() : a.isWaitingForRelease());
-            if (stays) {
-                list.set(k++, a);
-            } else if (periodicList) {
-                a.leftPeriodicList();
-            } else {
-                a.leftReleaseList();
-            }
-        }
-        list.subList(k, list.size()).clear();
-    }
-
-    /**
-     * A train released track at an event (supervision at events): once the event is over, the trains waiting for what
-     * it held ask again (those whose refusal named nobody ask at every release).
-     */
+    /** Track was released at an event: supervised at events, the trains waiting for it ask again; else nothing. */
     void released(DispatchedTrain releaser) {
-        if (!atEvents || waitingForRelease.isEmpty()) {
-            // Nobody waits for a release: nobody to ask again (the periodic trains are asked every period anyway).
-            return;
-        }
-        if (!retryRound.isScheduled()) {
-            retryRound.scheduleAt(simulation.time());
-        }
-        MovementAuthority a = authorityOf(releaser);
-        if (a.releasedInRound != retryRoundNumber) {
-            a.releasedInRound = retryRoundNumber;
-            releasers.add(releaser);
+        if (atEvents != null) {
+            atEvents.released(authorityOf(releaser));
         }
     }
 
-    /** The retry round of the supervision at events: the waiting trains that a release may let on ask again. */
-    private void retryReleased() {
-        while (!releasers.isEmpty()) {
-            // The releases noted so far are this round's; those its retries make are the next one's.
-            long round = retryRoundNumber++;
-            releasers.clear();
-            // Only the trains waiting for a release (a train looked at every period is not asked in between, as on
-            // the cyclic way), in the order they began to wait.
-            compact(waitingForRelease, false);
-            int n = waitingForRelease.size();
-            if (retryRoundTrains.length < n) {
-                retryRoundTrains = new MovementAuthority[Math.max(n, 2 * retryRoundTrains.length)];
-            }
-            waitingForRelease.toArray(retryRoundTrains);
-            for (int i = 0; i < n; i++) {
-                MovementAuthority a = retryRoundTrains[i];
-                retryRoundTrains[i] = null;
-                if (a.isWaitingForRelease() && refusedByOneThatReleasedIn(a.train(), round)) {
-                    a.retry();
-                }
-            }
-        }
-    }
-
-    /** Whether a train's last refusal named a train that released track in the round (or named nobody). */
-    private boolean refusedByOneThatReleasedIn(DispatchedTrain t, long round) {
-        int n = interlocking.blockerCount(t);
-        if (n == 0) {
-            return true;
-        }
-        for (int i = 0; i < n; i++) {
-            DispatchedTrain b = interlocking.blocker(t, i);
-            if (b != null && authorityOf(b).releasedInRound == round) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    /**
-     * A train stands waiting, refused again (supervision at events): the deadlock search runs once the event is over.
-     */
+    /** A train stands waiting, refused again: supervised at events, the deadlock search runs once the event is over. */
     void standsWaiting() {
-        if (atEvents && !deadlockCheck.isScheduled()) {
-            deadlockCheck.scheduleAt(simulation.time());
+        if (atEvents != null) {
+            atEvents.standsWaiting();
         }
     }
 
@@ -404,7 +290,7 @@ public final class Dispatcher {
         }
     }
 
-    static MovementAuthority authorityOf(DispatchedTrain t) {
+    private static MovementAuthority authorityOf(DispatchedTrain t) {
         return t.getMovementAuthority();
     }
 

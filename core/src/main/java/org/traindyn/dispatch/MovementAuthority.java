@@ -46,7 +46,7 @@ public final class MovementAuthority {
     private boolean periodic;
     /** True while it waits for track a reservation holds and asks again at releases, supervised at events. */
     private boolean waitingForRelease;
-    /** The dispatcher's retry round this train's last release was noted for (supervision at events). */
+    /** The retry round this train's last release was noted for (supervision at events). */
     long releasedInRound = -1;
     /** Whether the dispatcher's lists of periodic trains and of trains waiting for a release hold this one. */
     private boolean inPeriodicList;
@@ -188,7 +188,7 @@ public final class MovementAuthority {
         if (t <= now && request.timeS == now) {
             // Asked at this instant already and nothing more was needed (the approach point found to within
             // rounding): asked again a period on.
-            t = now + dispatcher.watchPeriodS();
+            t = now + dispatcher.atEvents().watchPeriodS();
         }
         if (Double.isFinite(t)) {
             t = Math.max(t, now);
@@ -212,7 +212,7 @@ public final class MovementAuthority {
         waitingForRelease = waits;
         if (waits && !inReleaseList) {
             inReleaseList = true;
-            dispatcher.addWaitingForRelease(this);
+            dispatcher.atEvents().addWaitingForRelease(this);
         }
     }
 
@@ -225,7 +225,7 @@ public final class MovementAuthority {
         periodic = every;
         if (every && !inPeriodicList) {
             inPeriodicList = true;
-            dispatcher.addPeriodic(this);
+            dispatcher.atEvents().addPeriodic(this);
         }
     }
 
@@ -239,6 +239,25 @@ public final class MovementAuthority {
 
     void leftReleaseList() {
         inReleaseList = false;
+    }
+
+    /**
+     * Whether the last refusal named a train that released track in a retry round of the supervision at events, or
+     * named nobody.
+     */
+    boolean refusedByOneThatReleasedIn(long round) {
+        Interlocking il = dispatcher.interlocking();
+        int n = il.blockerCount(train);
+        if (n == 0) {
+            return true;
+        }
+        for (int i = 0; i < n; i++) {
+            DispatchedTrain b = il.blocker(train, i);
+            if (b != null && b.getMovementAuthority() != null && b.getMovementAuthority().releasedInRound == round) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** @return true while the train asks to be looked at every period, supervised at events */
@@ -302,7 +321,7 @@ public final class MovementAuthority {
         if (signalsM.length == 0 && dispatcher.supervisesAtEvents()) {
             // On moving block asked at events rather than every period: a period's run at cruise speed further, so
             // that the next request falls about a period later rather than at once.
-            ahead += running.cruiseSpeedMps() * dispatcher.watchPeriodS();
+            ahead += running.cruiseSpeedMps() * dispatcher.atEvents().watchPeriodS();
         }
         double horizon = Math.min(running.neededUpToM(), s + ahead);
         if (request.sameAs(this, route, now, horizon)) {
