@@ -93,7 +93,8 @@ class SupervisionAtEventsTest {
      * With a signal every 2 km each train asks for its next block when its approach distance reaches the end of its
      * authority, rather than at every second: the trains leave when they leave supervised every second to a few
      * milliseconds (the block is granted before any train would brake for it, or at the release that frees it in both;
-     * what remains is the re-plans at other instants: the leader 3.6 ms, the others 0.7 ms), and their authorities are
+     * what remains is the re-plans at other instants: RB425's tractive effort has no closed form, so its traction is
+     * stepped by RK4 from wherever a re-plan falls: the leader 3.6 ms, the others 0.7 ms), and their authorities are
      * looked at a twentieth of the times.
      */
     @Test
