@@ -46,6 +46,11 @@ class SupervisionAtEventsTest {
      * none (moving block).
      */
     static Line run(int trains, boolean signals, boolean atEvents) {
+        return run(trains, signals, atEvents, TrainCatalogue.find("RB425").orElseThrow());
+    }
+
+    /** As {@link #run(int, boolean, boolean)}, with trains of the given characteristics. */
+    static Line run(int trains, boolean signals, boolean atEvents, TrainCharacteristics emu) {
         Line out = new Line(trains);
         Simulation sim = new Simulation(3);
         RailwayNetwork net = new RailwayNetwork();
@@ -59,7 +64,6 @@ class SupervisionAtEventsTest {
         }
         model.occupancy().onCollision(c -> fail("collision at " + sim.time() + " s: " + c));
         sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
-        TrainCharacteristics emu = TrainCatalogue.find("RB425").orElseThrow();
         int[] made = {0};
         int[] left = {0};
         new TrainSource<DynTrain>(model, "west", () -> new DynTrain(model, String.valueOf(made[0]++), emu))
@@ -108,6 +112,29 @@ class SupervisionAtEventsTest {
         assertTrue(d <= 0.004, "exits within " + d + " s");
         assertTrue(cyclic.looks >= cyclic.trainSteps, cyclic.looks + " looks every second");
         assertTrue(events.looks < 0.06 * cyclic.looks, events.looks + " looks at events, " + cyclic.looks + " cyclic");
+    }
+
+    /**
+     * A train whose motion has closed forms (a tractive-effort table, a quadratic resistance, constant braking: a
+     * 400 t unit of 250 kN falling to 80 kN at 160 km/h): re-planned at other instants it runs the same motion, and with
+     * a signal every 2 km the exits at events are those supervised every second (to 1e-9 s; they are equal here).
+     */
+    @Test
+    void aTrainInClosedFormLeavesWhenItDoesSupervisedEverySecond() {
+        TrainCharacteristics unit = org.traindyn.TrainCharacteristics.builder("closed-form unit")
+                .vehicle(org.traindyn.Vehicle.tractionUnit("unit").massTonnes(400).rotatingMassFactor(1.06).lengthM(200)
+                        .maxSpeed(org.traindyn.units.Speed.ofKmh(160)).build())
+                .tractiveEffort(org.traindyn.physics.TabulatedTractiveEffort.ofKmhKilonewtons(
+                        new double[] {0, 60, 120, 160}, new double[] {250, 230, 130, 80}))
+                .resistance(new org.traindyn.physics.DavisResistance(6_000.0, 120.0, 6.0))
+                .brakingDecelerationMps2(0.6)
+                .build();
+        Line cyclic = run(8, true, false, unit);
+        Line events = run(8, true, true, unit);
+        double d = largestDifference(cyclic.exitsS, events.exitsS);
+        System.out.printf(Locale.ROOT, "signals every 2 km, 8 trains in closed form: exits at events within %.1e s of"
+                + " every second's supervision%n", d);
+        assertTrue(d <= 1e-9, "exits within " + d + " s");
     }
 
     /**
