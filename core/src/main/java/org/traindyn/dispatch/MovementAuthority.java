@@ -253,7 +253,8 @@ public final class MovementAuthority {
         }
         for (int i = 0; i < n; i++) {
             DispatchedTrain b = il.blocker(train, i);
-            if (b != null && b.getMovementAuthority() != null && b.getMovementAuthority().releasedInRound == round) {
+            MovementAuthority other = b == null ? null : b.getMovementAuthority();
+            if (other != null && other.releasedInRound == round) {
                 return true;
             }
         }

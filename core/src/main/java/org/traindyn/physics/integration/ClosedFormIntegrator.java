@@ -1,5 +1,6 @@
 package org.traindyn.physics.integration;
 
+import java.util.Arrays;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.MotionEquation;
 import org.traindyn.physics.TractiveEffort;
@@ -237,7 +238,7 @@ public final class ClosedFormIntegrator implements MotionIntegrator {
             if (fullPowerLaws.length != n) {
                 fullPowerLaws = new MotionLaw[n];
             } else {
-                java.util.Arrays.fill(fullPowerLaws, null);
+                Arrays.fill(fullPowerLaws, null);
             }
             fullPowerLawsOf = l;
             fullPowerPermille = permille;
