@@ -316,7 +316,14 @@ public final class MovementAuthority {
         double now = dispatcher.time();
         TrackRoute route = running.route();
         double s = running.headAt(now);
-        releaseBehindRear();
+        if (signalsM.length > 0 && dispatcher.supervisesAtEvents()) {
+            // With signals the track behind the rear is released for the next train where the rear passes a signal
+            // or a switch (its own event, which tells the trains waiting): telling them at every request as well
+            // would retry each of them, and each retry the one behind it, down the whole queue.
+            retainBehindRear();
+        } else {
+            releaseBehindRear();
+        }
         double before = authorityM;
         double ahead = running.approachDistanceM();
         if (signalsM.length == 0 && dispatcher.supervisesAtEvents()) {

@@ -99,7 +99,8 @@ class SupervisionAtEventsTest {
      * milliseconds (the block is granted before any train would brake for it, or at the release that frees it in both;
      * what remains is the re-plans at other instants: RB425's tractive effort has no closed form, so its traction is
      * stepped by RK4 from wherever a re-plan falls: the leader 3.6 ms, the others 0.7 ms), and their authorities are
-     * looked at a twentieth of the times.
+     * looked at a thirtieth of the times (142 of 4,317: a train waiting for a block is asked again when the rear ahead
+     * passes a signal, not whenever the train ahead asks for more; that was 226).
      */
     @Test
     void onASignalledLineTheTrainsLeaveAsSupervisedEverySecondAfterAFractionOfTheLooks() {
@@ -111,7 +112,7 @@ class SupervisionAtEventsTest {
                 events.looks, cyclic.looks, cyclic.trainSteps);
         assertTrue(d <= 0.004, "exits within " + d + " s");
         assertTrue(cyclic.looks >= cyclic.trainSteps, cyclic.looks + " looks every second");
-        assertTrue(events.looks < 0.06 * cyclic.looks, events.looks + " looks at events, " + cyclic.looks + " cyclic");
+        assertTrue(events.looks < 0.04 * cyclic.looks, events.looks + " looks at events, " + cyclic.looks + " cyclic");
     }
 
     /**
