@@ -22,6 +22,9 @@ public final class RailwayNetwork {
 
     private final List<RailwayTrack> tracks = new ArrayList<>();
     private final List<RailwaySwitch> switches = new ArrayList<>();
+    // Views made once: dispatching asks for the sizes at every request, to see whether its layout is outdated.
+    private final List<RailwayTrack> tracksView = Collections.unmodifiableList(tracks);
+    private final List<RailwaySwitch> switchesView = Collections.unmodifiableList(switches);
     private final Map<RailwayTrack, Integer> trackIndex = new IdentityHashMap<>();
     private final Map<String, RailwayTrack> tracksById = new HashMap<>();
     private final Map<String, RailwaySwitch> switchesById = new HashMap<>();
@@ -279,12 +282,12 @@ public final class RailwayNetwork {
 
     /** @return the tracks in the order added, unmodifiable */
     public List<RailwayTrack> tracks() {
-        return Collections.unmodifiableList(tracks);
+        return tracksView;
     }
 
     /** @return the switches in the order added, unmodifiable */
     public List<RailwaySwitch> switches() {
-        return Collections.unmodifiableList(switches);
+        return switchesView;
     }
 
     /**
