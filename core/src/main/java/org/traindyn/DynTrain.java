@@ -225,11 +225,6 @@ public class DynTrain extends Train implements TrainHost {
     }
 
     @Override
-    boolean keepsItsPieceAsAuthorityGrows() {
-        return dynamics().keepsItsPieceAsAuthorityGrows(this, getModel().simulation().time());
-    }
-
-    @Override
     double maxSpeedMps() {
         return characteristics.maxSpeedMps();
     }

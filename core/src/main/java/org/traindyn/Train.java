@@ -575,11 +575,6 @@ public class Train implements DispatchedTrain {
     void authorityGrew() {
     }
 
-    /** @return true if the dynamics' present piece of this train stands whatever its authority grows to */
-    boolean keepsItsPieceAsAuthorityGrows() {
-        return false;
-    }
-
     private void milestoneReached() {
         updateOccupancy();
         planning.milestone(this);
@@ -722,11 +717,6 @@ public class Train implements DispatchedTrain {
         @Override
         public void authorityGrewOnRetry() {
             planning.authorityGrewOnRetry(Train.this);
-        }
-
-        @Override
-        public boolean keepsItsPieceAsAuthorityGrows() {
-            return planning.byDynamics() && Train.this.keepsItsPieceAsAuthorityGrows();
         }
 
         @Override

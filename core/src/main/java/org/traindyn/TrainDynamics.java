@@ -331,18 +331,6 @@ public final class TrainDynamics {
     }
 
     /**
-     * Whether a registered train runs a closed-form piece of traction or cruising that a growth of its authority
-     * would leave as it is ({@link org.traindyn.host.DynamicsEngine#keepsPieceAsAuthorityGrows}).
-     *
-     * @param train the train (false if not registered)
-     * @param timeS model time now, s
-     */
-    boolean keepsItsPieceAsAuthorityGrows(TrainHost train, double timeS) {
-        HostedTrain st = stateOf(train);
-        return st != null && engine.keepsPieceAsAuthorityGrows(st, timeS);
-    }
-
-    /**
      * How many times a train has been planned so far: regular calculations of trains not left alone on a hold, and
      * re-plans within a period. For measuring what a simulation costs (a plan is the expensive part of a
      * train-step; a train holding its speed costs none).

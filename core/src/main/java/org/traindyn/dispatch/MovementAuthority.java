@@ -44,11 +44,6 @@ public final class MovementAuthority {
     private TimeoutEvent supervision;
     /** True while the train asks to be looked at every period, supervised at events. */
     private boolean periodic;
-    /**
-     * True while a periodic train needs only its records brought up to date each period, not its authority: a
-     * follower on a piece that more authority would not change (supervised at events).
-     */
-    private boolean recordsOnly;
     /** True while it waits for track a reservation holds and asks again at releases, supervised at events. */
     private boolean waitingForRelease;
     /** The retry round this train's last release was noted for (supervision at events). */
@@ -182,12 +177,8 @@ public final class MovementAuthority {
         }
         double now = dispatcher.time();
         boolean shortOfNeed = authorityM < running.neededUpToM() - EPS_M;
-        boolean fast = running.speedAt(now) > running.cruiseSpeedMps();
-        boolean every = shortOfNeed && (!authorityFixed || refusedByGate || fast);
-        // A follower whose authority ends at the moving reservation of the train ahead, on a piece of traction or
-        // cruising that more authority would not change: planned again where the piece ends, it asks then. Its
-        // records are still brought up to date every period (the place it leaves behind is read by others).
-        recordsOnly = every && !authorityFixed && !refusedByGate && !fast && running.keepsItsPieceAsAuthorityGrows();
+        boolean every = shortOfNeed && (!authorityFixed || refusedByGate
+                || running.speedAt(now) > running.cruiseSpeedMps());
         setPeriodic(every);
         if (supervision == null) {
             supervision = new TimeoutEvent(dispatcher.simulation(), this::superviseAtEvent);
@@ -273,26 +264,6 @@ public final class MovementAuthority {
     /** @return true while the train asks to be looked at every period, supervised at events */
     boolean isPeriodic() {
         return periodic;
-    }
-
-    /**
-     * Whether the periodic look need only bring the train's records up to date (see {@link #scheduleSupervision}):
-     * not once a train that refused it has left, when its authority may run to where its stop changes kind.
-     */
-    boolean needsOnlyItsRecords() {
-        if (!recordsOnly || !running.keepsItsPieceAsAuthorityGrows()) {
-            return false;
-        }
-        Interlocking il = dispatcher.interlocking();
-        int n = il.blockerCount(train);
-        for (int i = 0; i < n; i++) {
-            DispatchedTrain b = il.blocker(train, i);
-            MovementAuthority other = b == null || b == train ? null : b.getMovementAuthority();
-            if (other == null || !other.running.isOnNetwork()) {
-                return false;
-            }
-        }
-        return n > 0;
     }
 
     /**
@@ -593,10 +564,6 @@ public final class MovementAuthority {
             if (!authorityFixed && signalsM.length == 0) {
                 update(false);
             }
-        } else if (!authorityFixed && signalsM.length == 0 && dispatcher.supervisesAtEvents()) {
-            // The train whose reservation cut the authority has left the network: supervised at events, asked again
-            // now rather than at a look (a follower whose piece holds is not looked at before the piece ends).
-            update(false);
         }
         return Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - dispatcher.safetyMarginM());
     }

@@ -46,18 +46,6 @@ public interface RunningTrain {
     /** @return the speed its present move runs at where nothing holds it back, m/s (line limits aside) */
     double cruiseSpeedMps();
 
-    /**
-     * Whether the train's present plan stands whatever its authority grows to until the plan's piece ends, where
-     * it is planned again and asks for its authority itself: a piece of traction or cruising planned to its end (not
-     * a braking piece, which a release may end). Supervised at events, a follower on moving block is then not looked
-     * at before that end.
-     *
-     * @return true if growing its authority now would change nothing of its motion
-     */
-    default boolean keepsItsPieceAsAuthorityGrows() {
-        return false;
-    }
-
     /** @return true while a move that runs on past its target (without stopping there) is under way */
     boolean runsOn();
 

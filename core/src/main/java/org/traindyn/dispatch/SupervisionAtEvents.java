@@ -66,7 +66,7 @@ final class SupervisionAtEvents {
         for (int i = 0; i < n; i++) {
             MovementAuthority a = periodicRound[i];
             periodicRound[i] = null;
-            if (a.isOnNetwork() && a.isPeriodic() && !a.needsOnlyItsRecords()) {
+            if (a.isOnNetwork() && a.isPeriodic()) {
                 a.superviseAtEvent();
             }
         }

@@ -399,24 +399,6 @@ public final class DynamicsEngine {
         return true;
     }
 
-    /**
-     * Whether a train runs a closed-form piece of traction or cruising, planned to its end, that a growth of its
-     * authority would leave as it is ({@link #authorityGrew} keeps such a piece: a stop point further away does not
-     * end it, and the re-plan at its end finds the new one).
-     *
-     * @param st a registered train
-     * @param timeS model time now, s
-     * @return true if it does
-     */
-    public boolean keepsPieceAsAuthorityGrows(HostedTrain st, double timeS) {
-        TrainHost train = st.train;
-        return settings.closedForm() && st.pieceUntilS > timeS + 1e-9
-                && (st.pieceMode == DrivingMode.ACCELERATING || st.pieceMode == DrivingMode.CRUISING)
-                && train.wayRoute() == st.pieceRoute && st.requiredMps == st.pieceRequiredMps
-                && features.version() == st.pieceVersion && train.trainCharacteristics() == st.pieceCharacteristics
-                && !st.handedOver;
-    }
-
     /** Whether the follower's release rule is on: closed form, and a margin set. */
     private boolean followerRuleOn() {
         return settings.closedForm() && !Double.isNaN(settings.followerReleaseMarginMps());

@@ -29,12 +29,6 @@ import org.traindyn.network.ShapePolyLine;
  */
 class SupervisionAtEventsTest {
 
-    /**
-     * Looks at the authorities at events on moving block, as a share of those every second, for trains in closed form:
-     * 882 of 7,166 (6,636 while followers on traction were looked at every second too).
-     */
-    private static final double LOOKS_BOUND = 0.13;
-
     /** What a run of the line gave. */
     static final class Line {
         final double[] exitsS;
@@ -90,18 +84,6 @@ class SupervisionAtEventsTest {
         return out;
     }
 
-    /** A 400 t unit of 250 kN falling to 80 kN at 160 km/h, Davis resistance, constant braking: closed forms throughout. */
-    private static TrainCharacteristics closedFormUnit() {
-        return org.traindyn.TrainCharacteristics.builder("closed-form unit")
-                .vehicle(org.traindyn.Vehicle.tractionUnit("unit").massTonnes(400).rotatingMassFactor(1.06).lengthM(200)
-                        .maxSpeed(org.traindyn.units.Speed.ofKmh(160)).build())
-                .tractiveEffort(org.traindyn.physics.TabulatedTractiveEffort.ofKmhKilonewtons(
-                        new double[] {0, 60, 120, 160}, new double[] {250, 230, 130, 80}))
-                .resistance(new org.traindyn.physics.DavisResistance(6_000.0, 120.0, 6.0))
-                .brakingDecelerationMps2(0.6)
-                .build();
-    }
-
     private static double largestDifference(double[] a, double[] b) {
         double d = 0.0;
         for (int i = 0; i < a.length; i++) {
@@ -140,7 +122,14 @@ class SupervisionAtEventsTest {
      */
     @Test
     void aTrainInClosedFormLeavesWhenItDoesSupervisedEverySecond() {
-        TrainCharacteristics unit = closedFormUnit();
+        TrainCharacteristics unit = org.traindyn.TrainCharacteristics.builder("closed-form unit")
+                .vehicle(org.traindyn.Vehicle.tractionUnit("unit").massTonnes(400).rotatingMassFactor(1.06).lengthM(200)
+                        .maxSpeed(org.traindyn.units.Speed.ofKmh(160)).build())
+                .tractiveEffort(org.traindyn.physics.TabulatedTractiveEffort.ofKmhKilonewtons(
+                        new double[] {0, 60, 120, 160}, new double[] {250, 230, 130, 80}))
+                .resistance(new org.traindyn.physics.DavisResistance(6_000.0, 120.0, 6.0))
+                .brakingDecelerationMps2(0.6)
+                .build();
         Line cyclic = run(8, true, false, unit);
         Line events = run(8, true, true, unit);
         double d = largestDifference(cyclic.exitsS, events.exitsS);
@@ -151,13 +140,9 @@ class SupervisionAtEventsTest {
 
     /**
      * On moving block a follower whose authority ends at the reservation of the train ahead is looked at every second
-     * while it brakes; on a piece of traction or cruising, which more authority would not change, only its records are
-     * brought up to date every second, and it asks for its authority where the piece ends (or at once when the train
-     * that cut it leaves): trains in closed form leave as they do supervised every second (to 1e-9 s; equal here)
-     * after an eighth of the looks (RB425, whose traction has no closed form, gets no such pieces). For RB425 the
-     * leader asking at its approach point (a second's run further) instead of every second, and the re-plans at other
-     * instants that follow, move the exits by a tenth of a second (the leader 0.115 s earlier, the others 0.033 s), and
-     * no two trains ever meet.
+     * as before; the leader asking at its approach point (a second's run further) instead of every second, and the
+     * re-plans at other instants that follow, move the exits by a tenth of a second (the leader 0.115 s earlier, the
+     * others 0.033 s), and no two trains ever meet.
      */
     @Test
     void onMovingBlockTheTrainsLeaveWithinASecondOfTheCyclicSupervisionAndNeverMeet() {
@@ -165,17 +150,8 @@ class SupervisionAtEventsTest {
         Line events = run(8, false, true);
         double d = largestDifference(cyclic.exitsS, events.exitsS);
         System.out.printf(Locale.ROOT, "moving block, 8 trains: exits at events within %.3f s of every second's"
-                + " supervision; authority looked at %d times (%d every second)%n", d, events.looks, cyclic.looks);
+                + " supervision%n", d);
         assertTrue(d < 0.12, "exits within " + d + " s");
-        Line unitCyclic = run(8, false, false, closedFormUnit());
-        Line unitEvents = run(8, false, true, closedFormUnit());
-        double du = largestDifference(unitCyclic.exitsS, unitEvents.exitsS);
-        System.out.printf(Locale.ROOT, "moving block, 8 trains in closed form: exits at events within %.1e s of every"
-                + " second's supervision; authority looked at %d times (%d every second)%n", du, unitEvents.looks,
-                unitCyclic.looks);
-        assertTrue(du <= 1e-9, "closed form: exits within " + du + " s");
-        assertTrue(unitEvents.looks < LOOKS_BOUND * unitCyclic.looks, unitEvents.looks + " looks at events, "
-                + unitCyclic.looks + " every second");
     }
 
     /**
