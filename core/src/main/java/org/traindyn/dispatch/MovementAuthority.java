@@ -40,17 +40,8 @@ public final class MovementAuthority {
     private double waitingSinceS = Double.NaN;
     /** True while dispatching's order (not a reservation) holds the authority short. */
     private boolean refusedByGate;
-    /** When the train next asks for authority, supervised at events (made then: the cyclic way needs none). */
-    private TimeoutEvent supervision;
-    /** True while the train asks to be looked at every period, supervised at events. */
-    private boolean periodic;
-    /** True while it waits for track a reservation holds and asks again at releases, supervised at events. */
-    private boolean waitingForRelease;
-    /** The retry round this train's last release was noted for (supervision at events). */
-    long releasedInRound = -1;
-    /** Whether the dispatcher's lists of periodic trains and of trains waiting for a release hold this one. */
-    private boolean inPeriodicList;
-    private boolean inReleaseList;
+    /** When the train is next looked at, supervised at events (made then: the cyclic way needs none). */
+    private LooksAtEvents looks;
 
     /**
      * A train's authority, empty until it enters the network.
@@ -120,11 +111,9 @@ public final class MovementAuthority {
         release.cancel();
         waitingForRoute = false;
         dispatcher.disposition().forget(train);
-        if (supervision != null) {
-            supervision.cancel();
+        if (looks != null) {
+            looks.stop();
         }
-        setPeriodic(false);
-        setWaitingForRelease(false);
         dispatcher.released(train);
     }
 
@@ -155,115 +144,27 @@ public final class MovementAuthority {
     }
 
     /**
-     * Finds when the train must next be looked at, supervised at events: where its head reaches the approach
-     * distance short of the end of its authority (when its plan holds until then); never while it waits for track
-     * that a reservation holds (a release asks it again) or while its authority runs to where it needs; every period
-     * of the watch while its authority ends at another train's moving reservation, while dispatching's order holds it
-     * short, or while it runs faster than its cruise speed (its approach distance then shrinks as it slows).
-     * Asked at every supervision, every new motion piece and every change of its move; does nothing while the
-     * supervision is cyclic.
+     * Finds when the train must next be looked at, supervised at events ({@link LooksAtEvents#schedule}). Asked at
+     * every supervision, every new motion piece and every change of its move; does nothing while the supervision is
+     * cyclic.
      */
     public void scheduleSupervision() {
-        if (!dispatcher.supervisesAtEvents()) {
-            return;
-        }
-        if (!running.isOnNetwork()) {
-            if (supervision != null) {
-                supervision.cancel();
-            }
-            setPeriodic(false);
-            setWaitingForRelease(false);
-            return;
-        }
-        double now = dispatcher.time();
-        boolean shortOfNeed = authorityM < running.neededUpToM() - EPS_M;
-        boolean every = shortOfNeed && (!authorityFixed || refusedByGate
-                || running.speedAt(now) > running.cruiseSpeedMps());
-        setPeriodic(every);
-        if (supervision == null) {
-            supervision = new TimeoutEvent(dispatcher.simulation(), this::superviseAtEvent);
-        }
-        setWaitingForRelease(waitingForRoute && !every);
-        double t = every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY : approachTime();
-        if (t <= now && request.timeS == now) {
-            // Asked at this instant already and nothing more was needed (the approach point found to within
-            // rounding): asked again a period on.
-            t = now + dispatcher.atEvents().watchPeriodS();
-        }
-        if (Double.isFinite(t)) {
-            t = Math.max(t, now);
-            // A look due no later is kept: early, it finds nothing to ask and sets the next (a train calculated every
-            // period gets a new motion each period, and the heap would otherwise move its event each time).
-            if (!(supervision.isScheduled() && supervision.time() <= t)) {
-                supervision.rescheduleAtUnlessDue(t);
-            }
-        } else {
-            supervision.cancel();
+        if (dispatcher.supervisesAtEvents()) {
+            looks().schedule();
         }
     }
 
-    /** When the head reaches the point from which the train asks for more authority, as it now moves, s. */
-    private double approachTime() {
-        // The request is made once the horizon lies more than EPS_M beyond the authority's end.
-        return running.timeAtHead(authorityM - running.approachDistanceM() + 2 * EPS_M);
-    }
-
-    private void setWaitingForRelease(boolean waits) {
-        waitingForRelease = waits;
-        if (waits && !inReleaseList) {
-            inReleaseList = true;
-            dispatcher.atEvents().addWaitingForRelease(this);
+    /** @return the train's part in the supervision at events, made at its first use */
+    LooksAtEvents looks() {
+        if (looks == null) {
+            looks = new LooksAtEvents(this);
         }
+        return looks;
     }
 
-    /** @return true while the train waits for a release to ask again, supervised at events */
-    boolean isWaitingForRelease() {
-        return waitingForRelease;
-    }
-
-    private void setPeriodic(boolean every) {
-        periodic = every;
-        if (every && !inPeriodicList) {
-            inPeriodicList = true;
-            dispatcher.atEvents().addPeriodic(this);
-        }
-    }
-
-    /**
-     * Called by the dispatcher as it drops the train from its list of periodic trains (it no longer is one), or of
-     * those waiting for a release: the lists keep a train until they next walk past it, so that leaving costs nothing.
-     */
-    void leftPeriodicList() {
-        inPeriodicList = false;
-    }
-
-    void leftReleaseList() {
-        inReleaseList = false;
-    }
-
-    /**
-     * Whether the last refusal named a train that released track in a retry round of the supervision at events, or
-     * named nobody.
-     */
-    boolean refusedByOneThatReleasedIn(long round) {
-        Interlocking il = dispatcher.interlocking();
-        int n = il.blockerCount(train);
-        if (n == 0) {
-            return true;
-        }
-        for (int i = 0; i < n; i++) {
-            DispatchedTrain b = il.blocker(train, i);
-            MovementAuthority other = b == null ? null : b.getMovementAuthority();
-            if (other != null && other.releasedInRound == round) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    /** @return true while the train asks to be looked at every period, supervised at events */
-    boolean isPeriodic() {
-        return periodic;
+    /** @return the train's part in the supervision at events, or null if it has none yet */
+    LooksAtEvents looksIfAny() {
+        return looks;
     }
 
     /**
@@ -627,6 +528,26 @@ public final class MovementAuthority {
         return running;
     }
 
+    /** @return the dispatching the authority belongs to */
+    Dispatcher dispatcher() {
+        return dispatcher;
+    }
+
+    /** @return true if the authority ends at a signal or the route's end, false at another train's moving reservation */
+    boolean endsAtFixedPlace() {
+        return authorityFixed;
+    }
+
+    /** @return true while dispatching's order (not a reservation) holds the authority short */
+    boolean isRefusedByGate() {
+        return refusedByGate;
+    }
+
+    /** @return when the train last asked for authority, s (NaN before it first did) */
+    double lastAskedS() {
+        return request.timeS;
+    }
+
     /** @return the model time now, s */
     double dispatcherTime() {
         return dispatcher.time();
@@ -635,75 +556,5 @@ public final class MovementAuthority {
     @Override
     public String toString() {
         return "movement authority of " + train + " to " + authorityM + " m";
-    }
-
-    /** An answer of {@link #distanceToStopM(double)} and the state it holds for. */
-    private static final class StopQuery {
-        double timeS = Double.NaN;
-        long occupancyChanges;
-        long interlockingChanges;
-        TrackRoute route;
-        double targetM;
-        double authorityM;
-        boolean authorityFixed;
-        double marginM;
-        double distanceM;
-
-        boolean sameAs(MovementAuthority a, double now, double stopTargetM) {
-            Dispatcher d = a.dispatcher;
-            return now == timeS && d.occupancy().changes() == occupancyChanges
-                    && d.interlocking().changes() == interlockingChanges && a.running.route() == route
-                    && stopTargetM == targetM && a.authorityM == authorityM && a.authorityFixed == authorityFixed
-                    && d.safetyMarginM() == marginM;
-        }
-
-        void remember(MovementAuthority a, double now, double stopTargetM, double distance) {
-            Dispatcher d = a.dispatcher;
-            timeS = now;
-            occupancyChanges = d.occupancy().changes();
-            interlockingChanges = d.interlocking().changes();
-            route = a.running.route();
-            targetM = stopTargetM;
-            authorityM = a.authorityM;
-            authorityFixed = a.authorityFixed;
-            marginM = d.safetyMarginM();
-            distanceM = distance;
-        }
-    }
-
-    /**
-     * A request for authority and what it met: asked again at the same instant, with the same authority and horizon,
-     * and with nothing moved or released anywhere since (what others reserve meanwhile can only refuse more), it
-     * meets the same.
-     */
-    private static final class AuthorityRequest {
-        double timeS = Double.NaN;
-        double horizonM;
-        double authorityM;
-        boolean authorityFixed;
-        TrackRoute route;
-        long occupancyChanges;
-        long releases;
-        boolean blocked;
-
-        boolean sameAs(MovementAuthority a, TrackRoute r, double now, double horizon) {
-            Dispatcher d = a.dispatcher;
-            return now == timeS && horizon == horizonM && a.authorityM == authorityM
-                    && a.authorityFixed == authorityFixed && r == route
-                    && d.occupancy().changes() == occupancyChanges
-                    && d.interlocking().releases() == releases;
-        }
-
-        void remember(MovementAuthority a, TrackRoute r, double now, double horizon, boolean wasBlocked) {
-            Dispatcher d = a.dispatcher;
-            timeS = now;
-            horizonM = horizon;
-            authorityM = a.authorityM;
-            authorityFixed = a.authorityFixed;
-            route = r;
-            occupancyChanges = d.occupancy().changes();
-            releases = d.interlocking().releases();
-            blocked = wasBlocked;
-        }
     }
 }

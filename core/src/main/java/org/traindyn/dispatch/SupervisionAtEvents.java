@@ -17,11 +17,11 @@ final class SupervisionAtEvents {
     /** The period of the watch, s. */
     private final double watchPeriodS;
     /** The trains that ask to be looked at every period, in the order they asked (a train leaves when walked past). */
-    private final List<MovementAuthority> periodic = new ArrayList<>();
-    private MovementAuthority[] periodicRound = new MovementAuthority[16];
+    private final List<LooksAtEvents> periodic = new ArrayList<>();
+    private LooksAtEvents[] periodicRound = new LooksAtEvents[16];
     /** The trains that wait for a release to ask again, in the order they began to wait (left as walked past). */
-    private final List<MovementAuthority> waitingForRelease = new ArrayList<>();
-    private MovementAuthority[] retryRoundTrains = new MovementAuthority[16];
+    private final List<LooksAtEvents> waitingForRelease = new ArrayList<>();
+    private LooksAtEvents[] retryRoundTrains = new LooksAtEvents[16];
     /** Lets waiting trains ask again once the event that released track is over. */
     private final TimeoutEvent retryRound;
     /** The trains that released track since the last retry round, each once. */
@@ -56,38 +56,38 @@ final class SupervisionAtEvents {
         compact(periodic, true);
         int n = periodic.size();
         if (periodicRound.length < n) {
-            periodicRound = new MovementAuthority[Math.max(n, 2 * periodicRound.length)];
+            periodicRound = new LooksAtEvents[Math.max(n, 2 * periodicRound.length)];
         }
         periodic.toArray(periodicRound);
         for (int i = 0; i < n; i++) {
-            periodicRound[i].updateOccupancy();
-            periodicRound[i].releaseBehindRear();
+            periodicRound[i].authority().updateOccupancy();
+            periodicRound[i].authority().releaseBehindRear();
         }
         for (int i = 0; i < n; i++) {
-            MovementAuthority a = periodicRound[i];
+            LooksAtEvents l = periodicRound[i];
             periodicRound[i] = null;
-            if (a.isOnNetwork() && a.isPeriodic()) {
-                a.superviseAtEvent();
+            if (l.authority().isOnNetwork() && l.isPeriodic()) {
+                l.authority().superviseAtEvent();
             }
         }
     }
 
     /** A train waits for a release to ask again; kept until a retry round finds it no longer does. */
-    void addWaitingForRelease(MovementAuthority a) {
+    void addWaitingForRelease(LooksAtEvents a) {
         waitingForRelease.add(a);
     }
 
     /** A train asks to be looked at every period of the watch; kept until the watch finds it no longer does. */
-    void addPeriodic(MovementAuthority a) {
+    void addPeriodic(LooksAtEvents a) {
         periodic.add(a);
     }
 
     /** Drops from a list of trains those no longer in it by their own flag, keeping the order of the others. */
-    private static void compact(List<MovementAuthority> list, boolean periodicList) {
+    private static void compact(List<LooksAtEvents> list, boolean periodicList) {
         int k = 0;
         for (int i = 0; i < list.size(); i++) {
-            MovementAuthority a = list.get(i);
-            boolean stays = a.isOnNetwork() && (periodicList ? a.isPeriodic() : a.isWaitingForRelease());
+            LooksAtEvents a = list.get(i);
+            boolean stays = a.authority().isOnNetwork() && (periodicList ? a.isPeriodic() : a.isWaitingForRelease());
             if (stays) {
                 list.set(k++, a);
             } else if (periodicList) {
@@ -111,8 +111,9 @@ final class SupervisionAtEvents {
         if (!retryRound.isScheduled()) {
             retryRound.scheduleAt(simulation.time());
         }
-        if (releaser.releasedInRound != retryRoundNumber) {
-            releaser.releasedInRound = retryRoundNumber;
+        LooksAtEvents looks = releaser.looks();
+        if (looks.releasedInRound != retryRoundNumber) {
+            looks.releasedInRound = retryRoundNumber;
             releasers.add(releaser);
         }
     }
@@ -128,14 +129,14 @@ final class SupervisionAtEvents {
             compact(waitingForRelease, false);
             int n = waitingForRelease.size();
             if (retryRoundTrains.length < n) {
-                retryRoundTrains = new MovementAuthority[Math.max(n, 2 * retryRoundTrains.length)];
+                retryRoundTrains = new LooksAtEvents[Math.max(n, 2 * retryRoundTrains.length)];
             }
             waitingForRelease.toArray(retryRoundTrains);
             for (int i = 0; i < n; i++) {
-                MovementAuthority a = retryRoundTrains[i];
+                LooksAtEvents a = retryRoundTrains[i];
                 retryRoundTrains[i] = null;
                 if (a.isWaitingForRelease() && a.refusedByOneThatReleasedIn(round)) {
-                    a.retry();
+                    a.authority().retry();
                 }
             }
         }
