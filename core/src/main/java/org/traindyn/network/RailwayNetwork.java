@@ -20,6 +20,10 @@ import org.traindyn.units.Speed;
  */
 public final class RailwayNetwork {
 
+    /** Most route shapes kept for sharing (each is one route's legs); past it, routes keep legs of their own. */
+    private static final int MAX_ROUTE_SHAPES = 4096;
+    /** One route per shape of routes found, whose legs later routes of the same shape share (thread-safe). */
+    private final Map<RouteShape, TrackRoute> routeShapes = new java.util.concurrent.ConcurrentHashMap<>();
     private final List<RailwayTrack> tracks = new ArrayList<>();
     private final List<RailwaySwitch> switches = new ArrayList<>();
     // Views made once: dispatching asks for the sizes at every request, to see whether its layout is outdated.
@@ -446,7 +450,7 @@ public final class RailwayNetwork {
         return make(t, d, startMark, hasOffset, offsetM);
     }
 
-    private static TrackRoute make(List<RailwayTrack> t, List<Direction> d, double startMark, boolean hasOffset,
+    private TrackRoute make(List<RailwayTrack> t, List<Direction> d, double startMark, boolean hasOffset,
             double offsetM) {
         double lastStart = 0.0;
         for (int i = 0; i < t.size() - 1; i++) {
@@ -456,7 +460,51 @@ public final class RailwayNetwork {
         double end = lastStart + (hasOffset
                 ? (d.get(d.size() - 1) == Direction.FORWARD ? offsetM : last.length() - offsetM)
                 : last.length());
-        return new TrackRoute(t, d, startMark, end, true);
+        return shaped(t, d, startMark, end, true);
+    }
+
+    /**
+     * A route over tracks in directions, its legs those of an earlier route over the same ones where there is one:
+     * the trains of a line find the same legs again and again, and one copy serves them all.
+     */
+    private TrackRoute shaped(List<RailwayTrack> t, List<Direction> d, double startM, double endM, boolean found) {
+        RouteShape key = new RouteShape(t, d);
+        TrackRoute same = routeShapes.get(key);
+        if (same != null && same.hasLegs(t, d)) {
+            return new TrackRoute(same, startM, endM, found);
+        }
+        TrackRoute made = new TrackRoute(t, d, startM, endM, found);
+        if (routeShapes.size() < MAX_ROUTE_SHAPES) {
+            routeShapes.putIfAbsent(key, made);
+        }
+        return made;
+    }
+
+    /** The tracks and directions of a route, as a key: equal when the same tracks run in the same directions. */
+    private static final class RouteShape {
+        private final RailwayTrack[] tracks;
+        private final Direction[] directions;
+        private final int hash;
+
+        RouteShape(List<RailwayTrack> t, List<Direction> d) {
+            this.tracks = t.toArray(new RailwayTrack[0]);
+            this.directions = d.toArray(new Direction[0]);
+            this.hash = 31 * Arrays.hashCode(tracks) + Arrays.hashCode(directions);
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            if (!(o instanceof RouteShape)) {
+                return false;
+            }
+            RouteShape r = (RouteShape) o;
+            return hash == r.hash && Arrays.equals(tracks, r.tracks) && Arrays.equals(directions, r.directions);
+        }
+
+        @Override
+        public int hashCode() {
+            return hash;
+        }
     }
 
     /**
@@ -631,7 +679,7 @@ public final class RailwayNetwork {
         double shift = shared ? last.startM() : first.length();
         // Summed in another order, a mark at the second route's very end may lie an ulp beyond the joined length.
         double end = Math.min(shift + second.endDistanceM(), sumLength(t));
-        return new TrackRoute(t, d, first.startDistanceM(), end, second.isFound());
+        return shaped(t, d, first.startDistanceM(), end, second.isFound());
     }
 
     /** The end of {@code track} that the switch at {@code exit} leads into along one of its legs, or null. */

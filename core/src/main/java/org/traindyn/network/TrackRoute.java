@@ -31,6 +31,11 @@ public final class TrackRoute {
     private volatile LegsByTrack legsByTrack;
     /** The leg {@link #legIndexAt} found last: a hint, checked before use. */
     private int legHint;
+    /**
+     * The route whose legs this one shares (the same tracks in the same directions, another start or end mark), or
+     * null if the legs are its own: the legs by track are made once, on that route.
+     */
+    private final TrackRoute shape;
     private static final int[] NO_LEGS = new int[0];
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM) {
@@ -39,6 +44,7 @@ public final class TrackRoute {
 
     TrackRoute(List<RailwayTrack> tracks, List<Direction> directions, double startDistanceM, double endDistanceM,
                boolean found) {
+        this.shape = null;
         this.found = found;
         int n = tracks.size();
         List<Leg> list = new ArrayList<>(n);
@@ -58,6 +64,40 @@ public final class TrackRoute {
         }
         this.startDistanceM = startDistanceM;
         this.endDistanceM = endDistanceM;
+    }
+
+    /**
+     * A route over the same legs as another (the same tracks in the same directions), with its own start and end
+     * marks: the legs are shared, not copied (a train's route over a long line is kilobytes of legs).
+     */
+    TrackRoute(TrackRoute sameLegs, double startDistanceM, double endDistanceM, boolean found) {
+        TrackRoute base = sameLegs.shape != null ? sameLegs.shape : sameLegs;
+        this.shape = base;
+        this.found = found;
+        this.legs = base.legs;
+        this.legStartM = base.legStartM;
+        this.lengthM = base.lengthM;
+        if (!(startDistanceM >= 0.0 && startDistanceM <= endDistanceM && endDistanceM <= lengthM)) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT,
+                    "route %s: start %s m and end %s m must satisfy 0 <= start <= end <= %s m",
+                    trackNames(), startDistanceM, endDistanceM, lengthM));
+        }
+        this.startDistanceM = startDistanceM;
+        this.endDistanceM = endDistanceM;
+    }
+
+    /** @return whether this route runs over the same tracks in the same directions as the given lists */
+    boolean hasLegs(List<RailwayTrack> tracks, List<Direction> directions) {
+        if (tracks.size() != legs.size()) {
+            return false;
+        }
+        for (int i = 0; i < tracks.size(); i++) {
+            Leg l = legs.get(i);
+            if (l.track != tracks.get(i) || l.direction != directions.get(i)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** One track of a route with its direction of travel and where it lies on the route. */
@@ -177,6 +217,9 @@ public final class TrackRoute {
 
     /** The legs by track, made when first asked for (each of several threads may make it; each sees a whole one). */
     private LegsByTrack legsByTrack() {
+        if (shape != null) {
+            return shape.legsByTrack();
+        }
         LegsByTrack index = legsByTrack;
         if (index == null) {
             index = new LegsByTrack(legs);
@@ -469,11 +512,7 @@ public final class TrackRoute {
      * @return the route
      */
     public TrackRoute withMarks(double startM, double endM) {
-        List<Direction> d = new ArrayList<>();
-        for (Leg l : legs) {
-            d.add(l.direction);
-        }
-        return new TrackRoute(tracks(), d, startM, endM, found);
+        return new TrackRoute(this, startM, endM, found);
     }
 
     /**

@@ -51,6 +51,31 @@ class RailwayNetworkTest {
         assertEquals(Direction.BACKWARD, r.leg(2).direction());
     }
 
+    /**
+     * Trains of a line find the same legs again and again (10,000 trains on ten lines of 50 km tracks: the legs were
+     * 2 kB of the 4.9 kB each train kept, ScalingBenchmark): routes over the same tracks in the same directions share
+     * one copy of their legs, each with its own marks; a route over other tracks has its own.
+     */
+    @Test
+    void routesOverTheSameTracksShareTheirLegsEachWithItsOwnMarks() {
+        TrackRoute a = st.network.findRoute(TrackPosition.of(st.l1, 100, Direction.FORWARD), st.l2);
+        TrackRoute b = st.network.findRoute(TrackPosition.of(st.l1, 300, Direction.FORWARD), st.l2);
+        assertSame(a.legs(), b.legs());
+        assertEquals(100.0, a.startDistanceM(), EXACT);
+        assertEquals(300.0, b.startDistanceM(), EXACT);
+        TrackRoute moved = b.withMarks(50.0, 2000.0);
+        assertSame(b.legs(), moved.legs());
+        assertEquals(50.0, moved.startDistanceM(), EXACT);
+        assertEquals(2000.0, moved.endDistanceM(), EXACT);
+        assertEquals(a.legIndexAt(1500.0), moved.legIndexAt(1500.0));
+        TrackRoute joined = st.network.concat(a.subRoute(0, 1), st.network.findRoute(
+                TrackPosition.of(st.l1, 900, Direction.FORWARD), st.l2));
+        assertSame(a.legs(), joined.legs());
+        TrackRoute other = st.network.findRoute(TrackPosition.of(st.l1, 100, Direction.FORWARD), st.p3, 150);
+        assertFalse(other.legs() == a.legs());
+        assertEquals(List.of(st.l1, st.p3), other.tracks());
+    }
+
     @Test
     void onTheSameTrackAheadTheRouteIsOneLeg() {
         TrackRoute r = st.network.findRoute(TrackPosition.of(st.l1, 100, Direction.FORWARD), st.l1, 700);
