@@ -250,7 +250,9 @@ public final class RailwayNetwork {
      * @return their route distances, m, increasing (a signal counted once)
      */
     public double[] signalDistancesAlong(TrackRoute route) {
-        List<Double> out = new ArrayList<>();
+        // Asked at every train's entry and every new route: a primitive array, not a list of boxed distances.
+        double[] out = new double[8];
+        int n = 0;
         for (TrackRoute.Leg leg : route.legs()) {
             List<Signal> on = signalsByTrack.get(leg.track());
             if (on == null) {
@@ -259,16 +261,16 @@ public final class RailwayNetwork {
             for (Signal sg : on) {
                 if (sg.direction() == leg.direction()) {
                     double d = leg.distanceAt(sg.offsetM());
-                    if (out.isEmpty() || d > out.get(out.size() - 1) + 1e-9) {
-                        out.add(d);
+                    if (n == 0 || d > out[n - 1] + 1e-9) {
+                        if (n == out.length) {
+                            out = Arrays.copyOf(out, 2 * n);
+                        }
+                        out[n++] = d;
                     }
                 }
             }
         }
-        double[] a = new double[out.size()];
-        for (int i = 0; i < a.length; i++) {
-            a[i] = out.get(i);
-        }
+        double[] a = Arrays.copyOf(out, n);
         Arrays.sort(a);
         return a;
     }
