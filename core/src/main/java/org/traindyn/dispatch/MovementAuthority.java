@@ -27,6 +27,9 @@ public final class MovementAuthority {
     private boolean authorityFixed = true;
     /** The route distances of the signals on the route, for its direction; empty on moving block. */
     private double[] signalsM = new double[0];
+    /** When, and on which route, the train's place in the occupancy was last recorded (NaN: not since it entered). */
+    private double occupiedAtS = Double.NaN;
+    private TrackRoute occupiedRoute;
     /** Where the rear was, on which route, when what lay behind it was last released. */
     private double retainedRearM = Double.NaN;
     private TrackRoute retainedRoute;
@@ -76,6 +79,7 @@ public final class MovementAuthority {
             return why;
         }
         dispatcher.occupancy().occupy(train, route, headM, running.lengthM());
+        occupiedAtS = Double.NaN;
         dispatcher.disposition().enter(this, route, headM);
         signalsM = dispatcher.network().signalDistancesAlong(route);
         authorityM = headM;
@@ -106,6 +110,7 @@ public final class MovementAuthority {
     /** Releases everything the train holds as it leaves the network, and forgets its release event. */
     public void leave() {
         dispatcher.occupancy().release(train);
+        occupiedAtS = Double.NaN;
         dispatcher.interlocking().releaseAll(train);
         retainedRoute = null;
         release.cancel();
@@ -419,9 +424,19 @@ public final class MovementAuthority {
      * @return true if that changed the record
      */
     public boolean updateOccupancy() {
-        return running.isOnNetwork()
-                && dispatcher.occupancy().occupy(train, running.route(), running.headAt(dispatcher.time()),
-                        running.lengthM());
+        if (!running.isOnNetwork()) {
+            return false;
+        }
+        double now = dispatcher.time();
+        TrackRoute route = running.route();
+        if (now == occupiedAtS && route == occupiedRoute) {
+            // Recorded at this instant already, where the head still is (a new motion starts where the old one is):
+            // the supervision, the calculation and the followers ask again and again at the same instant.
+            return false;
+        }
+        occupiedAtS = now;
+        occupiedRoute = route;
+        return dispatcher.occupancy().occupy(train, route, running.headAt(now), running.lengthM());
     }
 
     // ---------------------------------------------------------------- where the train must stand
