@@ -10,8 +10,6 @@ import org.traindyn.kernel.TimeoutEvent;
  */
 final class LooksAtEvents {
 
-    private static final double EPS_M = 1e-6;
-
     private final MovementAuthority authority;
     /** When the train next asks for authority. */
     private final TimeoutEvent supervision;
@@ -53,14 +51,14 @@ final class LooksAtEvents {
         double now = dispatcher.time();
         double authorityM = authority.distanceM();
         boolean waitingForRoute = authority.isWaitingForRoute();
-        boolean shortOfNeed = authorityM < running.neededUpToM() - EPS_M;
+        boolean shortOfNeed = authorityM < running.neededUpToM() - MovementAuthority.EPS_M;
         boolean every = shortOfNeed && (!authority.endsAtFixedPlace() || authority.isRefusedByGate()
                 || running.speedAt(now) > running.cruiseSpeedMps());
         setPeriodic(every);
         setWaitingForRelease(waitingForRoute && !every);
         double t = every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY
                 // The request is made once the horizon lies more than EPS_M beyond the authority's end.
-                : running.timeAtHead(authorityM - running.approachDistanceM() + 2 * EPS_M);
+                : running.timeAtHead(authorityM - running.approachDistanceM() + 2 * MovementAuthority.EPS_M);
         if (t <= now && authority.lastAskedS() == now) {
             // Asked at this instant already and nothing more was needed (the approach point found to within
             // rounding): asked again a period on.

@@ -11,7 +11,8 @@ import org.traindyn.network.TrackRoute;
  */
 public final class MovementAuthority {
 
-    private static final double EPS_M = 1e-6;
+    /** Distances closer than this are the same place, m. */
+    static final double EPS_M = 1e-6;
 
     private final Dispatcher dispatcher;
     private final DispatchedTrain train;

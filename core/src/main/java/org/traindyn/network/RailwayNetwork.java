@@ -472,7 +472,7 @@ public final class RailwayNetwork {
     private TrackRoute shaped(List<RailwayTrack> t, List<Direction> d, double startM, double endM, boolean found) {
         RouteShape key = new RouteShape(t, d);
         TrackRoute same = routeShapes.get(key);
-        if (same != null && same.hasLegs(t, d)) {
+        if (same != null) {
             return new TrackRoute(same, startM, endM, found);
         }
         TrackRoute made = new TrackRoute(t, d, startM, endM, found);
@@ -482,7 +482,7 @@ public final class RailwayNetwork {
         return made;
     }
 
-    /** The tracks and directions of a route, as a key: equal when the same tracks run in the same directions. */
+    /** The tracks and directions of a route, as a key: equal when the same tracks (by identity) run the same ways. */
     private static final class RouteShape {
         private final RailwayTrack[] tracks;
         private final Direction[] directions;

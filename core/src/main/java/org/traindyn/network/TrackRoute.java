@@ -57,11 +57,7 @@ public final class TrackRoute {
         }
         this.legs = Collections.unmodifiableList(list);
         this.lengthM = s;
-        if (!(startDistanceM >= 0.0 && startDistanceM <= endDistanceM && endDistanceM <= lengthM)) {
-            throw new IllegalArgumentException(String.format(Locale.ROOT,
-                    "route %s: start %s m and end %s m must satisfy 0 <= start <= end <= %s m",
-                    trackNames(), startDistanceM, endDistanceM, lengthM));
-        }
+        checkMarks(startDistanceM, endDistanceM);
         this.startDistanceM = startDistanceM;
         this.endDistanceM = endDistanceM;
     }
@@ -77,27 +73,17 @@ public final class TrackRoute {
         this.legs = base.legs;
         this.legStartM = base.legStartM;
         this.lengthM = base.lengthM;
+        checkMarks(startDistanceM, endDistanceM);
+        this.startDistanceM = startDistanceM;
+        this.endDistanceM = endDistanceM;
+    }
+
+    private void checkMarks(double startDistanceM, double endDistanceM) {
         if (!(startDistanceM >= 0.0 && startDistanceM <= endDistanceM && endDistanceM <= lengthM)) {
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "route %s: start %s m and end %s m must satisfy 0 <= start <= end <= %s m",
                     trackNames(), startDistanceM, endDistanceM, lengthM));
         }
-        this.startDistanceM = startDistanceM;
-        this.endDistanceM = endDistanceM;
-    }
-
-    /** @return whether this route runs over the same tracks in the same directions as the given lists */
-    boolean hasLegs(List<RailwayTrack> tracks, List<Direction> directions) {
-        if (tracks.size() != legs.size()) {
-            return false;
-        }
-        for (int i = 0; i < tracks.size(); i++) {
-            Leg l = legs.get(i);
-            if (l.track != tracks.get(i) || l.direction != directions.get(i)) {
-                return false;
-            }
-        }
-        return true;
     }
 
     /** One track of a route with its direction of travel and where it lies on the route. */
