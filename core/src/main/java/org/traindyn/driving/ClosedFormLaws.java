@@ -31,6 +31,8 @@ final class ClosedFormLaws {
     /** Braking on the stretch last asked about, and its resistance. */
     private double brakingPermille = Double.NaN;
     private MotionLaw brakingLaw;
+    /** The time of a run, found with its distance. */
+    private final double[] reachS = new double[1];
 
     private ClosedFormLaws(TrainMotionLaws laws) {
         this.laws = laws;
@@ -185,11 +187,11 @@ final class ClosedFormLaws {
         private MotionPiece upPiece;
         private double upS = Double.NaN;
         private double upM;
-        private double upJ;
+        private double upJ = Double.NaN;
         private MotionPiece downPiece;
         private double downS = Double.NaN;
         private double downM;
-        private double downJ;
+        private double downJ = Double.NaN;
 
         private Segment(double permille, int segment) {
             this.index = segment;
@@ -233,9 +235,19 @@ final class ClosedFormLaws {
             return upwards ? upM : downM;
         }
 
-        /** @return the traction work done on it, J */
+        /** @return the traction work done on it, J (found when first asked: a run cut short by a breakpoint needs none) */
         double runJ(boolean upwards) {
-            return upwards ? upJ : downJ;
+            double w = upwards ? upJ : downJ;
+            if (Double.isNaN(w)) {
+                double to = upwards ? law.highSpeedMps() : law.lowSpeedMps();
+                w = TractionWork.workJ(runPiece(upwards), runS(upwards), runM(upwards), to, forceN, slopeNsPerM);
+                if (upwards) {
+                    upJ = w;
+                } else {
+                    downJ = w;
+                }
+            }
+            return w;
         }
 
         private void find(boolean upwards) {
@@ -244,15 +256,14 @@ final class ClosedFormLaws {
             MotionPiece piece = null;
             double t = Double.POSITIVE_INFINITY;
             double d = Double.NaN;
-            double w = Double.NaN;
             if (Double.isFinite(from) && Double.isFinite(to) && to != from && (upwards || to > 0.0)) {
                 MotionPiece p = law.from(from);
                 if ((upwards ? 1.0 : -1.0) * p.initialAccelerationMps2() > 0.0) {
-                    t = p.timeToSpeedS(to);
-                    if (t < Double.POSITIVE_INFINITY) {
+                    double dd = p.distanceToSpeedM(to, reachS);
+                    if (reachS[0] < Double.POSITIVE_INFINITY) {
+                        t = reachS[0];
                         piece = p;
-                        d = p.distanceToSpeedM(to);
-                        w = TractionWork.workJ(p, t, d, to, forceN, slopeNsPerM);
+                        d = dd;
                     }
                 }
             }
@@ -260,12 +271,10 @@ final class ClosedFormLaws {
                 upPiece = piece;
                 upS = t;
                 upM = d;
-                upJ = w;
             } else {
                 downPiece = piece;
                 downS = t;
                 downM = d;
-                downJ = w;
             }
         }
     }

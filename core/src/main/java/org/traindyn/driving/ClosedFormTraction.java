@@ -30,6 +30,8 @@ final class ClosedFormTraction {
 
     private final Cab cab;
     private final Cruise cruise;
+    /** The time to the speed a part ends at, found with its distance. */
+    private final double[] reachS = new double[1];
 
     /**
      * @param drivenWith the driver's cab
@@ -145,8 +147,9 @@ final class ClosedFormTraction {
                 end = Piece.Ending.TIME;
             }
             boolean whole = run && end == Piece.Ending.EFFORT_CORNER;
+            boolean unreached = f0 == 0.0 || uEnd == Double.POSITIVE_INFINITY;
             double d = whole ? segment.runM(upwards)
-                    : f0 == 0.0 || uEnd == Double.POSITIVE_INFINITY ? Double.POSITIVE_INFINITY : m.distanceToSpeedM(uEnd);
+                    : unreached ? Double.POSITIVE_INFINITY : m.distanceToSpeedM(uEnd, reachS);
             double t;
             double toBreakpoint = nextM - x;
             double tb = d >= toBreakpoint && toBreakpoint < Double.POSITIVE_INFINITY ? m.timeToDistanceS(toBreakpoint)
@@ -158,8 +161,7 @@ final class ClosedFormTraction {
                 end = Piece.Ending.BREAKPOINT;
                 whole = false;
             } else {
-                t = whole ? segment.runS(upwards)
-                        : f0 == 0.0 || uEnd == Double.POSITIVE_INFINITY ? Double.POSITIVE_INFINITY : m.timeToSpeedS(uEnd);
+                t = whole ? segment.runS(upwards) : unreached ? Double.POSITIVE_INFINITY : reachS[0];
             }
             double left = maxDurationS - elapsed;
             if (t > left || t == Double.POSITIVE_INFINITY) {

@@ -64,7 +64,8 @@ final class FastestRun {
         this.closedForm = integrator instanceof ClosedFormIntegrator;
         this.driver = closedForm ? Driver.followingClosedForms(integrator) : new Driver(integrator);
         this.trajectory = new Trajectory(new MotionEquation(train, profile.resistance(massModel, train.lengthM())),
-                keepTrajectory ? expectedSamples(route, train, stepS, closedForm) : 0, stepS, keepTrajectory);
+                keepTrajectory ? expectedSamples(route, train, stepS, closedForm) : 0,
+                keepTrajectory && closedForm ? expectedParts(route) : 0, stepS, keepTrajectory);
     }
 
     /**
@@ -80,6 +81,15 @@ final class FastestRun {
         double typicalSpeed = Math.max(5.0, 0.4 * train.maxSpeedMps());
         double estimate = route.lengthM() / typicalSpeed / stepS + events + 64.0;
         return (int) Math.min(1 << 22, estimate);
+    }
+
+    /**
+     * A first guess of the closed-form parts of a run: a few on each section (a change of gradient, of limit, of
+     * the effort's slope), so that the trajectory rarely has to grow (the reference trains on railtoolkit's
+     * realworld path, 346 sections: 433 to 938 parts).
+     */
+    private static int expectedParts(Route route) {
+        return (int) Math.min(1 << 22, 3L * route.sections().size() + 64L);
     }
 
     RunningTimeResult run() {

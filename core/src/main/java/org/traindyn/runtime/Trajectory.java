@@ -38,21 +38,22 @@ public final class Trajectory {
     private byte[] mode;
     /** The closed-form parts: the sample whose interval each is in, its motion, start time (s), start (m), length (s). */
     private int parts;
-    private int[] partSample = new int[0];
-    private MotionPiece[] partMotion = new MotionPiece[0];
-    private double[] partStartS = new double[0];
-    private double[] partStartM = new double[0];
-    private double[] partDurationS = new double[0];
+    private int[] partSample;
+    private MotionPiece[] partMotion;
+    private double[] partStartS;
+    private double[] partStartM;
+    private double[] partDurationS;
     /** Whether the parts have been sampled into the arrays (then they are the whole trajectory). */
     private volatile boolean sampled;
 
     /**
      * @param equation forces of the run, to compute accelerations and forces at samples when asked
      * @param expectedSamples room to reserve for the samples at the ends of pieces and steps
+     * @param expectedParts room to reserve for closed-form parts
      * @param stepS the step at which closed-form parts are sampled, s
      * @param kept whether samples are stored at all
      */
-    Trajectory(MotionEquation equation, int expectedSamples, double stepS, boolean kept) {
+    Trajectory(MotionEquation equation, int expectedSamples, int expectedParts, double stepS, boolean kept) {
         this.equation = equation;
         this.vehicleResistance = equation.train().vehicleResistance();
         this.kept = kept;
@@ -62,6 +63,12 @@ public final class Trajectory {
         positionM = new double[n];
         speedMps = new double[n];
         mode = new byte[n];
+        int m = kept ? expectedParts : 0;
+        partSample = new int[m];
+        partMotion = new MotionPiece[m];
+        partStartS = new double[m];
+        partStartM = new double[m];
+        partDurationS = new double[m];
         sampled = !kept;
     }
 

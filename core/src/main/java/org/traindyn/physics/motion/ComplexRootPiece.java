@@ -109,14 +109,26 @@ final class ComplexRootPiece extends MotionPiece {
 
     @Override
     double distanceToReach(double speedMps) {
+        return distanceToReach(speedMps, null);
+    }
+
+    @Override
+    double distanceToReach(double speedMps, double[] timeS) {
         double dv = speedMps - v0;
         if ((dv > 0.0) != (f0 > 0.0)) {
+            if (timeS != null) {
+                timeS[0] = Double.POSITIVE_INFINITY;
+            }
             return Double.POSITIVE_INFINITY;
         }
         // sin θ, cos θ and S from the right triangle of legs ω|Δv| and x, with no trigonometric call.
         double x = f0 > 0.0 ? f0 + g0 * dv : -(f0 + g0 * dv);
         double opposite = omega * Math.abs(dv);
         double theta = Math.atan2(opposite, x);
+        if (timeS != null) {
+            // As timeToReach: the same angle.
+            timeS[0] = theta / omega;
+        }
         double r = Math.sqrt(opposite * opposite + x * x);
         double sin = opposite / r;
         double cosMinusOne = x > 0.0 ? -opposite * opposite / (r * (r + x)) : (x - r) / r;

@@ -140,6 +140,27 @@ public abstract class MotionPiece {
     }
 
     /**
+     * The distance and the time to reach a speed at once, as {@link #distanceToSpeedM} and {@link #timeToSpeedS}
+     * give them (the same numbers): the two share their logarithm or angle, which one call evaluates once.
+     *
+     * @param speedMps the speed, m/s, not negative
+     * @param timeS receives the time from the start in element 0, s (+∞ as {@link #timeToSpeedS})
+     * @return distance from the start, m (+∞ as {@link #distanceToSpeedM})
+     */
+    public final double distanceToSpeedM(double speedMps, double[] timeS) {
+        if (speedMps == v0) {
+            timeS[0] = 0.0;
+            return 0.0;
+        }
+        if (requireSpeed(speedMps) == 0.0) {
+            double halt = haltTimeS();
+            timeS[0] = halt;
+            return halt < Double.POSITIVE_INFINITY ? haltDistanceM() : distanceToReach(0.0);
+        }
+        return distanceToReach(speedMps, timeS);
+    }
+
+    /**
      * The time to cover a distance: in closed form where there is one (a constant acceleration, a constant
      * speed), else Halley's iteration on the closed-form distance, bracketed and safeguarded by bisection
      * ({@link TimeAtDistance}): as exact as the closed-form distance allows, to a few ulps, in two to five
@@ -192,6 +213,9 @@ public abstract class MotionPiece {
 
     /** s(v) for v ≠ v0, +∞ where not reached. */
     abstract double distanceToReach(double speedMps);
+
+    /** s(v) for v ≠ v0 and t(v) in element 0 of timeS (each +∞ where not reached), as the two methods give them. */
+    abstract double distanceToReach(double speedMps, double[] timeS);
 
     /** The closed-form t(s) for 0 &lt; s &lt; the halt distance, or NaN where there is none. */
     abstract double closedFormTimeToDistance(double distanceM);

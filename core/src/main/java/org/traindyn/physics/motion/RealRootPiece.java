@@ -192,8 +192,16 @@ final class RealRootPiece extends MotionPiece {
 
     @Override
     double distanceToReach(double speedMps) {
+        return distanceToReach(speedMps, null);
+    }
+
+    @Override
+    double distanceToReach(double speedMps, double[] timeS) {
         double dv = speedMps - v0;
         if (f0 == 0.0 || (dv > 0.0) != (f0 > 0.0)) {
+            if (timeS != null) {
+                timeS[0] = Double.POSITIVE_INFINITY;
+            }
             return Double.POSITIVE_INFINITY;
         }
         double den = f0 + kappa * dv;
@@ -201,6 +209,10 @@ final class RealRootPiece extends MotionPiece {
         double y = lambda * phi;
         double lp = lambda == 0.0 ? 0.0 : log1pOfLambdaPhi(dv, den, y);
         double t = lambda == 0.0 ? phi : lp / lambda;
+        if (timeS != null) {
+            // As timeToReach: the same logarithm over the same λ.
+            timeS[0] = t > 0.0 ? t : Double.POSITIVE_INFINITY;
+        }
         if (!(t > 0.0) || t == Double.POSITIVE_INFINITY) {
             // A root at 0 is approached over a finite distance, every other root over an infinite one.
             return rootForm && root == 0.0 && speedMps == 0.0 && t == Double.POSITIVE_INFINITY
