@@ -119,9 +119,8 @@ final class ClosedFormTraction {
             // From a table point the run through the whole segment is the stretch's own, kept.
             boolean atPoint = !balancedAtPoint && (u == law.lowSpeedMps() || u == law.highSpeedMps());
             boolean upwards = u == law.lowSpeedMps();
-            boolean run = atPoint && segment.runs(upwards);
-            MotionPiece m = run ? segment.runPiece(upwards) : law.from(u);
-            double f0 = m.initialAccelerationMps2();
+            // The piece's own f(v0), to the bit.
+            double f0 = law.accelerationMps2(u);
             // The end the speed allows (a table point, the limit, the crawl speed, the halt), its distance first:
             // where the next breakpoint comes sooner, its time is the one solved for.
             double uEnd;
@@ -146,14 +145,28 @@ final class ClosedFormTraction {
                 uEnd = u;
                 end = Piece.Ending.TIME;
             }
-            boolean whole = run && end == Piece.Ending.EFFORT_CORNER;
             boolean unreached = f0 == 0.0 || uEnd == Double.POSITIVE_INFINITY;
-            double d = whole ? segment.runM(upwards)
-                    : unreached ? Double.POSITIVE_INFINITY : m.distanceToSpeedM(uEnd, reachS);
-            double t;
             double toBreakpoint = nextM - x;
-            double tb = d >= toBreakpoint && toBreakpoint < Double.POSITIVE_INFINITY ? m.timeToDistanceS(toBreakpoint)
-                    : Double.POSITIVE_INFINITY;
+            boolean run = false;
+            boolean whole = false;
+            MotionPiece m = null;
+            double d = Double.POSITIVE_INFINITY;
+            double tb = Double.POSITIVE_INFINITY;
+            if (!unreached && toBreakpoint < shorterThanRunM(law, u, f0, uEnd)) {
+                // The breakpoint comes first whatever the distance to the end speed is: that distance is not needed.
+                m = law.from(u);
+                tb = m.timeToDistanceS(toBreakpoint);
+            }
+            if (tb == Double.POSITIVE_INFINITY) {
+                run = atPoint && segment.runs(upwards);
+                m = run ? segment.runPiece(upwards) : m != null ? m : law.from(u);
+                whole = run && end == Piece.Ending.EFFORT_CORNER;
+                d = whole ? segment.runM(upwards)
+                        : unreached ? Double.POSITIVE_INFINITY : m.distanceToSpeedM(uEnd, reachS);
+                tb = d >= toBreakpoint && toBreakpoint < Double.POSITIVE_INFINITY ? m.timeToDistanceS(toBreakpoint)
+                        : Double.POSITIVE_INFINITY;
+            }
+            double t;
             if (tb < Double.POSITIVE_INFINITY) {
                 t = tb;
                 d = toBreakpoint;
@@ -238,6 +251,29 @@ final class ClosedFormTraction {
             cab.haltedInClosedForm(true);
         }
         return cab.finish(y, DrivingMode.ACCELERATING, elapsed, ending);
+    }
+
+    /**
+     * A distance the run from a speed to another under a law is surely longer than: (v1² − v0²)/(2·max|f|), the
+     * largest |f| on the band at its ends or its vertex, less a millionth for the rounding of the closed form.
+     * Where the law has a root between them the run never ends, which this bound does not contradict.
+     *
+     * @return the distance, m (0 where no bound is found)
+     */
+    private static double shorterThanRunM(MotionLaw law, double fromMps, double f0, double toMps) {
+        double lo = Math.min(fromMps, toMps);
+        double hi = Math.max(fromMps, toMps);
+        double largest = Math.max(Math.abs(f0), Math.abs(law.accelerationMps2(toMps)));
+        double gamma = law.gammaPerM();
+        if (gamma != 0.0) {
+            // The vertex of f: where f' = 0, on the band's own axis (f is a quadratic in v).
+            double vertex = law.referenceSpeedMps() - law.halfSlopePerS(law.referenceSpeedMps()) / gamma;
+            if (vertex > lo && vertex < hi) {
+                largest = Math.max(largest, Math.abs(law.accelerationMps2(vertex)));
+            }
+        }
+        double bound = (hi - lo) * (hi + lo) / (2.0 * largest);
+        return bound > 0.0 && bound < Double.POSITIVE_INFINITY ? bound * (1.0 - 1e-6) : 0.0;
     }
 
     /** A moving-block follower's lead braking point has no closed form here: such a drive is integrated. */
