@@ -94,6 +94,14 @@ public final class Course {
      */
     static double[] sortedDistinct(double[] values, int n) {
         double[] a = Arrays.copyOf(values, n);
+        boolean ascending = true;
+        for (int i = 1; i < n && ascending; i++) {
+            ascending = a[i - 1] < a[i];
+        }
+        if (ascending) {
+            // Strictly ascending by < (so no NaN, and no −0 beside +0): sorted and distinct as they are.
+            return a;
+        }
         boolean sorted = true;
         for (int i = 1; i < n && sorted; i++) {
             sorted = Double.compare(a[i - 1], a[i]) <= 0;
@@ -108,6 +116,11 @@ public final class Course {
             }
         }
         return m == n ? a : Arrays.copyOf(a, m);
+    }
+
+    /** {@link Double#compare}, with the plain comparisons first (the breakpoints are finite). */
+    private static int order(double a, double b) {
+        return a < b ? -1 : a > b ? 1 : Double.compare(a, b);
     }
 
     private final TrainModel train;
@@ -188,7 +201,7 @@ public final class Course {
         int i = 0;
         int j = 0;
         while (i < track.length || j < events.length) {
-            int c = i == track.length ? 1 : j == events.length ? -1 : Double.compare(track[i], events[j]);
+            int c = i == track.length ? 1 : j == events.length ? -1 : order(track[i], events[j]);
             only[n] = c < 0;
             merged[n++] = c <= 0 ? track[i] : events[j];
             i += c <= 0 ? 1 : 0;
