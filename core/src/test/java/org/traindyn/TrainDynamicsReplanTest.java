@@ -144,4 +144,54 @@ class TrainDynamicsReplanTest {
         // 90, the calculation's and one more after the supervision's growth for the follower, one for the leader.
         assertTrue(during >= 30 && during <= 33, "plans over 30 s of one train accelerating: " + during);
     }
+
+    /**
+     * Planned in closed form and calculated every second, a train that stands at a signal waiting for the block
+     * beyond is left alone until its authority grows (it was planned again every second, to stand on), and then
+     * leaves at once.
+     */
+    @Test
+    void aTrainStandingAtASignalIsNotPlannedAgainEveryPeriod() {
+        Simulation sim = new Simulation(1);
+        RailwayNetwork net = new RailwayNetwork();
+        RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
+        for (int k = 1; k < 13; k++) {
+            net.addSignal("S" + k, line, 3000.0 * k, Direction.FORWARD);
+        }
+        RailModel model = RailModel.create(sim, net);
+        sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
+        List<DynTrain> trains = new ArrayList<>();
+        TrainSource<DynTrain> source = new TrainSource<>(model, "source",
+                () -> new DynTrain(model, "t" + trains.size(), TestTrains.osrdStandard()))
+                .entry(line, 3400.0, Direction.FORWARD).arrivalTimes(0.0, 10.0)
+                .onExit(t -> {
+                    trains.add(t);
+                    TrainDynamics.getInstance().addTrain(t);
+                });
+        source.connect(new TrainMoveTo<DynTrain>(model, "run").target(line).cruiseSpeedMps(REQUIRED_MPS)
+                        .finish(TrainMoveTo.Finish.DO_NOT_STOP))
+                .connect(new TrainDispose<DynTrain>(model, "end").onEnter(t -> TrainDynamics.getInstance()
+                        .removeTrain(t)));
+        sim.scheduleCyclic(0.0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        TrainDynamics td = sim.attachment(TrainDynamics.class, TrainDynamics::new);
+        double[] standing = {Double.NaN, Double.NaN};
+        long[] plans = {0};
+        sim.scheduleCyclic(0.5, 1.0, () -> {
+            if (trains.size() == 2 && trains.get(1).getSpeed() == 0.0 && Double.isNaN(standing[1])) {
+                if (Double.isNaN(standing[0])) {
+                    standing[0] = sim.time();
+                    plans[0] = td.plans();
+                }
+            } else if (!Double.isNaN(standing[0]) && Double.isNaN(standing[1])) {
+                standing[1] = sim.time();
+                plans[0] = td.plans() - plans[0];
+            }
+        });
+        sim.runUntil(400.0);
+        DynTrain follower = trains.get(1);
+        assertTrue(standing[1] - standing[0] > 60.0, "it waits at the signal: " + standing[0] + "-" + standing[1] + " s");
+        // Planned once to stand and once to leave (before: once a second, 92 plans over the 91 s).
+        assertTrue(plans[0] <= 2, "plans while it stood: " + plans[0]);
+        assertEquals(REQUIRED_MPS, follower.getSpeed(), SPEED_ROUNDING_MPS, "and it has left");
+    }
 }

@@ -384,11 +384,12 @@ public final class DynamicsEngine {
         double targetChange = toTarget + travelled - st.pieceTargetM;
         boolean nearer = !(stopChange >= -slack || toStop == st.pieceStopM)
                 || !(targetChange >= -slack || toTarget == st.pieceTargetM);
+        boolean moved = !(Math.abs(stopChange) <= slack || toStop == st.pieceStopM)
+                || !(Math.abs(targetChange) <= slack || toTarget == st.pieceTargetM);
+        // A train standing is held until its stop point or target moves at all (its authority grows, its dwell ends).
         boolean changed = st.pieceMode == DrivingMode.BRAKING
-                ? (!(Math.abs(stopChange) <= slack || toStop == st.pieceStopM)
-                        || !(Math.abs(targetChange) <= slack || toTarget == st.pieceTargetM))
-                        && (nearer || !keepsBrakingAsFollower(st, toStop, train.speedMps()))
-                : nearer;
+                ? moved && (nearer || !keepsBrakingAsFollower(st, toStop, train.speedMps()))
+                : st.pieceMode == DrivingMode.STOPPED ? moved : nearer;
         if (changed || (toStop < toTarget - 1e-6) != (st.pieceStopM < st.pieceTargetM - 1e-6)) {
             st.pieceUntilS = Double.NaN;
             return false;

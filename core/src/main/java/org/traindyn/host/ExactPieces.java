@@ -35,9 +35,13 @@ final class ExactPieces {
         if (p.firstConstantAcceleration) {
             return agreeing(MotionLaw.constantAcceleration((v1 - v0) / dt), v0, dt, ds, v1);
         }
+        DrivingMode mode = p.firstMode;
+        if (mode == DrivingMode.STOPPED && v0 == 0.0 && v1 == 0.0 && ds == 0.0) {
+            // Standing, held by the brakes: kept until what it waits for changes, not planned again every period.
+            return MotionLaw.holding().from(0.0);
+        }
         TrainMotionLaws laws = lawsOf(st, st.courseCharacteristics);
         double permille = st.courseTrack.specificResistance(p.startM);
-        DrivingMode mode = p.firstMode;
         if (mode == DrivingMode.ACCELERATING || mode == DrivingMode.CRUISING) {
             MotionPiece piece = agreeing(laws.fullPower(permille, v0), v0, dt, ds, v1);
             if (piece != null || mode == DrivingMode.ACCELERATING) {
