@@ -170,4 +170,41 @@ class MotionPieceRandomLawsTest {
         assertTrue(worstSv <= 32.0, "s(v) within 32 ulps: " + worstSv);
         assertTrue(worstTs <= 32.0, "t(s) within 32 ulps of distance: " + worstTs);
     }
+
+    /**
+     * The distance and time to a speed found together are the two methods' own numbers, to the bit, for speeds
+     * reached, approached only asymptotically, never reached, at rest and at the start.
+     */
+    @Test
+    void theDistanceAndTimeToASpeedFoundTogetherAreTheSeparateAnswersToTheBit() {
+        RandomTrainLaws draws = new RandomTrainLaws(20_261);
+        double[] time = new double[1];
+        int finite = 0;
+        int infinite = 0;
+        for (int i = 0; i < 20_000; i++) {
+            RandomTrainLaws.Case c = draws.next(i);
+            MotionPiece piece = c.law.from(c.v0);
+            double high = Math.min(c.law.highSpeedMps(), RandomTrainLaws.TOP_MPS);
+            double[] speeds = {0.0, c.v0, 0.5 * c.v0, c.v0 + 0.5 * (high - c.v0), high, piece.limitSpeedMps(),
+                2.0 * high + 1.0};
+            for (double v : speeds) {
+                if (!(v >= 0.0) || Double.isInfinite(v)) {
+                    continue;
+                }
+                double d = piece.distanceToSpeedM(v, time);
+                double expectedD = piece.distanceToSpeedM(v);
+                double expectedT = piece.timeToSpeedS(v);
+                assertTrue(Double.compare(d, expectedD) == 0 && Double.compare(time[0], expectedT) == 0,
+                        String.format(Locale.ROOT, "%s to %.17g m/s: %.17g m %.17g s together, %.17g m %.17g s apart",
+                                c, v, d, time[0], expectedD, expectedT));
+                if (expectedT < Double.POSITIVE_INFINITY) {
+                    finite++;
+                } else {
+                    infinite++;
+                }
+            }
+        }
+        assertTrue(finite > 20_000 && infinite > 20_000, "both kinds met: " + finite + " reached, " + infinite
+                + " not");
+    }
 }
