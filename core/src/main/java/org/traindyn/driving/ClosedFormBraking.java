@@ -23,6 +23,8 @@ final class ClosedFormBraking {
     private static final int MAX_PARTS = 1_000_000;
 
     private final Cab cab;
+    /** The speed at a breakpoint, found with its time (and a scratch element). */
+    private final double[] atBreakpoint = new double[2];
 
     /** @param drivenWith the driver's cab */
     ClosedFormBraking(Cab drivenWith) {
@@ -97,11 +99,11 @@ final class ClosedFormBraking {
             double d = t < Double.POSITIVE_INFINITY ? m.distanceToSpeedM(uEnd) : Double.POSITIVE_INFINITY;
             double toBreakpoint = nextM - x;
             if (d >= toBreakpoint && toBreakpoint < Double.POSITIVE_INFINITY) {
-                double tb = m.timeToDistanceS(toBreakpoint);
+                double tb = m.timeToDistanceS(toBreakpoint, atBreakpoint);
                 if (tb < Double.POSITIVE_INFINITY) {
                     t = tb;
                     d = toBreakpoint;
-                    uEnd = m.speedAtMps(tb);
+                    uEnd = atBreakpoint[0];
                     end = Piece.Ending.BREAKPOINT;
                     halt = false;
                 }

@@ -32,6 +32,8 @@ final class ClosedFormTraction {
     private final Cruise cruise;
     /** The time to the speed a part ends at, found with its distance. */
     private final double[] reachS = new double[1];
+    /** The speed at a breakpoint, found with its time (and a scratch element). */
+    private final double[] atBreakpoint = new double[2];
 
     /**
      * @param drivenWith the driver's cab
@@ -155,7 +157,7 @@ final class ClosedFormTraction {
             if (!unreached && toBreakpoint < shorterThanRunM(law, u, f0, uEnd)) {
                 // The breakpoint comes first whatever the distance to the end speed is: that distance is not needed.
                 m = law.from(u);
-                tb = m.timeToDistanceS(toBreakpoint);
+                tb = m.timeToDistanceS(toBreakpoint, atBreakpoint);
             }
             if (tb == Double.POSITIVE_INFINITY) {
                 run = atPoint && segment.runs(upwards);
@@ -163,14 +165,14 @@ final class ClosedFormTraction {
                 whole = run && end == Piece.Ending.EFFORT_CORNER;
                 d = whole ? segment.runM(upwards)
                         : unreached ? Double.POSITIVE_INFINITY : m.distanceToSpeedM(uEnd, reachS);
-                tb = d >= toBreakpoint && toBreakpoint < Double.POSITIVE_INFINITY ? m.timeToDistanceS(toBreakpoint)
-                        : Double.POSITIVE_INFINITY;
+                tb = d >= toBreakpoint && toBreakpoint < Double.POSITIVE_INFINITY
+                        ? m.timeToDistanceS(toBreakpoint, atBreakpoint) : Double.POSITIVE_INFINITY;
             }
             double t;
             if (tb < Double.POSITIVE_INFINITY) {
                 t = tb;
                 d = toBreakpoint;
-                uEnd = m.speedAtMps(tb);
+                uEnd = atBreakpoint[0];
                 end = Piece.Ending.BREAKPOINT;
                 whole = false;
             } else {

@@ -71,7 +71,7 @@ final class ComplexRootPiece extends MotionPiece {
     }
 
     @Override
-    double halleyStepTo(double timeS, double distanceM) {
+    double halleyStepTo(double timeS, double distanceM, double[] speedAndAcceleration) {
         double theta = omega * timeS;
         double sin = Math.sin(theta);
         double cos = Math.cos(theta);
@@ -79,7 +79,10 @@ final class ComplexRootPiece extends MotionPiece {
         double den = cos - g0 * s;
         double v = den > 0.0 ? Math.max(0.0, v0 + f0 * s / den) : f0 > 0.0 ? Double.POSITIVE_INFINITY : 0.0;
         double cosMinusOne = cos > 0.0 ? -sin * sin / (1.0 + cos) : cos - 1.0;
-        return halleyStep(along(timeS, theta, s, sin, cosMinusOne) - distanceM, v, law.accelerationMps2(v));
+        double a = law.accelerationMps2(v);
+        speedAndAcceleration[0] = v;
+        speedAndAcceleration[1] = a;
+        return halleyStep(along(timeS, theta, s, sin, cosMinusOne) - distanceM, v, a);
     }
 
     /** s from θ = ωt, S = sin θ/ω and C − 1. */

@@ -170,12 +170,26 @@ public abstract class MotionPiece {
      * @return time from the start, s (+∞ if the train never gets that far)
      */
     public final double timeToDistanceS(double distanceM) {
-        return TimeAtDistance.solve(this, distanceM, null);
+        return TimeAtDistance.solve(this, distanceM, null, null);
+    }
+
+    /**
+     * The time to cover a distance, as {@link #timeToDistanceS}, and the speed there: from the iteration's last
+     * evaluation where that is exact to rounding (one evaluation of the closed form fewer), else as
+     * {@link #speedAtMps} gives it.
+     *
+     * @param distanceM the distance from the start, m, not negative
+     * @param speed an array of at least two elements: element 0 receives the speed at that time, m/s (0 where the
+     *              train never gets that far); element 1 is overwritten
+     * @return time from the start, s (+∞ if the train never gets that far)
+     */
+    public final double timeToDistanceS(double distanceM, double[] speed) {
+        return TimeAtDistance.solve(this, distanceM, null, speed);
     }
 
     /** As {@link #timeToDistanceS}; if {@code iterations} is not null, its element 0 receives the evaluations. */
     final double solveTimeToDistance(double distanceM, int[] iterations) {
-        return TimeAtDistance.solve(this, distanceM, iterations);
+        return TimeAtDistance.solve(this, distanceM, iterations, null);
     }
 
     /**
@@ -222,9 +236,10 @@ public abstract class MotionPiece {
 
     /**
      * Halley's correction at t towards a distance: with F = s(t) − s, F' = v and F'' = f(v) evaluated together
-     * (one exponential or one sine and cosine for both), {@link #halleyStep}.
+     * (one exponential or one sine and cosine for both), {@link #halleyStep}; the speed and acceleration at t go
+     * to elements 0 and 1 of the array.
      */
-    abstract double halleyStepTo(double timeS, double distanceM);
+    abstract double halleyStepTo(double timeS, double distanceM, double[] speedAndAcceleration);
 
     /**
      * Halley's correction −(F/F')/(1 − F·F''/(2F'²)) for F, F' = v, F'' = a; Newton's where Halley's denominator

@@ -138,13 +138,17 @@ final class RealRootPiece extends MotionPiece {
     }
 
     @Override
-    double halleyStepTo(double timeS, double distanceM) {
+    double halleyStepTo(double timeS, double distanceM, double[] speedAndAcceleration) {
         double x = lambda * timeS;
         double phi = lambda == 0.0 ? timeS : expm1(x) / lambda;
         double den = 1.0 / phi - kappa;
         double v = den > 0.0 ? v0 + f0 / den : f0 > 0.0 ? Double.POSITIVE_INFINITY : 0.0;
         double s = x > GROWTH_BOUND ? v0 * timeS + f0 * aboutFarRoot(timeS, x) : distance(timeS, x, phi);
-        return halleyStep(s - distanceM, Math.max(v, 0.0), law.accelerationMps2(v));
+        double speed = Math.max(v, 0.0);
+        double a = law.accelerationMps2(v);
+        speedAndAcceleration[0] = speed;
+        speedAndAcceleration[1] = a;
+        return halleyStep(s - distanceM, speed, a);
     }
 
     /** (s − v0·t)/f0 about the far root, for a repelling nearest root (λ = 2μ &gt; 0) and x = λt &gt; 1. */

@@ -46,6 +46,11 @@ class TimeToDistanceTest {
         for (int seen = 0; seen < solved / 2; median++) {
             seen += histogram[median];
         }
+        long evaluations = 0;
+        for (int k = 0; k < histogram.length; k++) {
+            evaluations += (long) k * histogram[k];
+        }
+        double mean = evaluations / (double) solved;
         int max = 0;
         for (int k = 0; k < histogram.length; k++) {
             if (histogram[k] > 0) {
@@ -53,13 +58,56 @@ class TimeToDistanceTest {
             }
         }
         System.out.printf(Locale.ROOT, "t(s) on %d random pieces: evaluations of s(t) per solve %s (index = count),"
-                + " median %d, max %d; largest error %.1f ulps of distance%n", solved,
-                Arrays.toString(Arrays.copyOf(histogram, max + 1)), median - 1, max, worst);
-        assertTrue(median - 1 <= 3, "median evaluations: " + (median - 1));
+                + " median %d, mean %.3f, max %d; largest error %.1f ulps of distance%n", solved,
+                Arrays.toString(Arrays.copyOf(histogram, max + 1)), median - 1, mean, max, worst);
+        // From the third-order start one step is often the last (its error left far below an ulp): 1.56 a solve
+        // (two a solve when every solve ended on a step below 1e-9 of the time).
+        assertTrue(median - 1 <= 1, "median evaluations: " + (median - 1));
+        assertTrue(mean <= 1.6, "mean evaluations: " + mean);
         assertTrue(max <= 12, "most evaluations: " + max);
         // s(t) itself is exact to a few tens of ulps where a piece sheds most of its speed (v0·t and the
         // distance lost cancel): t(s) is as exact as that.
         assertTrue(worst <= 64.0, "as exact as s(t): " + worst);
+    }
+
+    /**
+     * The speed that comes with the time (from the last evaluation's Taylor polynomial over the last step) is the
+     * speed at that time as exactly as the closed form v(t) gives it: against the double-double Taylor reference
+     * ({@link TaylorReference}) at the time found, in ulps of the larger of the start and end speeds (the measure of
+     * {@code MotionPieceRandomLawsTest}); measured 4.0 (v(t) itself 2.8 there).
+     */
+    @Test
+    void theSpeedFoundWithTheTimeIsAsExactAsTheClosedFormSpeedThere() {
+        RandomTrainLaws draws = new RandomTrainLaws(7_919);
+        double[] speed = new double[2];
+        double worst = 0.0;
+        double worstClosed = 0.0;
+        int solved = 0;
+        for (int i = 0; solved < 3_000; i++) {
+            RandomTrainLaws.Case c = draws.next(i);
+            MotionPiece piece = c.law.from(c.v0);
+            double end = Math.min(600.0, Math.min(piece.timeToLeaveBandS(), piece.haltTimeS()));
+            if (!(end > 0.0) || end == Double.POSITIVE_INFINITY) {
+                continue;
+            }
+            TaylorReference reference = new TaylorReference(c.law);
+            for (int k = 1; k <= 4; k++) {
+                double s = piece.distanceAtM(end * k / 4.0);
+                if (!(s > 0.0) || !(piece.speedAtMps(end * k / 4.0) > 0.01)) {
+                    continue;
+                }
+                double t = piece.timeToDistanceS(s, speed);
+                assertEquals(piece.timeToDistanceS(s), t, 0.0, "the same time with or without the speed");
+                double exact = reference.at(c.v0, t)[1];
+                double unit = Math.ulp(Math.max(c.v0, exact));
+                worst = Math.max(worst, Math.abs(speed[0] - exact) / unit);
+                worstClosed = Math.max(worstClosed, Math.abs(piece.speedAtMps(t) - exact) / unit);
+                solved++;
+            }
+        }
+        System.out.printf(Locale.ROOT, "speed with t(s) on %d random pieces: largest error %.1f ulps of speed"
+                + " (v(t) at the same times %.1f)%n", solved, worst, worstClosed);
+        assertTrue(worst <= 5.0, "as exact as v(t): " + worst);
     }
 
     @Test
