@@ -7,6 +7,7 @@ import org.traindyn.host.HostedTrain;
 import org.traindyn.host.TrainHost;
 import org.traindyn.kernel.TimeoutEvent;
 import org.traindyn.network.TrackRoute;
+import org.traindyn.physics.motion.MotionChain;
 import org.traindyn.physics.motion.MotionPiece;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.ForceBreakdown;
@@ -154,6 +155,19 @@ public class DynTrain extends Train implements TrainHost {
             return;
         }
         setExactMotion(piece, durationS);
+    }
+
+    /**
+     * Runs a chain of closed-form pieces of the dynamics' plan exactly, to its end (ignored off the network).
+     *
+     * @param chain the motion from the present speed
+     */
+    @Override
+    public void driveChain(MotionChain chain) {
+        if (!isOnNetwork()) {
+            return;
+        }
+        setExactChain(chain);
     }
 
     /** @return the polyline of the track under the head (what curves and gradients are registered on), or null off the network */

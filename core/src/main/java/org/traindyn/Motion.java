@@ -1,13 +1,15 @@
 package org.traindyn;
 
+import org.traindyn.physics.motion.MotionChain;
 import org.traindyn.physics.motion.MotionPiece;
 
 /**
  * One closed-form piece of a train's motion: from time {@code t0} at route distance {@code s0} and
  * speed {@code v0}, constant acceleration {@code a} until the speed {@code vEnd}, then that speed
- * held; or a piece of the equation of motion in closed form ({@link MotionPiece}) run for a time, then its end speed
- * held. Speeds are never negative, so a piece ending at 0 m/s stands still from then on. Mutable only
- * through {@link #set} and {@link #setExact}, by the one train that owns the object.
+ * held; or a piece of the equation of motion in closed form ({@link MotionPiece}), or a chain of them
+ * ({@link MotionChain}), run for a time, then its end speed held. Speeds are never negative, so a piece ending at
+ * 0 m/s stands still from then on. Mutable only through {@link #set}, {@link #setExact} and {@link #setChain}, by the
+ * one train that owns the object.
  */
 final class Motion {
 
@@ -20,8 +22,10 @@ final class Motion {
     double reachS;
     /** Absolute time vEnd is reached, s: compared as such so that an event scheduled there sees it reached. */
     double endS;
-    /** The closed-form piece run from t0 to endS, or null for a constant acceleration. */
+    /** The closed-form piece run from t0 to endS, or null for a constant acceleration or a chain. */
     private MotionPiece exact;
+    /** The chain of closed-form pieces run from t0 to endS, or null. */
+    private MotionChain chain;
     /** The distance the closed-form piece runs by endS, m. */
     private double exactEndM;
     /**
@@ -43,6 +47,7 @@ final class Motion {
      */
     Motion set(double t0, double s0, double v0, double a, double vEnd) {
         this.exact = null;
+        this.chain = null;
         this.askedS = Double.NaN;
         double target = Math.max(0.0, vEnd);
         double reach = a == 0.0 ? 0.0 : (target - v0) / a;
@@ -76,6 +81,7 @@ final class Motion {
         this.t0 = t0;
         this.s0 = s0;
         this.exact = piece;
+        this.chain = null;
         this.askedS = Double.NaN;
         this.v0 = piece.initialSpeedMps();
         this.a = Double.NaN;
@@ -86,17 +92,41 @@ final class Motion {
         return this;
     }
 
+    /**
+     * Makes this piece a chain of closed-form pieces from t0 and s0, run to its end, then its end speed held.
+     *
+     * @param t0 when it starts, s
+     * @param s0 where the head is then, m
+     * @param motion the chain from the speed then
+     * @return this
+     */
+    Motion setChain(double t0, double s0, MotionChain motion) {
+        this.t0 = t0;
+        this.s0 = s0;
+        this.exact = null;
+        this.chain = motion;
+        this.askedS = Double.NaN;
+        this.v0 = motion.initialSpeedMps();
+        this.a = Double.NaN;
+        this.reachS = motion.durationS();
+        this.endS = t0 + reachS;
+        this.exactEndM = motion.lengthM();
+        this.vEnd = motion.endSpeedMps();
+        return this;
+    }
+
     static Motion standing(double t, double s) {
         return new Motion(t, s, 0.0, 0.0, 0.0);
     }
 
     double positionAt(double t) {
         double dt = t - t0;
-        if (exact != null) {
+        if (exact != null || chain != null) {
             if (t == askedS) {
                 return askedPositionM;
             }
-            double s = t < endS ? s0 + exact.distanceAtM(Math.max(0.0, dt)) : s0 + exactEndM + vEnd * (dt - reachS);
+            double s = t >= endS ? s0 + exactEndM + vEnd * (dt - reachS)
+                    : exact != null ? s0 + exact.distanceAtM(Math.max(0.0, dt)) : s0 + chain.distanceAtM(Math.max(0.0, dt));
             askedS = t;
             askedPositionM = s;
             return s;
@@ -111,12 +141,18 @@ final class Motion {
         if (exact != null) {
             return t >= endS ? vEnd : exact.speedAtMps(Math.max(0.0, t - t0));
         }
+        if (chain != null) {
+            return t >= endS ? vEnd : chain.speedAtMps(Math.max(0.0, t - t0));
+        }
         return t >= endS ? vEnd : Math.max(0.0, v0 + a * (t - t0));
     }
 
     double accelerationAt(double t) {
         if (exact != null) {
             return t < endS ? exact.accelerationAtMps2(Math.max(0.0, t - t0)) : 0.0;
+        }
+        if (chain != null) {
+            return t < endS ? chain.accelerationAtMps2(Math.max(0.0, t - t0)) : 0.0;
         }
         return t < endS ? a : 0.0;
     }
@@ -126,12 +162,15 @@ final class Motion {
         if (exact != null) {
             return new Motion(t0, s0, v0, 0.0, v0).setExact(t0, s0 - shiftM, exact, reachS);
         }
+        if (chain != null) {
+            return new Motion(t0, s0, v0, 0.0, v0).setChain(t0, s0 - shiftM, chain);
+        }
         return new Motion(t0, s0 - shiftM, v0, a, vEnd);
     }
 
     /** @return true if the piece follows the equation of motion in closed form (not a constant acceleration) */
     boolean isExact() {
-        return exact != null;
+        return exact != null || chain != null;
     }
 
     /**
@@ -145,9 +184,9 @@ final class Motion {
         if (ds <= 0.0) {
             return t0;
         }
-        if (exact != null) {
+        if (exact != null || chain != null) {
             if (ds <= exactEndM) {
-                return t0 + Math.min(reachS, exact.timeToDistanceS(ds));
+                return t0 + Math.min(reachS, exact != null ? exact.timeToDistanceS(ds) : chain.timeToDistanceS(ds));
             }
             return vEnd > 0.0 ? t0 + reachS + (ds - exactEndM) / vEnd : Double.POSITIVE_INFINITY;
         }

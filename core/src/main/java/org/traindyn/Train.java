@@ -14,6 +14,7 @@ import org.traindyn.network.RailwaySwitch;
 import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.TrackPosition;
 import org.traindyn.network.TrackRoute;
+import org.traindyn.physics.motion.MotionChain;
 import org.traindyn.physics.motion.MotionPiece;
 
 /**
@@ -484,6 +485,16 @@ public class Train implements DispatchedTrain {
         double now = model.time();
         double s = headAt(now);
         motion = hostMotion.setExact(now, s, piece, durationS);
+        updateOccupancy();
+        scheduleMilestone(Double.POSITIVE_INFINITY);
+        authority.scheduleRelease();
+    }
+
+    /** Sets a chain of closed-form pieces from now, run to its end (the host side of the dynamics). */
+    void setExactChain(MotionChain chain) {
+        double now = model.time();
+        double s = headAt(now);
+        motion = hostMotion.setChain(now, s, chain);
         updateOccupancy();
         scheduleMilestone(Double.POSITIVE_INFINITY);
         authority.scheduleRelease();

@@ -41,6 +41,8 @@ public final class DynamicsEngine {
     private final PeriodPlanner planner = new PeriodPlanner();
     private final CruiseHold holds = new CruiseHold();
     private Driver driver;
+    /** The driver that follows the closed forms itself (chains of parts), for hosts that run them. */
+    private Driver chainDriver;
     /** The trains of the calculation under way, copied so that a train leaving in its callback skips nobody. */
     private HostedTrain[] scan = new HostedTrain[16];
     private double periodS = DEFAULT_PERIOD_S;
@@ -108,6 +110,7 @@ public final class DynamicsEngine {
     public void setIntegrator(Supplier<MotionIntegrator> factory) {
         settings = settings.withIntegrator(factory);
         driver = null;
+        chainDriver = null;
     }
 
     /**
@@ -122,6 +125,7 @@ public final class DynamicsEngine {
         settings = settings.withClosedForm(on)
                 .withIntegrator(on ? ClosedFormIntegrator::new : RungeKutta4Integrator::new);
         driver = null;
+        chainDriver = null;
     }
 
     /**
@@ -495,8 +499,8 @@ public final class DynamicsEngine {
         c.setMovingLeadS(kind == Course.StopKind.MOVING && periodKnown
                 ? Math.min(horizonS, CruiseHold.MAX_FOLLOWING_LEAD_S) : Double.NaN);
         boolean brakingForStopAtStart = c.isBrakingForStop();
-        Driver d = driver();
         boolean whole = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
+        Driver d = whole ? chainDriver() : driver();
         PeriodPlan p = planner.plan(st, c, d, s0, v0, horizonS,
                 whole ? PeriodPlanner.WHOLE_PIECE_CAP_S : settings.maxStepS(), coarse, periodKnown, time, onRoute, whole);
         st.course = c;
@@ -528,6 +532,13 @@ public final class DynamicsEngine {
             driver = new Driver(settings.integratorFactory().get());
         }
         return driver;
+    }
+
+    private Driver chainDriver() {
+        if (chainDriver == null) {
+            chainDriver = Driver.followingClosedForms(settings.integratorFactory().get());
+        }
+        return chainDriver;
     }
 
     @Override

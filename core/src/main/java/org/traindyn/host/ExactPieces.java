@@ -58,6 +58,22 @@ final class ExactPieces {
         return null;
     }
 
+    /**
+     * Whether the plan's first piece came as a chain of closed forms that ends when and where, at the speed, the plan
+     * says (the driver's own parts: to rounding).
+     */
+    static boolean chainAgrees(PeriodPlan p) {
+        if (p.firstChain == null || !(p.firstS > 0.0) || Double.isInfinite(p.firstS)) {
+            return false;
+        }
+        double ds = p.firstEndM - p.startM;
+        return Math.abs(p.firstChain.durationS() - p.firstS) <= AGREEMENT * Math.max(1.0, p.firstS)
+                && Math.abs(p.firstChain.lengthM() - ds) <= AGREEMENT * Math.max(1.0, Math.abs(ds))
+                && Math.abs(p.firstChain.endSpeedMps() - p.firstEndSpeedMps) <= AGREEMENT * Math.max(1.0,
+                p.firstEndSpeedMps)
+                && p.firstChain.initialSpeedMps() == p.startSpeedMps;
+    }
+
     private static MotionPiece agreeing(MotionLaw law, double v0, double dt, double ds, double v1) {
         if (law == null) {
             return null;

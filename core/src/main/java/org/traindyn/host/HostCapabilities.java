@@ -162,8 +162,9 @@ public final class HostCapabilities {
     }
 
     /**
-     * @param can true if the host runs a piece of the equation of motion in closed form as it is given
-     *            ({@link TrainHost#drivePiece}), rather than a constant acceleration to the piece's end
+     * @param can true if the host runs a piece of the equation of motion in closed form, and a chain of them, as it is
+     *            given ({@link TrainHost#drivePiece}, {@link TrainHost#driveChain}), rather than a constant
+     *            acceleration to the piece's end
      * @return a copy with this setting
      */
     public HostCapabilities withExactPieces(boolean can) {
@@ -171,7 +172,10 @@ public final class HostCapabilities {
                 stopAtTargetByDeceleration, crawlSpeedMps, can);
     }
 
-    /** @return true if the host runs closed-form pieces of motion exactly ({@link TrainHost#drivePiece}) */
+    /**
+     * @return true if the host runs closed-form pieces of motion and chains of them exactly ({@link TrainHost#drivePiece},
+     *     {@link TrainHost#driveChain})
+     */
     public boolean exactPieces() {
         return exactPieces;
     }

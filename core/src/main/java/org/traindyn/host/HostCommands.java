@@ -148,6 +148,14 @@ abstract class HostCommands {
 
         @Override
         boolean issueWholePiece(HostedTrain st, PeriodPlan p, Course c) {
+            if (ExactPieces.chainAgrees(p)) {
+                c.restoreCommitment(p.commitmentAfterFirst);
+                st.train.driveChain(p.firstChain);
+                if (p.firstEndSpeedMps > 0.0 && !p.askedReplan) {
+                    st.commands.replan(st, p.firstS);
+                }
+                return true;
+            }
             MotionPiece piece = ExactPieces.firstPiece(st, p);
             if (piece == null) {
                 return false;

@@ -1,6 +1,7 @@
 package org.traindyn.host;
 
 import org.traindyn.physics.DrivingMode;
+import org.traindyn.physics.motion.MotionChain;
 
 /**
  * What a plan of one train until the next calculation found (see {@link PeriodPlanner}): the first piece, the halt,
@@ -21,6 +22,8 @@ final class PeriodPlan {
     double firstEndM;
     /** The driver's mode in the first piece (null if there was none). */
     DrivingMode firstMode;
+    /** The first piece as the chain of closed forms the driver followed, or null (integrated, or none). */
+    MotionChain firstChain;
     /** True if the first piece changes the speed at a constant rate (a cruise, a landing). */
     boolean firstConstantAcceleration;
     /** The course's commitment after the first piece (restored when the host runs only that piece). */
@@ -52,6 +55,7 @@ final class PeriodPlan {
         firstEndM = Double.NaN;
         firstMode = null;
         firstConstantAcceleration = false;
+        firstChain = null;
         commitmentAfterFirst = 0;
         holds = true;
         haltS = Double.NaN;

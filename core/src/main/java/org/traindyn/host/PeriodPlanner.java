@@ -5,6 +5,8 @@ import org.traindyn.driving.Driver;
 import org.traindyn.driving.Piece;
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.integration.MotionIntegrator;
+import org.traindyn.physics.motion.MotionChain;
+import org.traindyn.physics.motion.MotionPiece;
 
 /**
  * Plans one train's motion from now until the next calculation with the one driving strategy, piece by piece, and
@@ -23,6 +25,11 @@ final class PeriodPlanner {
 
     private final double[] y = new double[MotionIntegrator.STATE_SIZE];
     private final PeriodPlan plan = new PeriodPlan();
+    /** The first piece's closed-form parts, copied out of the driver's piece for its chain. */
+    private MotionPiece[] parts = new MotionPiece[8];
+    private double[] partStartS = new double[8];
+    private double[] partStartM = new double[8];
+    private double[] partDurationS = new double[8];
 
     /**
      * Plans a train.
@@ -70,6 +77,9 @@ final class PeriodPlanner {
                 continue;
             }
             idle = 0;
+            if (Double.isNaN(p.firstS) && wholeFirstPiece) {
+                p.firstChain = chainOf(piece);
+            }
             note(p, c, piece, tau, dt);
             tau += dt;
             if (!p.holds && !coarse && !p.askedReplan && p.firstEndSpeedMps > 0.0 && p.firstS > 1e-6
@@ -86,6 +96,29 @@ final class PeriodPlanner {
         p.endM = y[MotionIntegrator.POSITION];
         p.endSpeedMps = y[MotionIntegrator.SPEED];
         return p;
+    }
+
+    /** The piece's closed-form parts as a chain, or null if it has none (the driver's piece is reused: copied). */
+    private MotionChain chainOf(Piece piece) {
+        int n = piece.closedFormParts();
+        if (n == 0) {
+            return null;
+        }
+        if (parts.length < n) {
+            parts = new MotionPiece[2 * n];
+            partStartS = new double[2 * n];
+            partStartM = new double[2 * n];
+            partDurationS = new double[2 * n];
+        }
+        for (int i = 0; i < n; i++) {
+            parts[i] = piece.closedFormPart(i);
+            partStartS[i] = piece.closedFormPartStartS(i);
+            partStartM[i] = piece.closedFormPartStartM(i);
+            partDurationS[i] = piece.closedFormPartDurationS(i);
+        }
+        MotionChain chain = MotionChain.of(parts, partStartS, partStartM, partDurationS, n);
+        java.util.Arrays.fill(parts, 0, n, null);
+        return chain;
     }
 
     /** Notes what a piece of time tells: the first piece, a change from holding, the braking point, the halt. */

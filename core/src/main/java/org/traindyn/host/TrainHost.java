@@ -2,6 +2,7 @@ package org.traindyn.host;
 
 import org.traindyn.network.TrackRoute;
 import org.traindyn.physics.TrainModel;
+import org.traindyn.physics.motion.MotionChain;
 import org.traindyn.physics.motion.MotionPiece;
 
 /**
@@ -151,5 +152,17 @@ public interface TrainHost {
      */
     default void drivePiece(MotionPiece piece, double durationS) {
         throw new UnsupportedOperationException(this + " declares no exact pieces");
+    }
+
+    /**
+     * Runs a chain of closed-form pieces from now to its end (full power through the segments of the tractive-effort
+     * table and the changes of gradient it crosses), then holds its end speed until the next command: what the
+     * dynamics gives a host that declares {@link HostCapabilities#exactPieces()}, so that one plan covers the whole
+     * chain. Called only if the host declares it.
+     *
+     * @param chain the motion from the present speed (time and distance from now)
+     */
+    default void driveChain(MotionChain chain) {
+        throw new UnsupportedOperationException(this + " declares no chains of exact pieces");
     }
 }

@@ -161,20 +161,22 @@ class FollowerReleaseRuleTest {
     }
 
     /**
-     * Off (the default, or set and then turned off again), the run is the one before the rule existed, to the bit:
-     * five trains' exits and the plans as the commit before the rule gave them.
+     * Off (the default, or set and then turned off again), the run is the rule-free one, to the bit: five trains'
+     * exits and the plans as recorded without the rule. (Recorded again when the host was given whole chains of
+     * closed-form pieces: the leader's exit moved by one ulp, the followers', which the period's looks at their
+     * authority decide, by 9 to 281 ms; the plans 3,548 → 3,513.)
      */
     @Test
-    void withoutTheRuleTheRunIsTheOneBeforeItToTheBit() {
-        double[] before = {479.21049301972863, 558.9464742756934, 634.2433121691781, 706.4535266055387,
-            775.9479556993592};
+    void withoutTheRuleTheRunIsTheRuleFreeOneToTheBit() {
+        double[] before = {479.2104930197287, 558.913418343544, 634.2338624814153, 706.4698229060286,
+            775.6668639347688};
         for (boolean setThenClear : new boolean[] {false, true}) {
             Outcome o = run(5, null, setThenClear);
             for (int i = 0; i < before.length; i++) {
                 assertEquals(Double.doubleToLongBits(before[i]), Double.doubleToLongBits(o.exitsS[i]),
                         "train " + i + ": " + o.exitsS[i] + " s against " + before[i] + " s");
             }
-            assertEquals(3548, o.plans, "plans");
+            assertEquals(3513, o.plans, "plans");
         }
     }
 
