@@ -116,7 +116,8 @@ final class PeriodPlanner {
             partStartM[i] = piece.closedFormPartStartM(i);
             partDurationS[i] = piece.closedFormPartDurationS(i);
         }
-        MotionChain chain = MotionChain.of(parts, partStartS, partStartM, partDurationS, n);
+        MotionChain chain = MotionChain.of(parts, partStartS, partStartM, partDurationS, n, piece.endPositionM(),
+                piece.endSpeedMps());
         java.util.Arrays.fill(parts, 0, n, null);
         return chain;
     }

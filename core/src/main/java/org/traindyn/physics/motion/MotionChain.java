@@ -19,15 +19,16 @@ public final class MotionChain {
     private final double endM;
     private final double endSpeedMps;
 
-    private MotionChain(MotionPiece[] parts, double[] startS, double[] startM, double[] durationS) {
+    private MotionChain(MotionPiece[] parts, double[] startS, double[] startM, double[] durationS, double endM,
+                        double endSpeedMps) {
         this.parts = parts;
         this.startS = startS;
         this.startM = startM;
         this.durationS = durationS;
         int last = parts.length - 1;
         this.endS = startS[last] + durationS[last];
-        this.endM = startM[last] + parts[last].distanceAtM(durationS[last]);
-        this.endSpeedMps = parts[last].speedAtMps(durationS[last]);
+        this.endM = endM;
+        this.endSpeedMps = endSpeedMps;
     }
 
     /**
@@ -38,11 +39,30 @@ public final class MotionChain {
      * @param partStartM where each begins, m (any origin, as the times)
      * @param partDurationS how long each lasts, s, not negative
      * @param count how many of the arrays' elements are parts, &gt; 0
-     * @return the chain (the arrays are copied)
+     * @return the chain (the arrays are copied), ending where and at the speed its last part's closed form says
      * @throws IllegalArgumentException if there is no part, or a part's start or duration is not a number
      */
     public static MotionChain of(MotionPiece[] parts, double[] partStartS, double[] partStartM,
                                  double[] partDurationS, int count) {
+        return of(parts, partStartS, partStartM, partDurationS, count, Double.NaN, Double.NaN);
+    }
+
+    /**
+     * A chain of parts given as a drive found them, with its end as the drive found it (at a breakpoint, the
+     * breakpoint itself rather than the last part's closed form there, which agrees to rounding).
+     *
+     * @param parts the parts, each from its own start (time 0, distance 0), in the order run
+     * @param partStartS when each begins, s (any origin: the first part's start is the chain's)
+     * @param partStartM where each begins, m (any origin, as the times)
+     * @param partDurationS how long each lasts, s, not negative
+     * @param count how many of the arrays' elements are parts, &gt; 0
+     * @param endM where the chain ends, m in the origin of {@code partStartM}; NaN for the last part's own
+     * @param endSpeedMps the speed at its end, m/s; NaN for the last part's own
+     * @return the chain (the arrays are copied)
+     * @throws IllegalArgumentException if there is no part, or a part's start or duration is not a number
+     */
+    public static MotionChain of(MotionPiece[] parts, double[] partStartS, double[] partStartM,
+                                 double[] partDurationS, int count, double endM, double endSpeedMps) {
         if (count < 1) {
             throw new IllegalArgumentException("a chain needs a part, was given " + count);
         }
@@ -58,7 +78,10 @@ public final class MotionChain {
                         + d[i] + " s");
             }
         }
-        return new MotionChain(Arrays.copyOf(parts, count), s, m, d);
+        int last = count - 1;
+        double end = Double.isNaN(endM) ? m[last] + parts[last].distanceAtM(d[last]) : endM - partStartM[0];
+        double speed = Double.isNaN(endSpeedMps) ? parts[last].speedAtMps(d[last]) : endSpeedMps;
+        return new MotionChain(Arrays.copyOf(parts, count), s, m, d, end, speed);
     }
 
     /** @return how many parts the chain has */
