@@ -59,6 +59,15 @@ final class ExactPieces {
     }
 
     /**
+     * Whether the plan's first piece is one closed-form part the driver followed throughout, from the plan's start
+     * speed (the driver's own motion: it ends where the piece does).
+     */
+    static boolean partAgrees(PeriodPlan p) {
+        return p.firstPart != null && p.firstS > 0.0 && !Double.isInfinite(p.firstS)
+                && p.firstPart.initialSpeedMps() == p.startSpeedMps;
+    }
+
+    /**
      * Whether the plan's first piece came as a chain of closed forms that ends when and where, at the speed, the plan
      * says (the driver's own parts: to rounding).
      */

@@ -148,9 +148,13 @@ abstract class HostCommands {
 
         @Override
         boolean issueWholePiece(HostedTrain st, PeriodPlan p, Course c) {
-            if (ExactPieces.chainAgrees(p)) {
+            if (ExactPieces.partAgrees(p) || ExactPieces.chainAgrees(p)) {
                 c.restoreCommitment(p.commitmentAfterFirst);
-                st.train.driveChain(p.firstChain);
+                if (p.firstPart != null) {
+                    st.train.drivePiece(p.firstPart, p.firstS);
+                } else {
+                    st.train.driveChain(p.firstChain);
+                }
                 if (p.firstEndSpeedMps > 0.0 && !p.askedReplan) {
                     st.commands.replan(st, p.firstS);
                 }

@@ -2,6 +2,7 @@ package org.traindyn.host;
 
 import org.traindyn.physics.DrivingMode;
 import org.traindyn.physics.motion.MotionChain;
+import org.traindyn.physics.motion.MotionPiece;
 
 /**
  * What a plan of one train until the next calculation found (see {@link PeriodPlanner}): the first piece, the halt,
@@ -22,8 +23,12 @@ final class PeriodPlan {
     double firstEndM;
     /** The driver's mode in the first piece (null if there was none). */
     DrivingMode firstMode;
-    /** The first piece as the chain of closed forms the driver followed, or null (integrated, or none). */
+    /**
+     * The first piece as the chain of closed forms the driver followed, or null (integrated, none, or one part); the
+     * one part it followed throughout, or null.
+     */
     MotionChain firstChain;
+    MotionPiece firstPart;
     /** True if the first piece changes the speed at a constant rate (a cruise, a landing). */
     boolean firstConstantAcceleration;
     /** The course's commitment after the first piece (restored when the host runs only that piece). */
@@ -56,6 +61,7 @@ final class PeriodPlan {
         firstMode = null;
         firstConstantAcceleration = false;
         firstChain = null;
+        firstPart = null;
         commitmentAfterFirst = 0;
         holds = true;
         haltS = Double.NaN;

@@ -78,7 +78,13 @@ final class PeriodPlanner {
             }
             idle = 0;
             if (Double.isNaN(p.firstS) && wholeFirstPiece) {
-                p.firstChain = chainOf(piece);
+                if (piece.closedFormParts() == 1 && piece.closedFormPartStartS(0) == 0.0
+                        && piece.closedFormPartDurationS(0) == dt) {
+                    // One part throughout: the host runs it as it is, no chain to make.
+                    p.firstPart = piece.closedFormPart(0);
+                } else {
+                    p.firstChain = chainOf(piece);
+                }
             }
             note(p, c, piece, tau, dt);
             tau += dt;
