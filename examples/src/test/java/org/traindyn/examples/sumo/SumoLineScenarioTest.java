@@ -76,19 +76,20 @@ class SumoLineScenarioTest {
     }
 
     /**
-     * Planned in closed form, the leader runs its whole run as a few exact pieces (one per segment of its
-     * tractive-effort table, and the cruise at 250 km/h), each planned once and run exactly by the DynTrain: its
-     * exit is the closed form's (1,580.1778287347 s, the test above) to rounding, and the calculations each second
-     * leave it alone between its pieces.
+     * Planned in closed form, the leader runs its whole run as a few exact chains (full power through the segments of
+     * its tractive-effort table up to the braking point for the end of its authority, the cruise at 250 km/h from
+     * there to the next), each planned once and run exactly by the DynTrain: its exit is the closed form's
+     * (1,580.1778287347 s, the test above) to rounding, and the calculations each second leave it alone between
+     * its chains. A plan a chain: one at the entry, one at each braking point its authority's growth moves on (every
+     * 47 s at 250 km/h), 29 in all (50 when each segment of the table was a plan of its own).
      */
     @Test
-    void theLeaderPlannedInClosedFormExitsAtTheClosedFormTimeAfterAPlanAPiece() {
+    void theLeaderPlannedInClosedFormExitsAtTheClosedFormTimeAfterAPlanAChain() {
         SumoLineScenario.Result r = SumoLineScenario.build(1, 0.0, true).run();
         System.out.printf(java.util.Locale.ROOT, "leader planned in closed form: exit %.10f s, %d plans for %d"
                 + " train-steps%n", r.exitTimesS()[0], r.plans(), r.trainSteps());
         assertEquals(1580.1778287347, r.exitTimesS()[0], 1e-9, "the leader's exit, s");
-        // 25 table segments, the cruise, the entry's first plan, and re-plans at each piece's end.
-        assertTrue(r.plans() <= 60, r.plans() + " plans for " + r.trainSteps() + " train-steps");
+        assertTrue(r.plans() <= 30, r.plans() + " plans for " + r.trainSteps() + " train-steps");
     }
 
     /**
