@@ -109,14 +109,13 @@ class SimulationAgreesWithRunningTimeTest {
         }
     }
 
-    @ParameterizedTest(name = "force braking {0}, {1}, period {2} s")
-    @MethodSource("cases")
-    void aDynTrainRunsAsTheCalculationSaysAndNeverBrakesHarderThanItsBrakes(boolean forceBraking, MassModel massModel,
-            double periodS) {
-        TrainCharacteristics tc = train(forceBraking);
-        Simulation sim = new Simulation(1);
+    /**
+     * The line of {@link #LINE} in a simulation: its tracks, the train from a source to the stop, a dwell and on to the
+     * end, handed to the dynamics as it enters, and the line's gradients, curves, tunnels and limits registered.
+     */
+    private static void buildLine(Simulation sim, TrainCharacteristics tc, MassModel massModel,
+                                  List<RailwayTrack> tracks, RecordedTrain[] made, double[] arrivals) {
         RailwayNetwork net = new RailwayNetwork();
-        List<RailwayTrack> tracks = new ArrayList<>();
         double x = 0.0;
         for (Object[] row : LINE) {
             double len = (Double) row[1];
@@ -128,8 +127,6 @@ class SimulationAgreesWithRunningTimeTest {
             x += len;
         }
         RailModel model = RailModel.create(sim, net);
-        RecordedTrain[] made = new RecordedTrain[1];
-        double[] arrivals = {Double.NaN, Double.NaN};
         TrainSource<RecordedTrain> source = new TrainSource<>(model, "source", () -> {
             made[0] = new RecordedTrain(model, tc);
             return made[0];
@@ -162,6 +159,18 @@ class SimulationAgreesWithRunningTimeTest {
                 td.addSpeedLimit(shape, (Double) LINE[i][5]);
             }
         });
+    }
+
+    @ParameterizedTest(name = "force braking {0}, {1}, period {2} s")
+    @MethodSource("cases")
+    void aDynTrainRunsAsTheCalculationSaysAndNeverBrakesHarderThanItsBrakes(boolean forceBraking, MassModel massModel,
+            double periodS) {
+        TrainCharacteristics tc = train(forceBraking);
+        Simulation sim = new Simulation(1);
+        List<RailwayTrack> tracks = new ArrayList<>();
+        RecordedTrain[] made = new RecordedTrain[1];
+        double[] arrivals = {Double.NaN, Double.NaN};
+        buildLine(sim, tc, massModel, tracks, made, arrivals);
         sim.scheduleCyclic(0.0, periodS, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
         sim.runUntil(2000.0);
 
@@ -216,6 +225,37 @@ class SimulationAgreesWithRunningTimeTest {
         assertTrue(worstSpeed < 1e-5, "speed differs from the calculation by " + worstSpeed + " m/s");
         SUMMARY.add(String.format(Locale.ROOT, "| %-5s | %-17s | %4.1f | %+.6f | %+.6f | %.6f | %+.3e |",
                 forceBraking ? "force" : "decel", massModel, periodS, stopError, endError, worstSpeed, worstBrake));
+    }
+
+    /**
+     * Planned in closed form and without the cyclic calculation, a DynTrain runs the running-time calculation's own
+     * chains of closed-form parts (full power through the effort table's corners and the changes of gradient, curve
+     * and tunnel, braking to the limits and the stop): it arrives at the stop and at the end when the calculation in
+     * closed form says, and needs a plan only where a chain ends. Point mass (the strip has no closed form while a
+     * change of gradient lies under the train), both kinds of braking. Measured: braking at a deceleration, the stop
+     * to the bit and the end 2e-12 s off, 18 plans (22, 3e-10 s off, when the host was given one law a plan);
+     * braking by a force 7e-8 and 4e-7 s off.
+     */
+    @ParameterizedTest(name = "force braking {0}")
+    @org.junit.jupiter.params.provider.ValueSource(booleans = {false, true})
+    void inClosedFormWithoutTheCyclicCalculationADynTrainArrivesWhenTheClosedFormSays(boolean forceBraking) {
+        TrainCharacteristics tc = train(forceBraking);
+        Simulation sim = new Simulation(1);
+        List<RailwayTrack> tracks = new ArrayList<>();
+        RecordedTrain[] made = new RecordedTrain[1];
+        double[] arrivals = {Double.NaN, Double.NaN};
+        buildLine(sim, tc, MassModel.POINT_MASS, tracks, made, arrivals);
+        sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
+        sim.runUntil(2000.0);
+        long plans = sim.callAsCurrent(() -> TrainDynamics.getInstance().plans());
+        RunningTimeResult calc = RunningTimeCalculator.withDefaults().calculate(tc, route(tracks));
+        TimedPoint stop = calc.points().stream().filter(p -> p.name().equals("stop")).findFirst().orElseThrow();
+        System.out.printf(Locale.ROOT, "closed form, no cyclic calculation, %s braking: stop %+.3e s, end %+.3e s"
+                + " from the calculation, %d plans%n", forceBraking ? "force" : "decel", arrivals[0] - stop.timeS(),
+                arrivals[1] - calc.runningTimeS(), plans);
+        assertEquals(stop.timeS(), arrivals[0], 1e-6, "arrival at the stop");
+        assertEquals(calc.runningTimeS(), arrivals[1], 1e-6, "arrival at the end");
+        assertTrue(plans <= 20, plans + " plans");
     }
 
     @AfterAll
