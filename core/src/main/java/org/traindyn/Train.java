@@ -253,7 +253,7 @@ public class Train implements DispatchedTrain {
                     "%s (length %s m) does not fit on %s behind its head at %s m: only %s m of track behind it",
                     this, lengthM, track, head.offsetM(), s));
         }
-        enterOn(r, s, speedMps, track + " at " + head.offsetM() + " m");
+        enterOn(r, s, speedMps, () -> track + " at " + head.offsetM() + " m");
     }
 
     /**
@@ -279,15 +279,19 @@ public class Train implements DispatchedTrain {
                     "%s (length %s m) does not fit on route %s behind its head at %s m", this, lengthM,
                     r, s));
         }
-        enterOn(r, s, speedMps, r + " at " + s + " m");
+        enterOn(r, s, speedMps, () -> r + " at " + s + " m");
     }
 
-    /** Enters on a route the train fits on, with the track under it reserved for it, else refused naming the place. */
-    private void enterOn(TrackRoute r, double s, double speedMps, String place) {
+    /**
+     * Enters on a route the train fits on, with the track under it reserved for it, else refused naming the place (its
+     * name made only then: a source enters every train).
+     */
+    private void enterOn(TrackRoute r, double s, double speedMps, java.util.function.Supplier<String> place) {
         String why = authority.enter(r, s);
         if (why != null) {
             throw new IllegalStateException(String.format(Locale.ROOT,
-                    "%s cannot enter %s: the track under it is reserved for another train: %s", this, place, why));
+                    "%s cannot enter %s: the track under it is reserved for another train: %s", this, place.get(),
+                    why));
         }
         route = r;
         motion = new Motion(model.time(), s, speedMps, 0.0, speedMps);

@@ -273,8 +273,11 @@ public final class TrainDynamics {
         if (engine.lookUp(train) != null) {
             throw new IllegalArgumentException("addTrain: " + train + " is already moved by this TrainDynamics");
         }
-        Checks.notNull("addTrain: " + train + " train characteristics", train.trainCharacteristics());
-        Checks.notNull("addTrain: " + train + " host capabilities", train.hostCapabilities());
+        if (train.trainCharacteristics() == null || train.hostCapabilities() == null) {
+            // The message only for the refusal: a source hands every train over.
+            Checks.notNull("addTrain: " + train + " train characteristics", train.trainCharacteristics());
+            Checks.notNull("addTrain: " + train + " host capabilities", train.hostCapabilities());
+        }
         if (train instanceof DynTrain && ((DynTrain) train).dynamics() != this) {
             throw new IllegalStateException("addTrain: " + train + " belongs to another simulation, whose"
                     + " TrainDynamics moves it; call addTrain inside that simulation (Simulation.runAsCurrent), or"

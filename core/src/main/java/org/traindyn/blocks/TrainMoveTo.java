@@ -195,7 +195,7 @@ public final class TrainMoveTo<T extends Train> extends TrainBlock<T> {
         if (target == null) {
             throw new IllegalStateException(this + " has no target: call target(...) or route(...)");
         }
-        RailwayTrack to = Objects.requireNonNull(target.apply(train), "target track chosen by " + this);
+        RailwayTrack to = Objects.requireNonNull(target.apply(train), () -> "target track chosen by " + this);
         TrackRoute planned = routeFor(train, to); // refuses an impossible move before the train is taken in
         if (finish == Finish.STOP_AT_TARGET) {
             try {

@@ -176,7 +176,7 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         if (entry == null) {
             throw new IllegalStateException(this + " has no entry: call entry(track, offset, direction)");
         }
-        T train = Objects.requireNonNull(factory.get(), "the factory of " + this + " made null");
+        T train = Objects.requireNonNull(factory.get(), () -> "the factory of " + this + " made null");
         take(train);
         return train;
     }
