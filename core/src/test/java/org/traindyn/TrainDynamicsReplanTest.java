@@ -190,8 +190,10 @@ class TrainDynamicsReplanTest {
         sim.runUntil(400.0);
         DynTrain follower = trains.get(1);
         assertTrue(standing[1] - standing[0] > 60.0, "it waits at the signal: " + standing[0] + "-" + standing[1] + " s");
-        // Planned once to stand and once to leave (before: once a second, 92 plans over the 91 s).
-        assertTrue(plans[0] <= 2, "plans while it stood: " + plans[0]);
+        // Planned once to stand, once as the rear ahead clears the signal (its stop point is then the margin behind
+        // that rear, planned a period at a time as a follower on moving block is), once to leave (before: once a
+        // second, 92 plans over the 91 s).
+        assertTrue(plans[0] <= 3, "plans while it stood: " + plans[0]);
         assertEquals(REQUIRED_MPS, follower.getSpeed(), SPEED_ROUNDING_MPS, "and it has left");
     }
 }

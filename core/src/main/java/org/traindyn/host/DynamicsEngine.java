@@ -499,7 +499,11 @@ public final class DynamicsEngine {
         c.setMovingLeadS(kind == Course.StopKind.MOVING && periodKnown
                 ? Math.min(horizonS, CruiseHold.MAX_FOLLOWING_LEAD_S) : Double.NaN);
         boolean brakingForStopAtStart = c.isBrakingForStop();
-        boolean whole = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
+        // A follower behind a moving rear, calculated every period, is re-decided every period anyway: it is planned a
+        // period at a time and held on the curve of its lead, as with RK4 (whole pieces had it planned several times
+        // a period, each ending at the braking point for the rear as it was).
+        boolean whole = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces()
+                && !(kind == Course.StopKind.MOVING && periodKnown);
         Driver d = whole ? chainDriver() : driver();
         PeriodPlan p = planner.plan(st, c, d, s0, v0, horizonS,
                 whole ? PeriodPlanner.WHOLE_PIECE_CAP_S : settings.maxStepS(), coarse, periodKnown, time, onRoute, whole);
