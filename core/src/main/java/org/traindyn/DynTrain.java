@@ -170,6 +170,12 @@ public class DynTrain extends Train implements TrainHost {
         setExactChain(chain);
     }
 
+    /** @return true while the train's authority ends at the moving reservation of the train ahead (moving block) */
+    @Override
+    public boolean stopFollowsTrainAhead() {
+        return isOnNetwork() && !getMovementAuthority().endsAtFixedPlace();
+    }
+
     /** @return the polyline of the track under the head (what curves and gradients are registered on), or null off the network */
     @Override
     public Object trackKey() {

@@ -550,7 +550,7 @@ public final class MovementAuthority {
     }
 
     /** @return true if the authority ends at a signal or the route's end, false at another train's moving reservation */
-    boolean endsAtFixedPlace() {
+    public boolean endsAtFixedPlace() {
         return authorityFixed;
     }
 

@@ -326,7 +326,8 @@ public final class DynamicsEngine {
         // finds the train holding as before, or planned at this very instant from what it would be planned from
         // now, would give the same commands again.
         if (pieceHolds(st, time)
-                || (st.holding && holds.stillHolds(st, time, next - time, features.version(), periodKnown, driver()))
+                || (st.holding && holds.stillHolds(st, time, next - time, features.version(),
+                        periodKnown || (followsPerPeriod() && st.train.stopFollowsTrainAhead()), driver()))
                 || plannedNowFromSame(st, time)) {
             return;
         }
@@ -344,6 +345,16 @@ public final class DynamicsEngine {
      * @param timeS model time now, s
      */
     public void authorityGrew(HostedTrain st, double timeS) {
+        if (followsPerPeriod() && st.train.stopFollowsTrainAhead()
+                && st.train.stopDistanceM() < st.train.stopTargetDistanceM() - 1e-6) {
+            // Without a calculation, the look at a follower behind a moving rear each period stands for it.
+            if (!pieceHolds(st, timeS)
+                    && !(st.holding && holds.stillHolds(st, timeS, periodS, features.version(), true, driver()))
+                    && !plannedNowFromSame(st, timeS)) {
+                calculate(st, timeS, periodS, true);
+            }
+            return;
+        }
         // A follower holding on the curve of its lead keeps its plan to the next calculation as well: a rear ahead
         // that has run on only leaves it more room, and it is planned against the rear once a period.
         // A closed-form piece of traction or cruising that runs on is not ended by a stop point further away: the
@@ -402,6 +413,14 @@ public final class DynamicsEngine {
         st.positionAtCalculation = s;
         st.speedAtCalculation = train.speedMps();
         return true;
+    }
+
+    /**
+     * Whether followers behind a moving rear are planned a period at a time though no calculation runs: in closed form,
+     * with the follower's release rule off, before any regular calculation (the kernel's event-driven way).
+     */
+    private boolean followsPerPeriod() {
+        return settings.closedForm() && Double.isNaN(lastCalculationS) && !followerRuleOn();
     }
 
     /** Whether the follower's release rule is on: closed form, and a margin set. */
@@ -493,6 +512,11 @@ public final class DynamicsEngine {
         boolean coarse = commands.coarse();
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
+        if (kind == Course.StopKind.MOVING && followsPerPeriod() && train.stopFollowsTrainAhead()) {
+            // Without a calculation period a follower behind a moving rear is still planned a period at a time.
+            periodKnown = true;
+            horizonS = Math.min(horizonS, periodS);
+        }
         double stopM = toStop == Double.POSITIVE_INFINITY ? toStop : s0 + toStop;
         c.setStop(stopM, kind, s0, v0);
         // A follower keeps its run to the next calculation clear of its braking point: no new stop point within.

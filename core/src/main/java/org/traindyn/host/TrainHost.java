@@ -165,4 +165,15 @@ public interface TrainHost {
     default void driveChain(MotionChain chain) {
         throw new UnsupportedOperationException(this + " declares no chains of exact pieces");
     }
+
+    /**
+     * Whether the train's authority ends at the moving reservation of the train ahead (moving block), so that its stop
+     * point moves on with that train: the dynamics then plans it a period at a time even without a calculation
+     * period. A host that does not know says false (the default).
+     *
+     * @return true while its stop point follows the train ahead
+     */
+    default boolean stopFollowsTrainAhead() {
+        return false;
+    }
 }

@@ -112,10 +112,11 @@ class FollowerReleaseRuleTest {
 
     /**
      * Behind a leader that accelerates from rest nearly to 300 km/h, a follower 20 s behind brakes, is released,
-     * brakes again. Without the rule each growth of its authority (each supervision, 1 s) plans a braking follower
-     * again: 631 plans. With a margin of 5 km/h it keeps braking until its braking curve permits 5 km/h more than its
-     * speed: 295 plans, the follower out 1.13 s later (the leader alone: 5 plans). At every event of both runs no
-     * head is beyond its authority nor within the safety margin of the rear ahead.
+     * brakes again. Without the rule it is planned a period at a time at each look at its authority (1 s), as the
+     * cyclic way plans it: 440 plans. With a margin of 5 km/h it runs whole pieces and keeps braking until its
+     * braking curve permits 5 km/h more than its speed: 297 plans, the follower out 0.35 s later (the leader alone:
+     * 5 plans). At every event of both runs no head is beyond its authority nor within the safety margin of the rear
+     * ahead.
      */
     @Test
     void aFollowerBehindAnAcceleratingLeaderIsPlannedFarLessOftenAndNeverBeyondItsAuthority() {
@@ -129,7 +130,7 @@ class FollowerReleaseRuleTest {
                         + " short of its authority%n", followerWithout, followerWith, without.exitsS[1],
                 with.exitsS[1], -without.worstBeyondAuthorityM, -with.worstBeyondAuthorityM);
         assertEquals(without.exitsS[0], with.exitsS[0], "the leader runs alone either way");
-        assertTrue(followerWith <= 300 && followerWith < 0.5 * followerWithout,
+        assertTrue(followerWith <= 300 && followerWith < 0.7 * followerWithout,
                 followerWith + " plans with the rule, " + followerWithout + " without");
         assertTrue(with.exitsS[1] >= without.exitsS[1] && with.exitsS[1] < without.exitsS[1] + 1.5,
                 "the follower is out a little later: " + with.exitsS[1] + " s against " + without.exitsS[1] + " s");
@@ -164,19 +165,21 @@ class FollowerReleaseRuleTest {
      * Off (the default, or set and then turned off again), the run is the rule-free one, to the bit: five trains'
      * exits and the plans as recorded without the rule. (Recorded again when the host was given whole chains of
      * closed-form pieces: the leader's exit moved by one ulp, the followers', which the period's looks at their
-     * authority decide, by 9 to 281 ms; the plans 3,548 → 3,513.)
+     * authority decide, by 9 to 281 ms; the plans 3,548 → 3,513. And again when a follower behind the moving rear
+     * came to be planned a period at a time, as the cyclic way plans it: the followers 0.5 to 2.7 s later, the plans
+     * 3,513 → 1,975.)
      */
     @Test
     void withoutTheRuleTheRunIsTheRuleFreeOneToTheBit() {
-        double[] before = {479.2104930197287, 558.913418343544, 634.2338624814153, 706.4698229060286,
-            775.6668639347688};
+        double[] before = {479.2104930197287, 559.425039924093, 635.6722519223989, 708.4389918157341,
+            778.3178536171531};
         for (boolean setThenClear : new boolean[] {false, true}) {
             Outcome o = run(5, null, setThenClear);
             for (int i = 0; i < before.length; i++) {
                 assertEquals(Double.doubleToLongBits(before[i]), Double.doubleToLongBits(o.exitsS[i]),
                         "train " + i + ": " + o.exitsS[i] + " s against " + before[i] + " s");
             }
-            assertEquals(3513, o.plans, "plans");
+            assertEquals(1975, o.plans, "plans");
         }
     }
 

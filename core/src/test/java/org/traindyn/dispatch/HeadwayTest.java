@@ -220,10 +220,12 @@ class HeadwayTest {
 
     /**
      * Moving block without the cyclic calculation (closed form, each train planned at the end of each piece and when
-     * its authority grows), with and without the followers' release rule: the follower is planned against the rear
-     * ahead as it is at each supervision, keeping its run clear of the braking point by the driver's own lead of
-     * half a second, so the blocking time has that lead in place of the period's run. The rule only changes how a
-     * follower that brakes is released; at the minimum headway it never brakes, and the headway is the same.
+     * its authority grows), with and without the followers' release rule. Without it a follower behind the moving
+     * rear is planned a period at a time at the supervision's looks, keeping its run to the next look clear of the
+     * braking point, as the cyclic way does: the blocking time with a period's run (54.56 s; measured 55.00 s, as the
+     * cyclic way's 54.99 s). With the rule it runs whole pieces, planned against the rear as it is at each look and
+     * kept clear of the braking point by the driver's own lead of half a second: the blocking time with that lead in
+     * place of the period's run (54.06 s). At the minimum headway the rule's follower never brakes.
      */
     @Test
     void theMovingBlockHeadwayEventDrivenIsTheBlockingTimeHeadwayWithAndWithoutTheFollowersReleaseRule() {
@@ -234,7 +236,8 @@ class HeadwayTest {
         System.out.printf(Locale.ROOT, "minimum headway, moving block, event-driven: simulation %.2f s, with the"
                 + " release rule (5 km/h) %.2f s; blocking time %.2f s (%.2f s with a period's run of 1 s)%n",
                 without, with, analytic, analyticMovingBlock(tr));
-        assertEquals(analytic, without, 0.01 * analytic, "event-driven");
+        double perPeriod = analyticMovingBlock(tr);
+        assertEquals(perPeriod, without, 0.01 * perPeriod, "event-driven");
         assertEquals(analytic, with, 0.01 * analytic, "event-driven, with the release rule");
     }
 }
