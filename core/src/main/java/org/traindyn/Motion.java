@@ -34,6 +34,8 @@ final class Motion {
      */
     private double askedS = Double.NaN;
     private double askedPositionM;
+    /** Scratch for the time at a place on a closed-form piece (no allocation per question). */
+    private final double[] scratch = new double[2];
 
     Motion(double t0, double s0, double v0, double a, double vEnd) {
         set(t0, s0, v0, a, vEnd);
@@ -186,7 +188,8 @@ final class Motion {
         }
         if (exact != null || chain != null) {
             if (ds <= exactEndM) {
-                return t0 + Math.min(reachS, exact != null ? exact.timeToDistanceS(ds) : chain.timeToDistanceS(ds));
+                return t0 + Math.min(reachS, exact != null ? exact.timeToDistanceS(ds, scratch)
+                        : chain.timeToDistanceS(ds, scratch));
             }
             return vEnd > 0.0 ? t0 + reachS + (ds - exactEndM) / vEnd : Double.POSITIVE_INFINITY;
         }

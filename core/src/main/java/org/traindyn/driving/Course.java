@@ -663,6 +663,21 @@ public final class Course {
     }
 
     /** @return the train's motion in closed form on this course, or null if neither full power nor braking has one */
+    /**
+     * Shares the closed forms of the train's motion found on another course of the same train (the laws of each
+     * segment of its tractive-effort table on each track resistance, and its runs through them): they depend on the
+     * train and the track resistance alone, so that a course built anew (another route, the next train of the same
+     * kind) need not find them again. Neither course may be driven on another thread.
+     *
+     * @param other a course of the same train object, or null (nothing shared)
+     */
+    public void shareClosedFormsOf(Course other) {
+        if (other != null && other != this && other.train == train) {
+            closedFormLaws = other.closedFormLaws();
+            closedFormLawsMade = true;
+        }
+    }
+
     ClosedFormLaws closedFormLaws() {
         if (!closedFormLawsMade) {
             closedFormLaws = ClosedFormLaws.of(train);

@@ -24,6 +24,10 @@ final class FeatureRegistry {
     private final Map<Object, TrackFeatures> features = new IdentityHashMap<>();
     /** Changes whenever a feature is registered or a setting a course depends on changes. */
     private long version;
+    /** The last course built for each of the last few trains, whose closed forms a new course of the train shares. */
+    private final TrainModel[] donorTrains = new TrainModel[8];
+    private final Course[] donorCourses = new Course[8];
+    private int nextDonor;
 
     /** @return a number that changes whenever a feature is registered or a setting a course depends on changes */
     long version() {
@@ -117,12 +121,30 @@ final class FeatureRegistry {
         TrackProfile built = profile.build();
         Course c = Course.of(tc, built, settings.massModel(),
                 limitsAlong(route, tc.speedLimitTag(), tc.maxSpeedMps(), tc.lengthM()), new double[0]);
+        shareClosedForms(c, tc);
         st.courseTrack = settings.massModel() == MassModel.POINT_MASS ? built.resistance(MassModel.POINT_MASS,
                 tc.lengthM()) : null;
         st.courseKey = route;
         st.courseVersion = version;
         st.courseCharacteristics = tc;
         return c;
+    }
+
+    /**
+     * Gives a new course the closed forms found on the last course built for the same train (kept for the last few
+     * kinds of train: the trains of a simulation are mostly of a few), and makes it the one the next course shares.
+     */
+    private void shareClosedForms(Course c, TrainModel tc) {
+        for (int i = 0; i < donorTrains.length; i++) {
+            if (donorTrains[i] == tc) {
+                c.shareClosedFormsOf(donorCourses[i]);
+                donorCourses[i] = c;
+                return;
+            }
+        }
+        donorTrains[nextDonor] = tc;
+        donorCourses[nextDonor] = c;
+        nextDonor = (nextDonor + 1) % donorTrains.length;
     }
 
     /** The course of a host without a route: the track under its head, the same everywhere. */

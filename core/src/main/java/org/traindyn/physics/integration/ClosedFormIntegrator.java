@@ -49,6 +49,8 @@ public final class ClosedFormIntegrator implements MotionIntegrator {
      * from its start state, and for the step's cap there first.
      */
     private MotionPiece cached;
+    /** Scratch for the time at a position on the cached piece (no allocation per question). */
+    private final double[] scratch = new double[2];
     private MotionEquation cachedEquation;
     private DrivingMode cachedMode;
     private double cachedS = Double.NaN;
@@ -328,7 +330,7 @@ public final class ClosedFormIntegrator implements MotionIntegrator {
         if (piece == null) {
             return Double.NaN;
         }
-        double t = piece.timeToDistanceS(positionM - start[POSITION]);
+        double t = piece.timeToDistanceS(positionM - start[POSITION], scratch);
         return t <= piece.timeToLeaveBandS() && t <= piece.haltTimeS() ? t : Double.NaN;
     }
 

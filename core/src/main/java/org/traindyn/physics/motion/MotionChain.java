@@ -150,6 +150,17 @@ public final class MotionChain {
      * @return when the chain has run that far, s from its start (+∞ if never: it stands at its end)
      */
     public double timeToDistanceS(double distanceM) {
+        return timeToDistanceS(distanceM, new double[2]);
+    }
+
+    /**
+     * As {@link #timeToDistanceS(double)}, with the caller's scratch for the part's iteration (no allocation).
+     *
+     * @param distanceM distance from the start, m, not negative
+     * @param scratch an array of at least two elements, overwritten
+     * @return when the chain has run that far, s from its start (+∞ if never)
+     */
+    public double timeToDistanceS(double distanceM, double[] scratch) {
         if (distanceM >= endM) {
             return endSpeedMps > 0.0 ? endS + (distanceM - endM) / endSpeedMps
                     : distanceM == endM ? endS : Double.POSITIVE_INFINITY;
@@ -158,7 +169,8 @@ public final class MotionChain {
         while (i > 0 && startM[i] > distanceM) {
             i--;
         }
-        return startS[i] + Math.min(durationS[i], parts[i].timeToDistanceS(Math.max(0.0, distanceM - startM[i])));
+        return startS[i] + Math.min(durationS[i],
+                parts[i].timeToDistanceS(Math.max(0.0, distanceM - startM[i]), scratch));
     }
 
     /** The part a time falls in: the last that starts no later (a chain has few parts; walked from the end). */
