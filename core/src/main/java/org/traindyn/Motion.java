@@ -80,18 +80,8 @@ final class Motion {
      * @return this
      */
     Motion setExact(double t0, double s0, MotionPiece piece, double durationS) {
-        this.t0 = t0;
-        this.s0 = s0;
-        this.exact = piece;
-        this.chain = null;
-        this.askedS = Double.NaN;
-        this.v0 = piece.initialSpeedMps();
-        this.a = Double.NaN;
-        this.reachS = durationS;
-        this.endS = t0 + durationS;
-        this.exactEndM = piece.distanceAtM(durationS);
-        this.vEnd = piece.speedAtMps(durationS);
-        return this;
+        return setClosedForm(t0, s0, piece, null, piece.initialSpeedMps(), durationS, piece.distanceAtM(durationS),
+                piece.speedAtMps(durationS));
     }
 
     /**
@@ -103,17 +93,24 @@ final class Motion {
      * @return this
      */
     Motion setChain(double t0, double s0, MotionChain motion) {
+        return setClosedForm(t0, s0, null, motion, motion.initialSpeedMps(), motion.durationS(), motion.lengthM(),
+                motion.endSpeedMps());
+    }
+
+    /** A closed-form piece or chain (the other null) run for a time from t0 and s0 to its end, then its end speed. */
+    private Motion setClosedForm(double t0, double s0, MotionPiece piece, MotionChain motion, double v0,
+                                 double durationS, double endM, double endSpeedMps) {
         this.t0 = t0;
         this.s0 = s0;
-        this.exact = null;
+        this.exact = piece;
         this.chain = motion;
         this.askedS = Double.NaN;
-        this.v0 = motion.initialSpeedMps();
+        this.v0 = v0;
         this.a = Double.NaN;
-        this.reachS = motion.durationS();
-        this.endS = t0 + reachS;
-        this.exactEndM = motion.lengthM();
-        this.vEnd = motion.endSpeedMps();
+        this.reachS = durationS;
+        this.endS = t0 + durationS;
+        this.exactEndM = endM;
+        this.vEnd = endSpeedMps;
         return this;
     }
 

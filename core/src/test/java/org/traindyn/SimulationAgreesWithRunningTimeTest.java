@@ -253,8 +253,10 @@ class SimulationAgreesWithRunningTimeTest {
         System.out.printf(Locale.ROOT, "closed form, no cyclic calculation, %s braking: stop %+.3e s, end %+.3e s"
                 + " from the calculation, %d plans%n", forceBraking ? "force" : "decel", arrivals[0] - stop.timeS(),
                 arrivals[1] - calc.runningTimeS(), plans);
-        assertEquals(stop.timeS(), arrivals[0], 1e-6, "arrival at the stop");
-        assertEquals(calc.runningTimeS(), arrivals[1], 1e-6, "arrival at the end");
+        // Close to what each achieves: braking at a deceleration 2e-12 s, braking by a force 4e-7 s.
+        double tolerance = forceBraking ? 1e-6 : 1e-9;
+        assertEquals(stop.timeS(), arrivals[0], tolerance, "arrival at the stop");
+        assertEquals(calc.runningTimeS(), arrivals[1], tolerance, "arrival at the end");
         assertTrue(plans <= 20, plans + " plans");
     }
 

@@ -327,7 +327,7 @@ public final class DynamicsEngine {
         // now, would give the same commands again.
         if (pieceHolds(st, time)
                 || (st.holding && holds.stillHolds(st, time, next - time, features.version(),
-                        periodKnown || (followsPerPeriod() && st.train.stopFollowsTrainAhead()), driver()))
+                        periodKnown || followsPerPeriod(st.train), driver()))
                 || plannedNowFromSame(st, time)) {
             return;
         }
@@ -345,7 +345,7 @@ public final class DynamicsEngine {
      * @param timeS model time now, s
      */
     public void authorityGrew(HostedTrain st, double timeS) {
-        if (followsPerPeriod() && st.train.stopFollowsTrainAhead()
+        if (followsPerPeriod(st.train)
                 && st.train.stopDistanceM() < st.train.stopTargetDistanceM() - 1e-6) {
             // Without a calculation, the look at a follower behind a moving rear each period stands for it.
             if (!pieceHolds(st, timeS)
@@ -416,11 +416,13 @@ public final class DynamicsEngine {
     }
 
     /**
-     * Whether followers behind a moving rear are planned a period at a time though no calculation runs: in closed form,
-     * with the follower's release rule off, before any regular calculation (the kernel's event-driven way).
+     * Whether a train is a follower behind a moving rear planned a period at a time though no calculation runs: in
+     * closed form, with the follower's release rule off, before any regular calculation (the kernel's event-driven
+     * way), its stop point following the train ahead.
      */
-    private boolean followsPerPeriod() {
-        return settings.closedForm() && Double.isNaN(lastCalculationS) && !followerRuleOn();
+    private boolean followsPerPeriod(TrainHost train) {
+        return settings.closedForm() && Double.isNaN(lastCalculationS) && !followerRuleOn()
+                && train.stopFollowsTrainAhead();
     }
 
     /** Whether the follower's release rule is on: closed form, and a margin set. */
@@ -512,7 +514,7 @@ public final class DynamicsEngine {
         boolean coarse = commands.coarse();
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
-        if (kind == Course.StopKind.MOVING && followsPerPeriod() && train.stopFollowsTrainAhead()) {
+        if (kind == Course.StopKind.MOVING && followsPerPeriod(train)) {
             // Without a calculation period a follower behind a moving rear is still planned a period at a time.
             periodKnown = true;
             horizonS = Math.min(horizonS, periodS);
