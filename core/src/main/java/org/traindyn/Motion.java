@@ -34,6 +34,8 @@ final class Motion {
      */
     private double askedS = Double.NaN;
     private double askedPositionM;
+    /** The speed then, m/s: found with the position for the cost of one, and asked by the calculation. */
+    private double askedSpeedMps;
     /** Scratch for the time at a place on a closed-form piece (no allocation per question). */
     private final double[] scratch = new double[2];
 
@@ -124,10 +126,17 @@ final class Motion {
             if (t == askedS) {
                 return askedPositionM;
             }
-            double s = t >= endS ? s0 + exactEndM + vEnd * (dt - reachS)
-                    : exact != null ? s0 + exact.distanceAtM(Math.max(0.0, dt)) : s0 + chain.distanceAtM(Math.max(0.0, dt));
+            double s;
+            if (t >= endS) {
+                s = s0 + exactEndM + vEnd * (dt - reachS);
+                scratch[0] = vEnd;
+            } else {
+                s = s0 + (exact != null ? exact.distanceAtM(Math.max(0.0, dt), scratch)
+                        : chain.distanceAtM(Math.max(0.0, dt), scratch));
+            }
             askedS = t;
             askedPositionM = s;
+            askedSpeedMps = scratch[0];
             return s;
         }
         if (t < endS) {
@@ -137,6 +146,9 @@ final class Motion {
     }
 
     double speedAt(double t) {
+        if (t == askedS) {
+            return askedSpeedMps;
+        }
         if (exact != null) {
             return t >= endS ? vEnd : exact.speedAtMps(Math.max(0.0, t - t0));
         }

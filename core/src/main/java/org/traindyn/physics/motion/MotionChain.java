@@ -122,6 +122,23 @@ public final class MotionChain {
     }
 
     /**
+     * The distance run by a time and the speed then, as {@link #distanceAtM(double)} and {@link #speedAtMps(double)}
+     * give them, for the cost of about one.
+     *
+     * @param timeS time from the start, s, not negative
+     * @param speed an array of at least one element: the speed then, m/s, in its first
+     * @return the distance run by then, m
+     */
+    public double distanceAtM(double timeS, double[] speed) {
+        if (timeS >= endS) {
+            speed[0] = endSpeedMps;
+            return endM + endSpeedMps * (timeS - endS);
+        }
+        int i = partAtTime(timeS);
+        return startM[i] + parts[i].distanceAtM(Math.min(durationS[i], Math.max(0.0, timeS - startS[i])), speed);
+    }
+
+    /**
      * @param timeS time from the start, s, not negative
      * @return the speed then, m/s (the end speed after the end)
      */

@@ -101,6 +101,28 @@ public abstract class MotionPiece {
     }
 
     /**
+     * The distance run by a time and the speed then, each exactly what {@link #distanceAtM(double)} and
+     * {@link #speedAtMps(double)} give, for the cost of about one: a train's supervision and its calculation ask both
+     * at the same instant.
+     *
+     * @param timeS time from the start, s, not negative
+     * @param speed an array of at least one element: the speed then, m/s, in its first
+     * @return distance, m
+     */
+    public final double distanceAtM(double timeS, double[] speed) {
+        if (timeS >= haltTimeS()) {
+            speed[0] = 0.0;
+            return haltDistanceM();
+        }
+        if (!(timeS > 0.0)) {
+            double z = requireTime(timeS);
+            speed[0] = z == 0.0 ? v0 : Double.NaN;
+            return z == 0.0 ? 0.0 : Double.NaN;
+        }
+        return distanceAndSpeed(timeS, speed);
+    }
+
+    /**
      * The acceleration at a time (0 once halted).
      *
      * @param timeS time from the start, s, not negative
@@ -221,6 +243,12 @@ public abstract class MotionPiece {
 
     /** s(t) for 0 &lt; t &lt; the halt. */
     abstract double distance(double timeS);
+
+    /** s(t) for a time within the piece, and v(t) (not below zero) in {@code speed[0]}: as the two apart. */
+    double distanceAndSpeed(double timeS, double[] speed) {
+        speed[0] = Math.max(0.0, speed(timeS));
+        return distance(timeS);
+    }
 
     /** t(v) for v ≠ v0, +∞ where not reached. */
     abstract double timeToReach(double speedMps);

@@ -125,6 +125,19 @@ final class RealRootPiece extends MotionPiece {
         return distance(timeS, x, lambda == 0.0 ? timeS : expm1(x) / lambda);
     }
 
+    @Override
+    double distanceAndSpeed(double timeS, double[] speed) {
+        if (lambda == 0.0) {
+            return super.distanceAndSpeed(timeS, speed);
+        }
+        // One exponential for both: speed(t) and distance(t) each take expm1(λt).
+        double x = lambda * timeS;
+        double e = expm1(x);
+        double den = lambda / e - kappa;
+        speed[0] = Math.max(0.0, !(den > 0.0) ? (f0 > 0.0 ? Double.POSITIVE_INFINITY : 0.0) : v0 + f0 / den);
+        return x > GROWTH_BOUND ? v0 * timeS + f0 * aboutFarRoot(timeS, x) : distance(timeS, x, e / lambda);
+    }
+
     /** s(t) with x = λt ≤ the growth bound and φ(t). */
     private double distance(double timeS, double x, double phi) {
         if (!(kappa * phi < 1.0)) {

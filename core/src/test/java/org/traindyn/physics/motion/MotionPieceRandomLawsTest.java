@@ -1,5 +1,6 @@
 package org.traindyn.physics.motion;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Locale;
@@ -206,5 +207,35 @@ class MotionPieceRandomLawsTest {
         }
         assertTrue(finite > 20_000 && infinite > 20_000, "both kinds met: " + finite + " reached, " + infinite
                 + " not");
+    }
+
+    /**
+     * The distance and speed found together (one exponential for both) are the distance and the speed found apart,
+     * to the bit: at random times within each piece, past its halt, and at its start.
+     */
+    @Test
+    void theDistanceAndSpeedFoundTogetherAreEachFoundApartToTheBit() {
+        RandomTrainLaws draws = new RandomTrainLaws(1_224);
+        double[] speed = new double[1];
+        java.util.Random times = new java.util.Random(7);
+        int compared = 0;
+        for (int i = 0; i < 20_000; i++) {
+            RandomTrainLaws.Case c = draws.next(i);
+            MotionPiece piece = c.law.from(c.v0);
+            double end = Math.min(LONGEST_S, piece.timeToLeaveBandS());
+            double[] at = {0.0, end * times.nextDouble(), end * times.nextDouble(), end,
+                piece.haltTimeS() < Double.POSITIVE_INFINITY ? piece.haltTimeS() * 1.5 : 3_600.0};
+            for (double t : at) {
+                if (!(t < Double.POSITIVE_INFINITY)) {
+                    continue;
+                }
+                double s = piece.distanceAtM(t, speed);
+                assertEquals(Double.doubleToLongBits(piece.distanceAtM(t)), Double.doubleToLongBits(s), c + " t " + t);
+                assertEquals(Double.doubleToLongBits(piece.speedAtMps(t)), Double.doubleToLongBits(speed[0]),
+                        c + " t " + t);
+                compared++;
+            }
+        }
+        assertTrue(compared > 90_000, "compared " + compared);
     }
 }
