@@ -14,6 +14,7 @@ import org.traindyn.driving.Driver;
 import org.traindyn.kernel.CyclicEvent;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.TrackRoute;
 import org.traindyn.physics.integration.RungeKutta4Integrator;
 
 /**
@@ -110,6 +111,20 @@ public final class RailModel {
     /** @return who occupies which track */
     public NetworkOccupancy occupancy() {
         return dispatcher.occupancy();
+    }
+
+    /**
+     * Brings up to now the records of the trains on a stretch of a route (where each is, the track it holds behind its
+     * rear released), as the cyclic supervision has them every period. Supervised at events
+     * ({@link #superviseAtEvents()}) a train's records move at its own events only: a block that looks at a place
+     * every period, as a source looks at its entry, asks this first. Supervised every period it does nothing.
+     *
+     * @param route the route
+     * @param fromM where the stretch begins, m along the route
+     * @param toM where it ends, m along the route
+     */
+    public void bringUpToNow(TrackRoute route, double fromM, double toM) {
+        dispatcher.bringUpToNow(route, fromM, toM);
     }
 
     /** @return the route reservations: which track is set for which train */

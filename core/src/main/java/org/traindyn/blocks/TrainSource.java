@@ -225,6 +225,7 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
     private boolean placeIsFree(T train) {
         if (entryRoute != null) {
             double s = entryRoute.endDistanceM();
+            model().bringUpToNow(entryRoute, s - train.getLengthM(), s + model().safetyMarginM());
             for (TrackRoute.Leg leg : entryRoute.legs()) {
                 double from = Math.max(leg.startM(), s - train.getLengthM());
                 double to = Math.min(leg.endM(), s);
@@ -245,14 +246,16 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         int sign = entry.direction().sign();
         double head = entry.offsetM() + sign * model().safetyMarginM();
         double tail = entry.offsetM() - sign * train.getLengthM();
-        if (!model().occupancy().isFree(entry.track(), tail, head, null)) {
-            return false;
-        }
         if (entryTrackRoute == null) {
             entryTrackRoute = model().network().route(entry.direction(), List.of(entry.track()));
         }
         TrackRoute r = entryTrackRoute;
         double s = entry.direction() == Direction.FORWARD ? entry.offsetM() : entry.track().length() - entry.offsetM();
+        // Supervised at events, the trains on the place are recorded where they were at their last event.
+        model().bringUpToNow(r, s - train.getLengthM(), s + model().safetyMarginM());
+        if (!model().occupancy().isFree(entry.track(), tail, head, null)) {
+            return false;
+        }
         // Nor locked for a train coming the other way (it heads for this track to end there).
         return model().interlocking().isFree(train, r, s - train.getLengthM(), s, false)
                 && model().interlocking().lockedAgainst(train, r, s - train.getLengthM(), s, null).isEmpty();

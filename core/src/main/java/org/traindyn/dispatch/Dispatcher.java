@@ -290,6 +290,36 @@ public final class Dispatcher {
         }
     }
 
+    /**
+     * Supervised at events, brings up to now the records of the trains that occupy a stretch of a route: where each
+     * is, and the track it holds behind its rear released, as the cyclic supervision has them every period. A train's
+     * records otherwise move at its own events only, and a block that looks at a place every period (a source's
+     * entry) would see the place as it was then. Supervised every period, nothing to do.
+     *
+     * @param route the route
+     * @param fromM where the stretch begins, m along the route
+     * @param toM where it ends, m along the route
+     */
+    public void bringUpToNow(TrackRoute route, double fromM, double toM) {
+        if (atEvents == null || !(toM >= fromM)) {
+            return;
+        }
+        // Each round the nearest occupant within the stretch; one whose records are already of now ends the search.
+        for (int guard = 0; guard < 16; guard++) {
+            double free = occupancy.freeDistanceAhead(route, fromM, toM - fromM, null);
+            DispatchedTrain t = occupancy.lastOccupantAhead();
+            if (t == null || !(free <= toM - fromM)) {
+                return;
+            }
+            MovementAuthority a = authorityOf(t);
+            boolean moved = a != null && a.isOnNetwork() && a.updateOccupancy();
+            boolean released = a != null && a.isOnNetwork() && a.releaseBehindRear();
+            if (!moved && !released) {
+                return;
+            }
+        }
+    }
+
     private static MovementAuthority authorityOf(DispatchedTrain t) {
         return t.getMovementAuthority();
     }

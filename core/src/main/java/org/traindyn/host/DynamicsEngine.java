@@ -363,7 +363,10 @@ public final class DynamicsEngine {
         if ((st.pieceMode != DrivingMode.BRAKING || followerRuleOn()) && pieceHolds(st, timeS)) {
             return;
         }
-        if (!(st.holding && (st.leadHold || lastCalculationS + periodS <= st.holdUntilS - 1e-9))
+        // Without a calculation, a hold on the curve of a lead whose stop no longer follows a train ahead (it has left,
+        // or the authority now ends at a fixed place) is planned anew now: no calculation would find that it ended.
+        boolean leadHoldLasts = st.leadHold && !(Double.isNaN(lastCalculationS) && !st.train.stopFollowsTrainAhead());
+        if (!(st.holding && (leadHoldLasts || lastCalculationS + periodS <= st.holdUntilS - 1e-9))
                 && !calculationDueAt(timeS)) {
             st.train.requestReplanS(0.0);
         }
@@ -515,9 +518,12 @@ public final class DynamicsEngine {
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
         if (kind == Course.StopKind.MOVING && followsPerPeriod(train)) {
-            // Without a calculation period a follower behind a moving rear is still planned a period at a time.
+            // Without a calculation period a follower behind a moving rear is still planned a period at a time: to
+            // the next instant of the period's grid, where the supervision next looks at its authority (as a plan
+            // between two calculations runs to the next), not a whole period from a re-plan between them.
             periodKnown = true;
-            horizonS = Math.min(horizonS, periodS);
+            double k = Math.floor(time / periodS + 1e-9);
+            horizonS = Math.min(horizonS, (k + 1.0) * periodS - time);
         }
         double stopM = toStop == Double.POSITIVE_INFINITY ? toStop : s0 + toStop;
         c.setStop(stopM, kind, s0, v0);

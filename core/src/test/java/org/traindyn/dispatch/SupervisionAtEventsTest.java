@@ -51,6 +51,14 @@ class SupervisionAtEventsTest {
 
     /** As {@link #run(int, boolean, boolean)}, with trains of the given characteristics. */
     static Line run(int trains, boolean signals, boolean atEvents, TrainCharacteristics emu) {
+        return run(trains, signals, atEvents, emu, false);
+    }
+
+    /**
+     * As {@link #run(int, boolean, boolean, TrainCharacteristics)}; {@code calculated} true for the paper's way: the
+     * cyclic {@code calculateSpeeds} every second (supervised every second unless {@code atEvents}).
+     */
+    static Line run(int trains, boolean signals, boolean atEvents, TrainCharacteristics emu, boolean calculated) {
         Line out = new Line(trains);
         Simulation sim = new Simulation(3);
         RailwayNetwork net = new RailwayNetwork();
@@ -78,7 +86,12 @@ class SupervisionAtEventsTest {
                         sim.stop();
                     }
                 }));
-        sim.scheduleCyclic(0.0, 1.0, () -> out.trainSteps += model.trains().size());
+        sim.scheduleCyclic(0.0, 1.0, () -> {
+            out.trainSteps += model.trains().size();
+            if (calculated) {
+                TrainDynamics.getInstance().calculateSpeeds(sim.time());
+            }
+        });
         sim.runUntil(6 * 3600);
         out.looks = model.dispatcher().authorityLooks();
         return out;
@@ -115,14 +128,9 @@ class SupervisionAtEventsTest {
         assertTrue(events.looks < 0.04 * cyclic.looks, events.looks + " looks at events, " + cyclic.looks + " cyclic");
     }
 
-    /**
-     * A train whose motion has closed forms (a tractive-effort table, a quadratic resistance, constant braking: a
-     * 400 t unit of 250 kN falling to 80 kN at 160 km/h): re-planned at other instants it runs the same motion, and with
-     * a signal every 2 km the exits at events are those supervised every second (to 1e-9 s; they are equal here).
-     */
-    @Test
-    void aTrainInClosedFormLeavesWhenItDoesSupervisedEverySecond() {
-        TrainCharacteristics unit = org.traindyn.TrainCharacteristics.builder("closed-form unit")
+    /** A 400 t unit of 250 kN falling to 80 kN at 160 km/h, whose motion has closed forms. */
+    private static TrainCharacteristics closedFormUnit() {
+        return org.traindyn.TrainCharacteristics.builder("closed-form unit")
                 .vehicle(org.traindyn.Vehicle.tractionUnit("unit").massTonnes(400).rotatingMassFactor(1.06).lengthM(200)
                         .maxSpeed(org.traindyn.units.Speed.ofKmh(160)).build())
                 .tractiveEffort(org.traindyn.physics.TabulatedTractiveEffort.ofKmhKilonewtons(
@@ -130,11 +138,41 @@ class SupervisionAtEventsTest {
                 .resistance(new org.traindyn.physics.DavisResistance(6_000.0, 120.0, 6.0))
                 .brakingDecelerationMps2(0.6)
                 .build();
+    }
+
+    /**
+     * A train whose motion has closed forms (a tractive-effort table, a quadratic resistance, constant braking: a
+     * 400 t unit of 250 kN falling to 80 kN at 160 km/h): re-planned at other instants it runs the same motion, and with
+     * a signal every 2 km the exits at events are those supervised every second (to 1e-9 s; they are equal here).
+     */
+    @Test
+    void aTrainInClosedFormLeavesWhenItDoesSupervisedEverySecond() {
+        TrainCharacteristics unit = closedFormUnit();
         Line cyclic = run(8, true, false, unit);
         Line events = run(8, true, true, unit);
         double d = largestDifference(cyclic.exitsS, events.exitsS);
         System.out.printf(Locale.ROOT, "signals every 2 km, 8 trains in closed form: exits at events within %.1e s of"
                 + " every second's supervision%n", d);
+        assertTrue(d <= 1e-9, "exits within " + d + " s");
+    }
+
+    /**
+     * On moving block, trains with closed forms run event-driven (no calculation, supervised at events) as the paper's
+     * way runs them (calculated and supervised every second, in closed form): every exit the same to 1e-9 s (here
+     * 6e-14 s; 1.7e-4 s before, and 3.2 s down SUMO's queue of 400). Three things had made them differ: a follower
+     * re-planned
+     * between two looks at its authority kept a whole period's run clear of its braking point instead of the run to
+     * the next look; a follower holding on the curve of its lead held on after the train ahead had left; and the
+     * source saw its entry as the train ahead had left it at its last event.
+     */
+    @Test
+    void onMovingBlockTrainsInClosedFormRunEventDrivenAsCalculatedEverySecond() {
+        TrainCharacteristics unit = closedFormUnit();
+        Line paper = run(8, false, false, unit, true);
+        Line events = run(8, false, true, unit);
+        double d = largestDifference(paper.exitsS, events.exitsS);
+        System.out.printf(Locale.ROOT, "moving block, 8 trains in closed form: exits event-driven at events within"
+                + " %.1e s of the cyclic calculation's%n", d);
         assertTrue(d <= 1e-9, "exits within " + d + " s");
     }
 

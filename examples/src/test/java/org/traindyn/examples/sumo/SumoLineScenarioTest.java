@@ -116,11 +116,28 @@ class SumoLineScenarioTest {
     }
 
     /**
+     * Without the cyclic calculation, planned in closed form and supervised at events, on moving block: twenty trains
+     * leave when the recorded run (bench/sumo/exit-times-moving-block.csv: RK4, 1 s steps, each second's calculation
+     * and supervision) says, to the millisecond as printed there (all 400 do: {@code SumoLineScenario --event-driven
+     * --check}).
+     */
+    @Test
+    void onMovingBlockTheTrainsRunEventDrivenAsPlannedEachSecond() throws java.io.IOException {
+        SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 0.0).run();
+        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
+                java.nio.file.Paths.get("bench/sumo/exit-times-moving-block.csv"));
+        java.util.List<String> lines = SumoLineScenario.exitLines(r);
+        for (int i = 1; i < lines.size(); i++) {
+            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
+        }
+    }
+
+    /**
      * Event-driven on moving block with the followers' release rule of 5 km/h ({@code SumoLineScenario --ato 5}):
      * twenty trains leave when the recorded run of 400 (bench/sumo/exit-times-moving-block-ato.csv, supervised at
      * events) says, to the millisecond (a train's run depends only on the trains ahead), planned less often than
-     * without the rule, which plans a follower behind the moving rear a period at a time (24,220 plans against
-     * 34,560).
+     * without the rule, which plans a follower behind the moving rear a period at a time (24,940 plans against
+     * 34,628).
      */
     @Test
     void onMovingBlockWithTheReleaseRuleTheTrainsLeaveAsRecorded() throws java.io.IOException {
