@@ -222,7 +222,7 @@ class HeadwayTest {
      * Moving block without the cyclic calculation (closed form, each train planned at the end of each piece and when
      * its authority grows), with and without the followers' release rule. Without it a follower behind the moving
      * rear is planned a period at a time at the supervision's looks, keeping its run to the next look clear of the
-     * braking point, as the cyclic way does: the blocking time with a period's run (54.56 s; measured 55.00 s, as the
+     * braking point, as the cyclic way does: the blocking time with a period's run (54.56 s; measured 54.99 s, the
      * cyclic way's 54.99 s). With the rule it runs whole pieces, planned against the rear as it is at each look and
      * kept clear of the braking point by the driver's own lead of half a second: the blocking time with that lead in
      * place of the period's run (54.06 s). At the minimum headway the rule's follower never brakes.
