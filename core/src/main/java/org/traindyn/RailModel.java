@@ -114,17 +114,19 @@ public final class RailModel {
     }
 
     /**
-     * Brings up to now the records of the trains on a stretch of a route (where each is, the track it holds behind its
-     * rear released), as the cyclic supervision has them every period. Supervised at events
-     * ({@link #superviseAtEvents()}) a train's records move at its own events only: a block that looks at a place
-     * every period, as a source looks at its entry, asks this first. Supervised every period it does nothing.
+     * Brings up to now the records of the trains on and just ahead of a stretch of a route (where each is, the track it
+     * holds behind its rear released), as the cyclic supervision has them every period. Supervised at events
+     * ({@link #superviseAtEvents()}) a train is recorded where its last event left it: a block that
+     * looks at a place every period and finds it taken, as a source looks at its entry, asks this and looks again.
+     * Supervised every period it does nothing.
      *
      * @param route the route
      * @param fromM where the stretch begins, m along the route
      * @param toM where it ends, m along the route
+     * @return true if a record moved or track was released
      */
-    public void bringUpToNow(TrackRoute route, double fromM, double toM) {
-        dispatcher.bringUpToNow(route, fromM, toM);
+    public boolean bringUpToNow(TrackRoute route, double fromM, double toM) {
+        return dispatcher.bringUpToNow(route, fromM, toM);
     }
 
     /** @return the route reservations: which track is set for which train */

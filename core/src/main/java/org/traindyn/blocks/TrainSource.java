@@ -223,9 +223,33 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
      * locked by dispatching for a train coming the other way.
      */
     private boolean placeIsFree(T train) {
+        if (placeIsFreeByRecords(train)) {
+            return true;
+        }
+        // Supervised at events, the trains there may be recorded where their last event left them.
+        TrackRoute r = entryRoute != null ? entryRoute : entryTrackRoute();
+        double s = entryRoute != null ? entryRoute.endDistanceM() : entryDistanceM();
+        return model().bringUpToNow(r, s - train.getLengthM(), s + model().safetyMarginM())
+                && placeIsFreeByRecords(train);
+    }
+
+    /** The route along the entry track from the entry (made at the first use). */
+    private TrackRoute entryTrackRoute() {
+        if (entryTrackRoute == null) {
+            entryTrackRoute = model().network().route(entry.direction(), List.of(entry.track()));
+        }
+        return entryTrackRoute;
+    }
+
+    /** The entry point's distance along {@link #entryTrackRoute()}, m. */
+    private double entryDistanceM() {
+        return entry.direction() == Direction.FORWARD ? entry.offsetM() : entry.track().length() - entry.offsetM();
+    }
+
+    /** {@link #placeIsFree} as the occupancy and the reservations record it. */
+    private boolean placeIsFreeByRecords(T train) {
         if (entryRoute != null) {
             double s = entryRoute.endDistanceM();
-            model().bringUpToNow(entryRoute, s - train.getLengthM(), s + model().safetyMarginM());
             for (TrackRoute.Leg leg : entryRoute.legs()) {
                 double from = Math.max(leg.startM(), s - train.getLengthM());
                 double to = Math.min(leg.endM(), s);
@@ -246,13 +270,8 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
         int sign = entry.direction().sign();
         double head = entry.offsetM() + sign * model().safetyMarginM();
         double tail = entry.offsetM() - sign * train.getLengthM();
-        if (entryTrackRoute == null) {
-            entryTrackRoute = model().network().route(entry.direction(), List.of(entry.track()));
-        }
-        TrackRoute r = entryTrackRoute;
-        double s = entry.direction() == Direction.FORWARD ? entry.offsetM() : entry.track().length() - entry.offsetM();
-        // Supervised at events, the trains on the place are recorded where they were at their last event.
-        model().bringUpToNow(r, s - train.getLengthM(), s + model().safetyMarginM());
+        TrackRoute r = entryTrackRoute();
+        double s = entryDistanceM();
         if (!model().occupancy().isFree(entry.track(), tail, head, null)) {
             return false;
         }

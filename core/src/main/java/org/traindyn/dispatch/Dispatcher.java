@@ -291,33 +291,36 @@ public final class Dispatcher {
     }
 
     /**
-     * Supervised at events, brings up to now the records of the trains that occupy a stretch of a route: where each
-     * is, and the track it holds behind its rear released, as the cyclic supervision has them every period. A train's
-     * records otherwise move at its own events only, and a block that looks at a place every period (a source's
-     * entry) would see the place as it was then. Supervised every period, nothing to do.
+     * Supervised at events, brings up to now the records of the trains on and just ahead of a stretch of a route:
+     * where each is, and the track it holds behind its rear released, as the cyclic supervision has them every period.
+     * A train's records otherwise move at its own events only, and a block that looks at a place every period (a
+     * source's entry) would see the place as the train ahead left it then.
      *
      * @param route the route
      * @param fromM where the stretch begins, m along the route
      * @param toM where it ends, m along the route
+     * @return true if a record moved or track was released
      */
-    public void bringUpToNow(TrackRoute route, double fromM, double toM) {
+    public boolean bringUpToNow(TrackRoute route, double fromM, double toM) {
         if (atEvents == null || !(toM >= fromM)) {
-            return;
+            return false;
         }
-        // Each round the nearest occupant within the stretch; one whose records are already of now ends the search.
+        boolean any = false;
+        // The nearest train ahead of the stretch's start, on it or beyond (its reservation may reach back onto it);
+        // once its records are of now, the next one, if it is on the stretch.
         for (int guard = 0; guard < 16; guard++) {
-            double free = occupancy.freeDistanceAhead(route, fromM, toM - fromM, null);
+            double free = occupancy.freeDistanceAhead(route, fromM, Double.POSITIVE_INFINITY, null);
             DispatchedTrain t = occupancy.lastOccupantAhead();
-            if (t == null || !(free <= toM - fromM)) {
-                return;
+            MovementAuthority a = t == null ? null : authorityOf(t);
+            if (a == null || !a.bringRecordsUpToNow()) {
+                return any;
             }
-            MovementAuthority a = authorityOf(t);
-            boolean moved = a != null && a.isOnNetwork() && a.updateOccupancy();
-            boolean released = a != null && a.isOnNetwork() && a.releaseBehindRear();
-            if (!moved && !released) {
-                return;
+            any = true;
+            if (free > toM - fromM) {
+                return any;
             }
         }
+        return any;
     }
 
     private static MovementAuthority authorityOf(DispatchedTrain t) {

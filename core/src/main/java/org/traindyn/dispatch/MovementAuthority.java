@@ -396,6 +396,23 @@ public final class MovementAuthority {
      *
      * @return true if anything was released
      */
+    /**
+     * Brings the train's records up to now for another who looks at the track it is on or left: where it is, and
+     * the track behind its rear released, as the cyclic supervision has them every period. With signals, supervised
+     * at events, the trains waiting are told at the train's own events where its rear passes a signal, not here.
+     *
+     * @return true if its record moved or track was released
+     */
+    boolean bringRecordsUpToNow() {
+        if (!running.isOnNetwork()) {
+            return false;
+        }
+        boolean moved = updateOccupancy();
+        boolean released = signalsM.length > 0 && dispatcher.supervisesAtEvents() ? retainBehindRear()
+                : releaseBehindRear();
+        return moved || released;
+    }
+
     boolean releaseBehindRear() {
         if (retainBehindRear()) {
             dispatcher.released(train);
