@@ -143,7 +143,8 @@ class SupervisionAtEventsTest {
     /**
      * A train whose motion has closed forms (a tractive-effort table, a quadratic resistance, constant braking: a
      * 400 t unit of 250 kN falling to 80 kN at 160 km/h): re-planned at other instants it runs the same motion, and with
-     * a signal every 2 km the exits at events are those supervised every second (to 1e-9 s; they are equal here).
+     * a signal every 2 km the exits at events are those supervised every second (to 1e-9 s; they are equal here), and
+     * each train enters when it does supervised every second (the source brings the records on its entry up to now).
      */
     @Test
     void aTrainInClosedFormLeavesWhenItDoesSupervisedEverySecond() {
@@ -154,6 +155,7 @@ class SupervisionAtEventsTest {
         System.out.printf(Locale.ROOT, "signals every 2 km, 8 trains in closed form: exits at events within %.1e s of"
                 + " every second's supervision%n", d);
         assertTrue(d <= 1e-9, "exits within " + d + " s");
+        assertEquals(cyclic.trainSteps, events.trainSteps, "train-steps: each train enters at the same second");
     }
 
     /**
@@ -174,6 +176,7 @@ class SupervisionAtEventsTest {
         System.out.printf(Locale.ROOT, "moving block, 8 trains in closed form: exits event-driven at events within"
                 + " %.1e s of the cyclic calculation's%n", d);
         assertTrue(d <= 1e-9, "exits within " + d + " s");
+        assertEquals(paper.trainSteps, events.trainSteps, "train-steps: each train enters at the same second");
     }
 
     /**
