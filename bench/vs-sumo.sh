@@ -2,9 +2,10 @@
 # SUMO's rail model and TrainDyn on the same scenario, one right after the other on this machine: one 100 km single
 # track, ICE1 trains one every 30 s from 0 m/s (SUMO's built-in ICE1 tables on both sides), 1 s step; moving block
 # (no signals), and fixed block with a signal every 2 km (SUMO: a rail_signal node every 2 km, 50 edges). Ours runs
-# the paper's way (calculateSpeeds on a cyclic event of 1 s, RK4) and event-driven (planned in closed form, each
-# train re-planned only at the end of a piece or when its authority grows, supervised at events), and on
-# moving block event-driven with the followers' release rule at 5 km/h (--ato 5).
+# the paper's way (calculateSpeeds on a cyclic event of 1 s, RK4; and again planned in closed form and supervised at
+# events, "cyclic-cf-events") and event-driven (planned in closed form, each train re-planned only at the end of a
+# piece or when its authority grows, supervised at events), and on moving block event-driven with the followers'
+# release rule at 5 km/h (--ato 5).
 #
 # For each variant it prints each side's own run time (SUMO's "Duration", our time inside the run) and their ratio
 # (SUMO / ours: how many times faster we are), the updates per second of each (SUMO's UPS; our train-steps per
@@ -81,26 +82,28 @@ run_ours() {  # NAME ARGS... -> prints "seconds rate cpu"
     echo "$(awk "BEGIN{print $steps/$rate}") $rate $(awk "BEGIN{print $user+$sys}")"
 }
 
-printf '%-26s %10s %10s %8s %14s %14s %10s %10s\n' variant "SUMO s" "ours s" ratio "SUMO upd/s" "ours steps/s" \
+printf '%-32s %10s %10s %8s %14s %14s %10s %10s\n' variant "SUMO s" "ours s" ratio "SUMO upd/s" "ours steps/s" \
     "SUMO CPU" "ours CPU"
 for variant in moving-block signals-2km; do
     net=$([[ $variant == moving-block ]] && echo line || echo signals)
     sig=$([[ $variant == moving-block ]] && echo "" || echo "--signals 2000")
     read -r s_wall s_ups s_cpu < <(run_sumo "$net")
-    ways="cyclic event-driven"
+    ways="cyclic cyclic-cf-events event-driven"
     # On moving block, the followers' release rule too (event-driven, a braking follower released at 5 km/h).
     [[ $variant == moving-block ]] && ways="$ways event-driven-ato5"
     for way in $ways; do
         # shellcheck disable=SC2086
         if [[ $way == cyclic ]]; then
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig)
+        elif [[ $way == cyclic-cf-events ]]; then
+            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --closed-form --at-events)
         elif [[ $way == event-driven ]]; then
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --event-driven)
         else
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --ato 5)
         fi
         awk -v v="$variant, $way" -v sw="$s_wall" -v su="$s_ups" -v sc="$s_cpu" -v ow="$o_wall" -v orr="$o_rate" \
-            -v oc="$o_cpu" 'BEGIN { printf "%-26s %10.2f %10.2f %7.2fx %14.0f %14.0f %10.2f %10.2f\n", v, sw, ow, sw / ow,
+            -v oc="$o_cpu" 'BEGIN { printf "%-32s %10.2f %10.2f %7.2fx %14.0f %14.0f %10.2f %10.2f\n", v, sw, ow, sw / ow,
             su, orr, sc, oc }'
     done
 done
