@@ -38,7 +38,8 @@ import org.traindyn.physics.integration.RungeKutta4Integrator;
  * The cost of one train-step of a whole simulation through the public API as the number of trains grows:
  * 10, 100, 1,000 and 10,000 {@link DynTrain}s (SUMO's ICE1) on moving block, with {@code calculateSpeeds} in a
  * cyclic event of 1 s (the paper's usage) and the rail model's supervision (cyclic, or at events: {@code
- * supervision=events}), either all on one line (one track,
+ * supervision=events}), or event-driven ({@code supervision=event-driven}: closed form, at events, no cyclic
+ * calculation; then the cost per kernel event is the figure to read), either all on one line (one track,
  * 4 km apart) or on a network of ten lines, each a chain of 50 km tracks joined at joints (trains cross from
  * track to track: reservations of switches, releases behind the rear). Every train changes its required
  * speed once a minute (20 to 40 m/s in steps of 5, a sixtieth of the trains each second), so that at any
@@ -81,8 +82,13 @@ public class ScalingBenchmark {
         @Param({"line", "network"})
         public String layout;
 
-        /** {@code cyclic}: every train supervised every second; {@code events}: {@link RailModel#superviseAtEvents()}. */
-        @Param({"cyclic", "events"})
+        /**
+         * {@code cyclic}: every train supervised every second; {@code events}: {@link RailModel#superviseAtEvents()};
+         * both with {@code calculateSpeeds} every second. {@code event-driven}: planned in closed form
+         * ({@link TrainDynamics#setClosedForm}), supervised at events, no cyclic calculation (the README's
+         * event-driven way): each train touched at its own events only.
+         */
+        @Param({"cyclic", "events", "event-driven"})
         public String supervision;
 
         private Simulation sim;
@@ -90,6 +96,7 @@ public class ScalingBenchmark {
         private long startNanos;
         private long startBytes;
         private long startCpuNanos;
+        private long startEvents;
         private boolean memoryPrinted;
 
         /** Runs fresh models of this size until {@link #WARM_UP_TRAIN_STEPS} train-steps have been simulated. */
@@ -115,6 +122,7 @@ public class ScalingBenchmark {
                         layout, supervision, (usedHeap() - heapBefore) / (double) trains);
             }
             startBytes = allocatedBytes();
+            startEvents = sim.firedEvents();
             startCpuNanos = cpuNanos();
             startNanos = System.nanoTime();
         }
@@ -125,11 +133,13 @@ public class ScalingBenchmark {
             double ns = System.nanoTime() - startNanos;
             double cpu = cpuNanos() - startCpuNanos;
             double bytes = allocatedBytes() - startBytes;
+            double events = sim.firedEvents() - startEvents;
             double steps = (double) trains * SECONDS;
             System.out.printf(Locale.ROOT, "%n%d trains (%s, %s): %.1f ns per train-step (%.1f ns of CPU), %.0f"
-                    + " train-steps/s (%.0f per CPU second), %.1f bytes per train-step%n", trains, layout, supervision,
+                    + " train-steps/s (%.0f per CPU second), %.1f bytes per train-step; %.3f events per train-step,"
+                    + " %.1f ns of CPU per event%n", trains, layout, supervision,
                     ns / steps, cpu / steps,
-                    steps / (ns * 1e-9), steps / (cpu * 1e-9), bytes / steps);
+                    steps / (ns * 1e-9), steps / (cpu * 1e-9), bytes / steps, events / steps, cpu / events);
             sim = null;
             all.clear();
         }
@@ -156,11 +166,15 @@ public class ScalingBenchmark {
                 tracks.add(line);
             }
             RailModel model = RailModel.create(sim, net);
-            if (supervision.equals("events")) {
+            boolean eventDriven = supervision.equals("event-driven");
+            if (supervision.equals("events") || eventDriven) {
                 model.superviseAtEvents();
             }
             sim.runAsCurrent(() -> {
                 TrainDynamics td = TrainDynamics.getInstance();
+                if (eventDriven) {
+                    td.setClosedForm(true);
+                }
                 int made = 0;
                 for (int j = 0; j < lines; j++) {
                     List<RailwayTrack> line = tracks.get(j);
@@ -182,7 +196,9 @@ public class ScalingBenchmark {
                     made += Math.min(perLine, trains - made);
                 }
             });
-            sim.scheduleCyclic(0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+            if (!eventDriven) {
+                sim.scheduleCyclic(0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+            }
             sim.scheduleCyclic(0.5, 1.0, () -> {
                 int second = (int) Math.floor(sim.time());
                 TrainDynamics td = TrainDynamics.getInstance();

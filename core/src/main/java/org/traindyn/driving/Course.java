@@ -923,6 +923,27 @@ public final class Course {
     }
 
     /**
+     * Whether a follower behind a stop point that moves ({@link StopKind#MOVING}, its lead set) is clear of the curve of
+     * its lead at a state: running on at its speed for the lead keeps it short of the braking point by more than the
+     * band within which it holds on that curve. Accelerating or cruising, a follower clear of it at the end of a
+     * piece was clear all along (its speed and place only grow), and no plan of a period within that piece would
+     * have been cut by the rear ahead.
+     *
+     * @param positionM head position on the course, m
+     * @param speedMps speed, m/s
+     * @return true if clear of the curve; false without such a stop or lead
+     */
+    public boolean clearOfLeadCurve(double positionM, double speedMps) {
+        BrakingCurve curve = stopCurve;
+        if (curve == null || stopKind != StopKind.MOVING || !(movingLeadS > 0.0) || !(speedMps >= 0.0)) {
+            return false;
+        }
+        double at = positionM + speedMps * movingLeadS;
+        return at < stopM() && speedMps < curve.speedAt(at) * (1.0 - 2.0 * DrivingTolerances.LEAD_CURVE_BAND)
+                - DrivingTolerances.SPEED_EPS_MPS;
+    }
+
+    /**
      * The deceleration of the stop's curve when it is one of constant deceleration (a
      * {@link StopKind#MOVING} or {@link StopKind#COARSE} stop, or any stop under constant-deceleration
      * braking): what the engine gives a host that brakes to its target by itself.

@@ -8,6 +8,7 @@ import java.util.Map;
 import java.util.function.Supplier;
 import org.traindyn.driving.Course;
 import org.traindyn.driving.Driver;
+import org.traindyn.driving.Piece;
 import org.traindyn.driving.SpeedLimitProfile;
 import org.traindyn.network.TrackRoute;
 import org.traindyn.physics.CurveResistanceFormula;
@@ -43,6 +44,8 @@ public final class DynamicsEngine {
     private Driver driver;
     /** The driver that follows the closed forms itself (chains of parts), for hosts that run them. */
     private Driver chainDriver;
+    /** The state a trial drive runs from ({@link #freeOfLeadCurve}). */
+    private final double[] probe = new double[MotionIntegrator.STATE_SIZE];
     /** The trains of the calculation under way, copied so that a train leaving in its callback skips nobody. */
     private HostedTrain[] scan = new HostedTrain[16];
     private double periodS = DEFAULT_PERIOD_S;
@@ -428,6 +431,27 @@ public final class DynamicsEngine {
                 && train.stopFollowsTrainAhead();
     }
 
+    /**
+     * Whether a follower behind the moving rear, planned a period at a time, would run its whole first piece clear of
+     * the curve of its lead ({@link Course#clearOfLeadCurve}): the piece accelerates or cruises, and its end is clear
+     * (so is every state before it: speed and place only grow). First a bound at the speed it may reach, so that
+     * a follower on or near the curve costs no trial drive.
+     */
+    private boolean freeOfLeadCurve(HostedTrain st, Course c, double s0, double v0) {
+        double cap = Math.max(v0, Math.min(st.requiredMps, st.train.trainCharacteristics().maxSpeedMps()));
+        if (!c.clearOfLeadCurve(s0, cap)) {
+            return false;
+        }
+        int commitment = c.commitment();
+        probe[MotionIntegrator.POSITION] = s0;
+        probe[MotionIntegrator.SPEED] = v0;
+        probe[MotionIntegrator.WORK] = 0.0;
+        Piece p = chainDriver().drive(c, probe, st.requiredMps, PeriodPlanner.WHOLE_PIECE_CAP_S, settings.maxStepS());
+        c.restoreCommitment(commitment);
+        return (p.mode() == DrivingMode.ACCELERATING || p.mode() == DrivingMode.CRUISING) && p.durationS() > 0.0
+                && c.clearOfLeadCurve(probe[MotionIntegrator.POSITION], probe[MotionIntegrator.SPEED]);
+    }
+
     /** Whether the follower's release rule is on: closed form, and a margin set. */
     private boolean followerRuleOn() {
         return settings.closedForm() && !Double.isNaN(settings.followerReleaseMarginMps());
@@ -517,6 +541,7 @@ public final class DynamicsEngine {
         boolean coarse = commands.coarse();
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
+        boolean noCalculation = !periodKnown;
         if (kind == Course.StopKind.MOVING && followsPerPeriod(train)) {
             // Without a calculation period a follower behind a moving rear is still planned a period at a time: to
             // the next instant of the period's grid, where the supervision next looks at its authority (as a plan
@@ -534,8 +559,14 @@ public final class DynamicsEngine {
         // A follower behind a moving rear, calculated every period, is re-decided every period anyway: it is planned a
         // period at a time and held on the curve of its lead, as with RK4 (whole pieces had it planned several times
         // a period, each ending at the braking point for the rear as it was).
-        boolean whole = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces()
-                && !(kind == Course.StopKind.MOVING && periodKnown);
+        boolean exact = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
+        boolean whole = exact && !(kind == Course.StopKind.MOVING && periodKnown);
+        if (exact && !whole && noCalculation && freeOfLeadCurve(st, c, s0, v0)) {
+            // Without a calculation, a follower whose run stays clear of the curve of its lead (it accelerates or
+            // cruises well behind the rear ahead) runs its whole piece: each period's plan would have given the same.
+            whole = true;
+            periodKnown = false;
+        }
         Driver d = whole ? chainDriver() : driver();
         PeriodPlan p = planner.plan(st, c, d, s0, v0, horizonS,
                 whole ? PeriodPlanner.WHOLE_PIECE_CAP_S : settings.maxStepS(), coarse, periodKnown, time, onRoute, whole);

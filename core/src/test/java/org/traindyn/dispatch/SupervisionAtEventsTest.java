@@ -34,6 +34,7 @@ class SupervisionAtEventsTest {
         final double[] exitsS;
         long looks;
         long trainSteps;
+        long plans;
 
         Line(int trains) {
             exitsS = new double[trains];
@@ -94,6 +95,7 @@ class SupervisionAtEventsTest {
         });
         sim.runUntil(6 * 3600);
         out.looks = model.dispatcher().authorityLooks();
+        out.plans = sim.attachment(TrainDynamics.class, TrainDynamics::new).plans();
         return out;
     }
 
@@ -165,7 +167,9 @@ class SupervisionAtEventsTest {
      * re-planned
      * between two looks at its authority kept a whole period's run clear of its braking point instead of the run to
      * the next look; a follower holding on the curve of its lead held on after the train ahead had left; and the
-     * source saw its entry as the train ahead had left it at its last event.
+     * source saw its entry as the train ahead had left it at its last event. A follower that accelerates well clear
+     * of the curve of its lead runs its whole piece, planned once, where each second's plan would have given the same
+     * (581 plans against 966).
      */
     @Test
     void onMovingBlockTrainsInClosedFormRunEventDrivenAsCalculatedEverySecond() {
@@ -174,9 +178,12 @@ class SupervisionAtEventsTest {
         Line events = run(8, false, true, unit);
         double d = largestDifference(paper.exitsS, events.exitsS);
         System.out.printf(Locale.ROOT, "moving block, 8 trains in closed form: exits event-driven at events within"
-                + " %.1e s of the cyclic calculation's%n", d);
+                + " %.1e s of the cyclic calculation's; %d plans (%d calculated every second)%n", d, events.plans,
+                paper.plans);
         assertTrue(d <= 1e-9, "exits within " + d + " s");
         assertEquals(paper.trainSteps, events.trainSteps, "train-steps: each train enters at the same second");
+        assertTrue(events.plans < 0.65 * paper.plans, events.plans + " plans event-driven, " + paper.plans
+                + " calculated every second");
     }
 
     /**
