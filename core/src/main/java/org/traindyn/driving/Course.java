@@ -923,22 +923,23 @@ public final class Course {
     }
 
     /**
-     * Whether a follower behind a stop point that moves ({@link StopKind#MOVING}, its lead set) is clear of the curve of
-     * its lead at a state: running on at its speed for the lead keeps it short of the braking point by more than the
+     * Whether a follower behind a stop point that moves ({@link StopKind#MOVING}) is clear of the curve of a lead at a
+     * state: running on at its speed for the lead keeps it short of the braking point by more than the
      * band within which it holds on that curve. Accelerating or cruising, a follower clear of it at the end of a
      * piece was clear all along (its speed and place only grow), and no plan of a period within that piece would
      * have been cut by the rear ahead.
      *
      * @param positionM head position on the course, m
      * @param speedMps speed, m/s
-     * @return true if clear of the curve; false without such a stop or lead
+     * @param leadS the lead, s, &gt; 0
+     * @return true if clear of the curve; false without such a stop
      */
-    public boolean clearOfLeadCurve(double positionM, double speedMps) {
+    public boolean clearOfLeadCurve(double positionM, double speedMps, double leadS) {
         BrakingCurve curve = stopCurve;
-        if (curve == null || stopKind != StopKind.MOVING || !(movingLeadS > 0.0) || !(speedMps >= 0.0)) {
+        if (curve == null || stopKind != StopKind.MOVING || !(leadS > 0.0) || !(speedMps >= 0.0)) {
             return false;
         }
-        double at = positionM + speedMps * movingLeadS;
+        double at = positionM + speedMps * leadS;
         return at < stopM() && speedMps < curve.speedAt(at) * (1.0 - 2.0 * DrivingTolerances.LEAD_CURVE_BAND)
                 - DrivingTolerances.SPEED_EPS_MPS;
     }

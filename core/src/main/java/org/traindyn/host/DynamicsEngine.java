@@ -433,23 +433,41 @@ public final class DynamicsEngine {
 
     /**
      * Whether a follower behind the moving rear, planned a period at a time, would run its whole first piece clear of
-     * the curve of its lead ({@link Course#clearOfLeadCurve}): the piece accelerates or cruises, and its end is clear
-     * (so is every state before it: speed and place only grow). First a bound at the speed it may reach, so that
-     * a follower on or near the curve costs no trial drive.
+     * the curve of its lead ({@link Course#clearOfLeadCurve}): the piece, planned in closed form against the rear as it
+     * is now, accelerates or cruises, its speed never falling, and its end is clear (so is every state before it:
+     * speed and place only grow, and the rear only runs on). First a bound at the speed it may reach, so that a
+     * follower on or near the curve costs no trial drive. The course is left with its lead set if not.
+     *
+     * @param leadS the lead of a period's plan, s
      */
-    private boolean freeOfLeadCurve(HostedTrain st, Course c, double s0, double v0) {
+    private boolean freeOfLeadCurve(HostedTrain st, Course c, double s0, double v0, double leadS) {
         double cap = Math.max(v0, Math.min(st.requiredMps, st.train.trainCharacteristics().maxSpeedMps()));
-        if (!c.clearOfLeadCurve(s0, cap)) {
+        if (!c.clearOfLeadCurve(s0, cap, leadS)) {
             return false;
         }
         int commitment = c.commitment();
+        // Without the lead the driver follows the closed forms; the check below stands for the lead.
+        c.setMovingLeadS(Double.NaN);
         probe[MotionIntegrator.POSITION] = s0;
         probe[MotionIntegrator.SPEED] = v0;
         probe[MotionIntegrator.WORK] = 0.0;
-        Piece p = chainDriver().drive(c, probe, st.requiredMps, PeriodPlanner.WHOLE_PIECE_CAP_S, settings.maxStepS());
+        // As the planner drives a whole first piece (PeriodPlanner#plan).
+        Piece p = chainDriver().drive(c, probe, st.requiredMps, PeriodPlanner.WHOLE_PIECE_CAP_S,
+                PeriodPlanner.WHOLE_PIECE_CAP_S);
         c.restoreCommitment(commitment);
-        return (p.mode() == DrivingMode.ACCELERATING || p.mode() == DrivingMode.CRUISING) && p.durationS() > 0.0
-                && c.clearOfLeadCurve(probe[MotionIntegrator.POSITION], probe[MotionIntegrator.SPEED]);
+        int n = p.closedFormParts();
+        boolean free = (p.mode() == DrivingMode.ACCELERATING || p.mode() == DrivingMode.CRUISING)
+                && p.durationS() > 0.0 && n > 0;
+        // Speed that never falls (each part starts at an acceleration of at least zero and keeps its sign): then the
+        // margin to the curve only shrinks along the piece, and the end being clear is enough.
+        for (int i = 0; free && i < n; i++) {
+            free = p.closedFormPart(i).accelerationAtMps2(0.0) >= 0.0;
+        }
+        free = free && c.clearOfLeadCurve(probe[MotionIntegrator.POSITION], probe[MotionIntegrator.SPEED], leadS);
+        if (!free) {
+            c.setMovingLeadS(leadS);
+        }
+        return free;
     }
 
     /** Whether the follower's release rule is on: closed form, and a margin set. */
@@ -561,7 +579,8 @@ public final class DynamicsEngine {
         // a period, each ending at the braking point for the rear as it was).
         boolean exact = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
         boolean whole = exact && !(kind == Course.StopKind.MOVING && periodKnown);
-        if (exact && !whole && noCalculation && freeOfLeadCurve(st, c, s0, v0)) {
+        if (exact && !whole && noCalculation && !followerRuleOn()
+                && freeOfLeadCurve(st, c, s0, v0, Math.min(periodS, CruiseHold.MAX_FOLLOWING_LEAD_S))) {
             // Without a calculation, a follower whose run stays clear of the curve of its lead (it accelerates or
             // cruises well behind the rear ahead) runs its whole piece: each period's plan would have given the same.
             whole = true;

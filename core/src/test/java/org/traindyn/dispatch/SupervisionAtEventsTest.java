@@ -167,9 +167,7 @@ class SupervisionAtEventsTest {
      * re-planned
      * between two looks at its authority kept a whole period's run clear of its braking point instead of the run to
      * the next look; a follower holding on the curve of its lead held on after the train ahead had left; and the
-     * source saw its entry as the train ahead had left it at its last event. A follower that accelerates well clear
-     * of the curve of its lead runs its whole piece, planned once, where each second's plan would have given the same
-     * (581 plans against 966).
+     * source saw its entry as the train ahead had left it at its last event.
      */
     @Test
     void onMovingBlockTrainsInClosedFormRunEventDrivenAsCalculatedEverySecond() {
@@ -182,8 +180,64 @@ class SupervisionAtEventsTest {
                 paper.plans);
         assertTrue(d <= 1e-9, "exits within " + d + " s");
         assertEquals(paper.trainSteps, events.trainSteps, "train-steps: each train enters at the same second");
-        assertTrue(events.plans < 0.65 * paper.plans, events.plans + " plans event-driven, " + paper.plans
-                + " calculated every second");
+    }
+
+    /**
+     * Runs a leader cruising at 30 m/s with its head at 6 km and a follower at 10 m/s with its head at 3.5 km (the
+     * closed-form unit, 200 m), the follower told at 2.5 s to reach 30 m/s, for 300 s on moving block, and gives the
+     * follower's head at the end, m, and the plans made.
+     */
+    private static double[] followerWellBehind(boolean eventDriven) {
+        Simulation sim = new Simulation(5);
+        RailwayNetwork net = new RailwayNetwork();
+        RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, 40_000, 0));
+        RailModel model = RailModel.create(sim, net);
+        if (eventDriven) {
+            model.superviseAtEvents();
+        }
+        model.occupancy().onCollision(c -> fail("collision at " + sim.time() + " s: " + c));
+        TrainCharacteristics unit = closedFormUnit();
+        DynTrain[] trains = new DynTrain[2];
+        sim.runAsCurrent(() -> {
+            TrainDynamics td = TrainDynamics.getInstance();
+            td.setClosedForm(true);
+            double[] heads = {6_000.0, 3_500.0};
+            double[] speeds = {30.0, 10.0};
+            for (int k = 0; k < 2; k++) {
+                DynTrain t = new DynTrain(model, "T" + k, unit);
+                t.enter(org.traindyn.network.TrackPosition.of(line, heads[k], Direction.FORWARD), speeds[k]);
+                td.addTrain(t);
+                t.startMove(t.routeTo(line, Double.NaN), unit.maxSpeedMps(), false, () -> { });
+                td.accelerate(t, speeds[k]);
+                trains[k] = t;
+            }
+        });
+        if (!eventDriven) {
+            sim.scheduleCyclic(0.0, 1.0, () -> TrainDynamics.getInstance().calculateSpeeds(sim.time()));
+        }
+        // Told once the calculation's period is known (two calculations made), as a timetable's command comes.
+        sim.schedule(2.5, () -> TrainDynamics.getInstance().accelerate(trains[1], 30.0));
+        sim.runUntil(300.0);
+        return new double[] {trains[1].getRouteDistance(),
+            sim.attachment(TrainDynamics.class, TrainDynamics::new).plans()};
+    }
+
+    /**
+     * A follower well behind the rear ahead (its authority ends at the reservation of the train ahead, its braking
+     * curve far short of it) accelerates as it would alone: event-driven it runs its whole piece to its speed, planned
+     * once, where the paper's way plans it every second and each plan gives the same. Its head after 300 s is the
+     * same to a micrometre (closed form either way; they agree to the printed micrometre), for a seventh of the plans
+     * (7 against 53; 53 event-driven too when each period was planned).
+     */
+    @Test
+    void aFollowerWellBehindTheRearAheadRunsItsWholePieceEventDriven() {
+        double[] paper = followerWellBehind(false);
+        double[] events = followerWellBehind(true);
+        System.out.printf(Locale.ROOT, "follower well behind the rear ahead: head after 300 s %.6f m event-driven,"
+                + " %.6f m calculated every second; %.0f plans against %.0f%n", events[0], paper[0], events[1],
+                paper[1]);
+        assertEquals(paper[0], events[0], 1e-6, "the follower's head after 300 s, m");
+        assertTrue(events[1] < 0.2 * paper[1], events[1] + " plans event-driven, " + paper[1] + " every second");
     }
 
     /**
