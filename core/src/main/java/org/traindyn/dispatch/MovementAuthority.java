@@ -390,13 +390,6 @@ public final class MovementAuthority {
     }
 
     /**
-     * Releases what the train holds behind its rear (the supervision does it for every train before any asks for
-     * more, so that what one releases is free for all in the same round); the same rear on the same route releases
-     * nothing more.
-     *
-     * @return true if anything was released
-     */
-    /**
      * Brings the train's records up to now for another who looks at the track it is on or left: where it is, and
      * the track behind its rear released, as the cyclic supervision has them every period. With signals, supervised
      * at events, the trains waiting are told at the train's own events where its rear passes a signal, not here.
@@ -413,6 +406,13 @@ public final class MovementAuthority {
         return moved || released;
     }
 
+    /**
+     * Releases what the train holds behind its rear (the supervision does it for every train before any asks for
+     * more, so that what one releases is free for all in the same round); the same rear on the same route releases
+     * nothing more.
+     *
+     * @return true if anything was released
+     */
     boolean releaseBehindRear() {
         if (retainBehindRear()) {
             dispatcher.released(train);

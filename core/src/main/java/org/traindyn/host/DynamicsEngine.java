@@ -559,8 +559,8 @@ public final class DynamicsEngine {
         boolean coarse = commands.coarse();
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
-        boolean noCalculation = !periodKnown;
-        if (kind == Course.StopKind.MOVING && followsPerPeriod(train)) {
+        boolean perPeriodFollower = kind == Course.StopKind.MOVING && followsPerPeriod(train);
+        if (perPeriodFollower) {
             // Without a calculation period a follower behind a moving rear is still planned a period at a time: to
             // the next instant of the period's grid, where the supervision next looks at its authority (as a plan
             // between two calculations runs to the next), not a whole period from a re-plan between them.
@@ -579,7 +579,7 @@ public final class DynamicsEngine {
         // a period, each ending at the braking point for the rear as it was).
         boolean exact = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
         boolean whole = exact && !(kind == Course.StopKind.MOVING && periodKnown);
-        if (exact && !whole && noCalculation && !followerRuleOn()
+        if (exact && perPeriodFollower
                 && freeOfLeadCurve(st, c, s0, v0, Math.min(periodS, CruiseHold.MAX_FOLLOWING_LEAD_S))) {
             // Without a calculation, a follower whose run stays clear of the curve of its lead (it accelerates or
             // cruises well behind the rear ahead) runs its whole piece: each period's plan would have given the same.
