@@ -245,6 +245,12 @@ public class DynTrain extends Train implements TrainHost {
     }
 
     @Override
+    double planHoldsWithoutLookUntilS() {
+        double now = getModel().simulation().time();
+        return dynamics().holdsWithoutLookUntilS(this, now);
+    }
+
+    @Override
     double maxSpeedMps() {
         return characteristics.maxSpeedMps();
     }

@@ -590,6 +590,11 @@ public class Train implements DispatchedTrain {
     void authorityGrew() {
     }
 
+    /** @return until when the train's plan needs no look at its authority, s: now for a train planned here */
+    double planHoldsWithoutLookUntilS() {
+        return model.time();
+    }
+
     private void milestoneReached() {
         updateOccupancy();
         planning.milestone(this);
@@ -701,6 +706,11 @@ public class Train implements DispatchedTrain {
         @Override
         public double timeAtHead(double routeDistanceM) {
             return motion.timeAtPosition(routeDistanceM);
+        }
+
+        @Override
+        public double planHoldsWithoutLookUntilS() {
+            return Train.this.planHoldsWithoutLookUntilS();
         }
 
         @Override

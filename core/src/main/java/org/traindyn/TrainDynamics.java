@@ -334,6 +334,19 @@ public final class TrainDynamics {
     }
 
     /**
+     * Until when a registered train's plan needs no look at its movement authority (see
+     * {@link DynamicsEngine#holdsWithoutLookUntilS}).
+     *
+     * @param train the train
+     * @param timeS model time now, s
+     * @return the time, s (now if it needs one, or is not registered)
+     */
+    double holdsWithoutLookUntilS(TrainHost train, double timeS) {
+        HostedTrain st = stateOf(train);
+        return st != null ? engine.holdsWithoutLookUntilS(st, timeS) : timeS;
+    }
+
+    /**
      * How many times a train has been planned so far: regular calculations of trains not left alone on a hold, and
      * re-plans within a period. For measuring what a simulation costs (a plan is the expensive part of a
      * train-step; a train holding its speed costs none).

@@ -52,11 +52,19 @@ final class LooksAtEvents {
         double authorityM = authority.distanceM();
         boolean waitingForRoute = authority.isWaitingForRoute();
         boolean shortOfNeed = authorityM < running.neededUpToM() - MovementAuthority.EPS_M;
-        boolean every = shortOfNeed && (!authority.endsAtFixedPlace() || authority.isRefusedByGate()
-                || running.speedAt(now) > running.cruiseSpeedMps());
+        boolean gateOrFast = authority.isRefusedByGate() || running.speedAt(now) > running.cruiseSpeedMps();
+        double period = dispatcher.atEvents().watchPeriodS();
+        // Behind the moving reservation of the train ahead, a train whose plan needs nothing more of its authority for
+        // a while (a run well clear of the train ahead) is looked at once more before that run ends, on the watch's
+        // grid, not every period: the trains behind it and the sources bring its records up to now when they need.
+        double quiet = shortOfNeed && !authority.endsAtFixedPlace() && !gateOrFast
+                ? Math.floor(running.planHoldsWithoutLookUntilS() / period) * period : Double.NaN;
+        boolean isQuiet = quiet > now + period;
+        boolean every = shortOfNeed && (!authority.endsAtFixedPlace() || gateOrFast) && !isQuiet;
         setPeriodic(every);
-        setWaitingForRelease(waitingForRoute && !every);
-        double t = every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY
+        setWaitingForRelease(waitingForRoute && !every && !isQuiet);
+        double t = isQuiet ? quiet
+                : every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY
                 // The request is made once the horizon lies more than EPS_M beyond the authority's end.
                 : running.timeAtHead(authorityM - running.approachDistanceM() + 2 * MovementAuthority.EPS_M);
         if (t <= now && authority.lastAskedS() == now) {

@@ -37,6 +37,14 @@ public interface RunningTrain {
      */
     double timeAtHead(double routeDistanceM);
 
+    /**
+     * Until when the train's present plan needs no look at its authority (its run to then does not depend on more of
+     * it: a follower's run well clear of the train ahead, planned again at its end), s; now if it needs one.
+     *
+     * @return the time, s
+     */
+    double planHoldsWithoutLookUntilS();
+
     /** @return the route distance up to which the train needs track: where its move stops it, or its route's end, m */
     double neededUpToM();
 

@@ -44,7 +44,7 @@ public final class DynamicsEngine {
     private Driver driver;
     /** The driver that follows the closed forms itself (chains of parts), for hosts that run them. */
     private Driver chainDriver;
-    /** The state a trial drive runs from ({@link #freeOfLeadCurve}). */
+    /** The state a trial drive runs from ({@link #trialDrive}). */
     private final double[] probe = new double[MotionIntegrator.STATE_SIZE];
     /** The trains of the calculation under way, copied so that a train leaving in its callback skips nobody. */
     private HostedTrain[] scan = new HostedTrain[16];
@@ -432,42 +432,93 @@ public final class DynamicsEngine {
     }
 
     /**
-     * Whether a follower behind the moving rear, planned a period at a time, would run its whole first piece clear of
+     * How long a follower behind the moving rear, planned a period at a time, may run its whole first piece clear of
      * the curve of its lead ({@link Course#clearOfLeadCurve}): the piece, planned in closed form against the rear as it
      * is now, accelerates or cruises, its speed never falling, and its end is clear (so is every state before it:
-     * speed and place only grow, and the rear only runs on). First a bound at the speed it may reach, so that a
-     * follower on or near the curve costs no trial drive. The course is left with its lead set if not.
+     * speed and place only grow, and the rear only runs on). A cruise at a held speed that would come near the curve
+     * is run to a little short of where it would (at least two periods). First a bound at the speed it may reach, so
+     * that a follower on or near the curve costs no trial drive. The course is left with its lead set if not free.
      *
      * @param leadS the lead of a period's plan, s
+     * @return how long the whole piece may run, s ({@link PeriodPlanner#WHOLE_PIECE_CAP_S} for its natural end), or
+     *     NaN if the follower is not free
      */
-    private boolean freeOfLeadCurve(HostedTrain st, Course c, double s0, double v0, double leadS) {
+    private double freeOfLeadCurveS(HostedTrain st, Course c, double s0, double v0, double leadS) {
         double cap = Math.max(v0, Math.min(st.requiredMps, st.train.trainCharacteristics().maxSpeedMps()));
         if (!c.clearOfLeadCurve(s0, cap, leadS)) {
-            return false;
+            return Double.NaN;
         }
         int commitment = c.commitment();
-        // Without the lead the driver follows the closed forms; the check below stands for the lead.
+        // Without the lead the driver follows the closed forms; the checks below stand for the lead.
         c.setMovingLeadS(Double.NaN);
+        double runS = trialDrive(st, c, s0, v0, PeriodPlanner.WHOLE_PIECE_CAP_S, leadS);
+        if (Double.isInfinite(runS) && probe[MotionIntegrator.SPEED] == v0 && v0 > 0.0) {
+            // A cruise at its speed that comes near the curve: to a little short of where it would, if far enough.
+            double lo = s0;
+            double hi = probe[MotionIntegrator.POSITION];
+            for (int k = 0; k < 60 && hi - lo > 1e-3; k++) {
+                double mid = 0.5 * (lo + hi);
+                if (c.clearOfLeadCurve(mid, v0, leadS)) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            double bounded = Math.floor((lo - s0) / v0 / periodS) * periodS;
+            double run = bounded >= 2.0 * periodS ? trialDrive(st, c, s0, v0, bounded, leadS) : Double.NaN;
+            runS = Double.isNaN(run) || Double.isInfinite(run) ? Double.NaN : bounded;
+        } else if (!Double.isNaN(runS) && !Double.isInfinite(runS)) {
+            runS = PeriodPlanner.WHOLE_PIECE_CAP_S;
+        }
+        c.restoreCommitment(commitment);
+        if (Double.isNaN(runS) || Double.isInfinite(runS)) {
+            c.setMovingLeadS(leadS);
+            return Double.NaN;
+        }
+        return runS;
+    }
+
+    /**
+     * Drives a trial first piece from a state into {@link #probe}, as the planner drives a whole first piece.
+     *
+     * @return the piece's length, s, if it accelerates or cruises with a speed that never falls (each part starts at
+     *     an acceleration of at least zero and keeps its sign) and ends clear of the curve of the lead; +∞ if it does
+     *     so but ends near the curve; NaN otherwise
+     */
+    private double trialDrive(HostedTrain st, Course c, double s0, double v0, double maxS, double leadS) {
         probe[MotionIntegrator.POSITION] = s0;
         probe[MotionIntegrator.SPEED] = v0;
         probe[MotionIntegrator.WORK] = 0.0;
-        // As the planner drives a whole first piece (PeriodPlanner#plan).
-        Piece p = chainDriver().drive(c, probe, st.requiredMps, PeriodPlanner.WHOLE_PIECE_CAP_S,
-                PeriodPlanner.WHOLE_PIECE_CAP_S);
-        c.restoreCommitment(commitment);
+        Piece p = chainDriver().drive(c, probe, st.requiredMps, maxS, PeriodPlanner.WHOLE_PIECE_CAP_S);
         int n = p.closedFormParts();
-        boolean free = (p.mode() == DrivingMode.ACCELERATING || p.mode() == DrivingMode.CRUISING)
+        boolean rises = (p.mode() == DrivingMode.ACCELERATING || p.mode() == DrivingMode.CRUISING)
                 && p.durationS() > 0.0 && n > 0;
-        // Speed that never falls (each part starts at an acceleration of at least zero and keeps its sign): then the
-        // margin to the curve only shrinks along the piece, and the end being clear is enough.
-        for (int i = 0; free && i < n; i++) {
-            free = p.closedFormPart(i).accelerationAtMps2(0.0) >= 0.0;
+        for (int i = 0; rises && i < n; i++) {
+            rises = p.closedFormPart(i).accelerationAtMps2(0.0) >= 0.0;
         }
-        free = free && c.clearOfLeadCurve(probe[MotionIntegrator.POSITION], probe[MotionIntegrator.SPEED], leadS);
-        if (!free) {
-            c.setMovingLeadS(leadS);
+        if (!rises) {
+            return Double.NaN;
         }
-        return free;
+        return c.clearOfLeadCurve(probe[MotionIntegrator.POSITION], probe[MotionIntegrator.SPEED], leadS)
+                ? p.durationS() : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * Until when a train's plan needs no look at its movement authority: to the end of a follower's whole piece run
+     * clear of the curve of its lead ({@link #freeOfLeadCurveS}), planned again at its end, while nothing it was planned
+     * from has changed; otherwise now (a follower planned a period at a time is planned again at the next look).
+     *
+     * @param st a registered train
+     * @param timeS model time now, s
+     * @return the time, s
+     */
+    public double holdsWithoutLookUntilS(HostedTrain st, double timeS) {
+        if (!st.pieceFreeOfLead || !(st.pieceUntilS > timeS + 1e-9) || st.train.wayRoute() != st.pieceRoute
+                || st.requiredMps != st.pieceRequiredMps || features.version() != st.pieceVersion
+                || st.train.trainCharacteristics() != st.pieceCharacteristics || st.handedOver) {
+            return timeS;
+        }
+        return st.pieceUntilS;
     }
 
     /** Whether the follower's release rule is on: closed form, and a margin set. */
@@ -579,12 +630,18 @@ public final class DynamicsEngine {
         // a period, each ending at the braking point for the rear as it was).
         boolean exact = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
         boolean whole = exact && !(kind == Course.StopKind.MOVING && periodKnown);
-        if (exact && perPeriodFollower
-                && freeOfLeadCurve(st, c, s0, v0, Math.min(periodS, CruiseHold.MAX_FOLLOWING_LEAD_S))) {
+        boolean freeOfLead = false;
+        double freeS = exact && perPeriodFollower
+                ? freeOfLeadCurveS(st, c, s0, v0, Math.min(periodS, CruiseHold.MAX_FOLLOWING_LEAD_S)) : Double.NaN;
+        if (!Double.isNaN(freeS)) {
             // Without a calculation, a follower whose run stays clear of the curve of its lead (it accelerates or
             // cruises well behind the rear ahead) runs its whole piece: each period's plan would have given the same.
             whole = true;
             periodKnown = false;
+            freeOfLead = true;
+            if (freeS < PeriodPlanner.WHOLE_PIECE_CAP_S) {
+                planner.boundNextWholePiece(freeS);
+            }
         }
         Driver d = whole ? chainDriver() : driver();
         PeriodPlan p = planner.plan(st, c, d, s0, v0, horizonS,
@@ -595,8 +652,14 @@ public final class DynamicsEngine {
         st.positionAtCalculation = s0;
         st.speedAtCalculation = v0;
         st.pieceUntilS = Double.NaN;
+        st.pieceFreeOfLead = false;
         if (whole && commands.issueWholePiece(st, p, c)) {
             st.pieceUntilS = time + p.firstS;
+            if (freeOfLead && !p.willReplan) {
+                // A cruise ends where it would come near the curve of its lead: planned again there, no look waited for.
+                p.willReplan = st.commands.replan(st, p.firstS);
+            }
+            st.pieceFreeOfLead = freeOfLead && p.willReplan;
             st.pieceMode = p.firstMode;
             st.pieceRoute = route;
             st.pieceFromM = d0;

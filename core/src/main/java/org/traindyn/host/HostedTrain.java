@@ -57,6 +57,11 @@ public final class HostedTrain {
     double pieceRequiredMps;
     long pieceVersion;
     TrainModel pieceCharacteristics;
+    /**
+     * True if that piece is a follower's run clear of the curve of its lead, planned again at its end: it needs
+     * nothing of the authority until then (see DynamicsEngine#holdsWithoutLookUntilS).
+     */
+    boolean pieceFreeOfLead;
 
     // The cruise it holds (see CruiseHold).
     /** True while the train holds its speed on a cruise that nothing can end before {@link #holdUntilS}. */

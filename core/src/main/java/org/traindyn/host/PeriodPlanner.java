@@ -22,6 +22,8 @@ final class PeriodPlanner {
 
     /** The longest whole first piece, s: a piece of constant forces is shorter; a cruise with nothing ahead is cut. */
     static final double WHOLE_PIECE_CAP_S = 3600.0;
+    /** The longest whole first piece of the next plan, s: {@link #WHOLE_PIECE_CAP_S} unless the engine bounds it. */
+    private double wholeCapS = WHOLE_PIECE_CAP_S;
 
     private final double[] y = new double[MotionIntegrator.STATE_SIZE];
     private final PeriodPlan plan = new PeriodPlan();
@@ -62,7 +64,8 @@ final class PeriodPlanner {
         int idle = 0;
         for (int guard = 0; tau < horizonS - 1e-12 && guard < MAX_PIECES_PER_PLAN; guard++) {
             double allowed = !Double.isNaN(p.firstS) ? horizonS - tau
-                    : wholeFirstPiece ? Math.max(horizonS, WHOLE_PIECE_CAP_S) : Math.min(horizonS, maxStepS) - tau;
+                    : wholeFirstPiece ? (wholeCapS < WHOLE_PIECE_CAP_S ? wholeCapS : Math.max(horizonS, WHOLE_PIECE_CAP_S))
+                    : Math.min(horizonS, maxStepS) - tau;
             Piece piece = d.drive(c, y, st.requiredMps, allowed, maxStepS);
             if (piece.ending() == Piece.Ending.STALL || piece.ending() == Piece.Ending.LIMIT_NOT_HELD) {
                 throw cannotObey(st.train, c, piece, timeS + tau, onRoute);
@@ -101,7 +104,18 @@ final class PeriodPlanner {
         }
         p.endM = y[MotionIntegrator.POSITION];
         p.endSpeedMps = y[MotionIntegrator.SPEED];
+        wholeCapS = WHOLE_PIECE_CAP_S;
         return p;
+    }
+
+    /**
+     * Bounds the whole first piece of the next plan only (a cruise of a follower, to where it would come near the
+     * curve of its lead).
+     *
+     * @param capS the longest it may run, s, &gt; 0
+     */
+    void boundNextWholePiece(double capS) {
+        wholeCapS = capS;
     }
 
     /** The piece's closed-form parts as a chain, or null if it has none (the driver's piece is reused: copied). */

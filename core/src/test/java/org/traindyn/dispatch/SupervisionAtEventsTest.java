@@ -219,25 +219,30 @@ class SupervisionAtEventsTest {
         sim.schedule(2.5, () -> TrainDynamics.getInstance().accelerate(trains[1], 30.0));
         sim.runUntil(300.0);
         return new double[] {trains[1].getRouteDistance(),
-            sim.attachment(TrainDynamics.class, TrainDynamics::new).plans()};
+            sim.attachment(TrainDynamics.class, TrainDynamics::new).plans(), model.dispatcher().authorityLooks()};
     }
 
     /**
      * A follower well behind the rear ahead (its authority ends at the reservation of the train ahead, its braking
      * curve far short of it) accelerates as it would alone: event-driven it runs its whole piece to its speed, planned
-     * once, where the paper's way plans it every second and each plan gives the same. Its head after 300 s is the
-     * same to a micrometre (closed form either way; they agree to the printed micrometre), for a seventh of the plans
-     * (7 against 53; 53 event-driven too when each period was planned).
+     * once, then cruises in pieces that end where it would come near the curve of its lead (65 s each here), and is
+     * looked at once in each, where the paper's way plans it every second while it accelerates and looks at its
+     * authority every second. Its head after 300 s is the same to a micrometre (closed form either way; they agree
+     * to the printed micrometre), for a fifth of the plans (10 against 53; 53 event-driven too when each period was
+     * planned) and a quarter of the looks (235 against 907, the leader's included; 811 when the follower was looked
+     * at every second).
      */
     @Test
     void aFollowerWellBehindTheRearAheadRunsItsWholePieceEventDriven() {
         double[] paper = followerWellBehind(false);
         double[] events = followerWellBehind(true);
         System.out.printf(Locale.ROOT, "follower well behind the rear ahead: head after 300 s %.6f m event-driven,"
-                + " %.6f m calculated every second; %.0f plans against %.0f%n", events[0], paper[0], events[1],
-                paper[1]);
+                + " %.6f m calculated every second; %.0f plans against %.0f, %.0f looks at authority against %.0f%n",
+                events[0], paper[0], events[1], paper[1], events[2], paper[2]);
         assertEquals(paper[0], events[0], 1e-6, "the follower's head after 300 s, m");
-        assertTrue(events[1] < 0.2 * paper[1], events[1] + " plans event-driven, " + paper[1] + " every second");
+        assertTrue(events[1] < 0.25 * paper[1], events[1] + " plans event-driven, " + paper[1] + " every second");
+        assertTrue(events[2] < 0.3 * paper[2], events[2] + " looks at authority event-driven, " + paper[2]
+                + " every second");
     }
 
     /**
