@@ -247,7 +247,9 @@ public class DynTrain extends Train implements TrainHost {
     @Override
     double planHoldsWithoutLookUntilS() {
         double now = getModel().simulation().time();
-        return dynamics().holdsWithoutLookUntilS(this, now);
+        // Asked at every look at a follower's authority: most run no such piece, known from the state kept here.
+        HostedTrain st = dynamicsState;
+        return st == null || !st.runsFreeOfLead() ? now : dynamics().holdsWithoutLookUntilS(this, now);
     }
 
     @Override

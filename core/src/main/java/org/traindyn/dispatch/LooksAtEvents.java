@@ -52,15 +52,15 @@ final class LooksAtEvents {
         double authorityM = authority.distanceM();
         boolean waitingForRoute = authority.isWaitingForRoute();
         boolean shortOfNeed = authorityM < running.neededUpToM() - MovementAuthority.EPS_M;
-        boolean gateOrFast = authority.isRefusedByGate() || running.speedAt(now) > running.cruiseSpeedMps();
-        double period = dispatcher.atEvents().watchPeriodS();
+        boolean fixed = authority.endsAtFixedPlace();
+        boolean every = shortOfNeed && (!fixed || authority.isRefusedByGate()
+                || running.speedAt(now) > running.cruiseSpeedMps());
         // Behind the moving reservation of the train ahead, a train whose plan needs nothing more of its authority for
         // a while (a run well clear of the train ahead) is looked at once more before that run ends, on the watch's
         // grid, not every period: the trains behind it and the sources bring its records up to now when they need.
-        double quiet = shortOfNeed && !authority.endsAtFixedPlace() && !gateOrFast
-                ? Math.floor(running.planHoldsWithoutLookUntilS() / period) * period : Double.NaN;
-        boolean isQuiet = quiet > now + period;
-        boolean every = shortOfNeed && (!authority.endsAtFixedPlace() || gateOrFast) && !isQuiet;
+        double quiet = every && !fixed ? quietUntilS(running, dispatcher, now) : Double.NaN;
+        boolean isQuiet = !Double.isNaN(quiet);
+        every = every && !isQuiet;
         setPeriodic(every);
         setWaitingForRelease(waitingForRoute && !every && !isQuiet);
         double t = isQuiet ? quiet
@@ -82,6 +82,22 @@ final class LooksAtEvents {
         } else {
             supervision.cancel();
         }
+    }
+
+    /**
+     * When a train behind a moving reservation whose plan needs no look for a while is next looked at: on the watch's
+     * grid before its plan needs one, if that is more than a period away.
+     *
+     * @return the time, s, or NaN if it is looked at every period
+     */
+    private double quietUntilS(RunningTrain running, Dispatcher dispatcher, double now) {
+        double until = running.planHoldsWithoutLookUntilS();
+        double period = dispatcher.atEvents().watchPeriodS();
+        if (!(until > now + period) || authority.isRefusedByGate() || running.speedAt(now) > running.cruiseSpeedMps()) {
+            return Double.NaN;
+        }
+        double t = Math.floor(until / period) * period;
+        return t > now + period ? t : Double.NaN;
     }
 
     /** The train left the network, or is not on it: no look, in no list. */

@@ -99,6 +99,16 @@ public final class HostedTrain {
     }
 
     /**
+     * Whether the train runs a follower's whole piece clear of the curve of its lead, planned again at its end: only
+     * then may its plan need no look at its authority for a while ({@link DynamicsEngine#holdsWithoutLookUntilS}).
+     *
+     * @return true if so
+     */
+    public boolean runsFreeOfLead() {
+        return pieceFreeOfLead;
+    }
+
+    /**
      * @param engine an engine
      * @return true if that engine moves this train (and it is still registered there)
      */
