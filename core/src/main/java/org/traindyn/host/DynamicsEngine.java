@@ -386,9 +386,7 @@ public final class DynamicsEngine {
             return false;
         }
         TrainHost train = st.train;
-        if (train.wayRoute() != st.pieceRoute || st.requiredMps != st.pieceRequiredMps
-                || features.version() != st.pieceVersion || train.trainCharacteristics() != st.pieceCharacteristics
-                || st.handedOver) {
+        if (!plannedFromAsNow(st)) {
             st.pieceUntilS = Double.NaN;
             return false;
         }
@@ -419,6 +417,17 @@ public final class DynamicsEngine {
         st.positionAtCalculation = s;
         st.speedAtCalculation = train.speedMps();
         return true;
+    }
+
+    /**
+     * Whether what a train's closed-form piece was planned from is still so: its route, required speed, the track
+     * features, its characteristics, and no braking of its own to its target.
+     */
+    private boolean plannedFromAsNow(HostedTrain st) {
+        TrainHost train = st.train;
+        return train.wayRoute() == st.pieceRoute && st.requiredMps == st.pieceRequiredMps
+                && features.version() == st.pieceVersion && train.trainCharacteristics() == st.pieceCharacteristics
+                && !st.handedOver;
     }
 
     /**
@@ -464,9 +473,9 @@ public final class DynamicsEngine {
                     hi = mid;
                 }
             }
+            // The cruise cut there is the same cruise, its end short of lo: clear, as every place before it.
             double bounded = Math.floor((lo - s0) / v0 / periodS) * periodS;
-            double run = bounded >= 2.0 * periodS ? trialDrive(st, c, s0, v0, bounded, leadS) : Double.NaN;
-            runS = Double.isNaN(run) || Double.isInfinite(run) ? Double.NaN : bounded;
+            runS = bounded >= 2.0 * periodS ? bounded : Double.NaN;
         } else if (!Double.isNaN(runS) && !Double.isInfinite(runS)) {
             runS = PeriodPlanner.WHOLE_PIECE_CAP_S;
         }
@@ -513,12 +522,7 @@ public final class DynamicsEngine {
      * @return the time, s
      */
     public double holdsWithoutLookUntilS(HostedTrain st, double timeS) {
-        if (!st.pieceFreeOfLead || !(st.pieceUntilS > timeS + 1e-9) || st.train.wayRoute() != st.pieceRoute
-                || st.requiredMps != st.pieceRequiredMps || features.version() != st.pieceVersion
-                || st.train.trainCharacteristics() != st.pieceCharacteristics || st.handedOver) {
-            return timeS;
-        }
-        return st.pieceUntilS;
+        return st.pieceFreeOfLead && st.pieceUntilS > timeS + 1e-9 && plannedFromAsNow(st) ? st.pieceUntilS : timeS;
     }
 
     /** Whether the follower's release rule is on: closed form, and a margin set. */
