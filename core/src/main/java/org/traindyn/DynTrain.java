@@ -5,7 +5,7 @@ import java.util.Objects;
 import org.traindyn.host.HostCapabilities;
 import org.traindyn.host.HostedTrain;
 import org.traindyn.host.TrainHost;
-import org.traindyn.kernel.TimeoutEvent;
+import org.traindyn.kernel.Event;
 import org.traindyn.network.TrackRoute;
 import org.traindyn.physics.motion.MotionChain;
 import org.traindyn.physics.motion.MotionPiece;
@@ -24,7 +24,7 @@ public class DynTrain extends Train implements TrainHost {
 
     private TrainCharacteristics characteristics;
     /** The re-plan the dynamics asked for: one event, scheduled again for each request. */
-    private final TimeoutEvent recalculation;
+    private final Event recalculation;
     /** Its state in the dynamics that moves it while registered there (see {@link TrainDynamics}), else null. */
     HostedTrain dynamicsState;
 
@@ -38,7 +38,13 @@ public class DynTrain extends Train implements TrainHost {
     public DynTrain(RailModel model, String name, TrainCharacteristics characteristics) {
         super(model, name, Objects.requireNonNull(characteristics, "characteristics").lengthM());
         this.characteristics = characteristics;
-        this.recalculation = new TimeoutEvent(model.simulation(), this::recalculateNow);
+        // A subclass, not a lambda: one object less a train.
+        this.recalculation = new Event(model.simulation()) {
+            @Override
+            protected void actions() {
+                recalculateNow();
+            }
+        };
     }
 
     /** @return the characteristics the dynamics moves the train with */

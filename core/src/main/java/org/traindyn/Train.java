@@ -7,7 +7,7 @@ import java.util.Objects;
 import org.traindyn.dispatch.DispatchedTrain;
 import org.traindyn.dispatch.MovementAuthority;
 import org.traindyn.dispatch.RunningTrain;
-import org.traindyn.kernel.TimeoutEvent;
+import org.traindyn.kernel.Event;
 import org.traindyn.network.Direction;
 import org.traindyn.network.RailwayNetwork;
 import org.traindyn.network.RailwaySwitch;
@@ -60,7 +60,7 @@ public class Train implements DispatchedTrain {
     Runnable onArrival;
     /** Planned at constant rates, or by the dynamics (see {@link #drivenByDynamics(boolean)}). */
     private MotionPlanning planning = new MotionPlanning.ConstantRates();
-    private final TimeoutEvent milestone;
+    private final Event milestone;
     /** How far along its route the track is reserved for it, and the release of what lies behind its rear. */
     private final MovementAuthority authority;
 
@@ -75,7 +75,13 @@ public class Train implements DispatchedTrain {
         this.model = Objects.requireNonNull(model, "model");
         this.name = Objects.requireNonNull(name, "name");
         this.lengthM = positive("length (m)", lengthM);
-        this.milestone = new TimeoutEvent(model.simulation(), this::milestoneReached);
+        // A subclass, not a lambda: one object less a train.
+        this.milestone = new Event(model.simulation()) {
+            @Override
+            protected void actions() {
+                milestoneReached();
+            }
+        };
         this.authority = new MovementAuthority(model.dispatcher(), this, new Running());
     }
 

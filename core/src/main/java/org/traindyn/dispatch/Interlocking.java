@@ -58,7 +58,7 @@ public final class Interlocking {
     /** What one owner holds, and what its last refused request was refused for. */
     private static final class Holder {
         final DispatchedTrain owner;
-        final List<Piece> pieces = new ArrayList<>();
+        final List<Piece> pieces = new ArrayList<>(2);
         final List<Lock> locks = new ArrayList<>();
         /**
          * The owners in the way of the last refused request after the first ({@link #refusedBy}), made when a

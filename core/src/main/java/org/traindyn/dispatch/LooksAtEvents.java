@@ -1,6 +1,6 @@
 package org.traindyn.dispatch;
 
-import org.traindyn.kernel.TimeoutEvent;
+import org.traindyn.kernel.Event;
 
 /**
  * A train's part in the supervision at events ({@link Dispatcher#superviseAtEvents(double)}): when it is next looked
@@ -12,7 +12,7 @@ final class LooksAtEvents {
 
     private final MovementAuthority authority;
     /** When the train next asks for authority. */
-    private final TimeoutEvent supervision;
+    private final Event supervision;
     /** True while the train asks to be looked at every period. */
     private boolean periodic;
     /** True while it waits for track a reservation holds and asks again at releases. */
@@ -26,7 +26,13 @@ final class LooksAtEvents {
     /** @param authority the train's movement authority */
     LooksAtEvents(MovementAuthority authority) {
         this.authority = authority;
-        this.supervision = new TimeoutEvent(authority.dispatcher().simulation(), authority::superviseAtEvent);
+        // A subclass, not a lambda: one object less a train.
+        this.supervision = new Event(authority.dispatcher().simulation()) {
+            @Override
+            protected void actions() {
+                LooksAtEvents.this.authority.superviseAtEvent();
+            }
+        };
     }
 
     /** @return the train's movement authority */

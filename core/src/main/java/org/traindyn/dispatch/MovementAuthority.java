@@ -1,6 +1,6 @@
 package org.traindyn.dispatch;
 
-import org.traindyn.kernel.TimeoutEvent;
+import org.traindyn.kernel.Event;
 import org.traindyn.network.TrackRoute;
 
 /**
@@ -20,7 +20,7 @@ public final class MovementAuthority {
     /** The occupancy's and the interlocking's records of the train, at hand without a lookup. */
     final RecordSlots records = new RecordSlots();
     /** When the rear passes the next place where a reservation behind it can be released. */
-    private final TimeoutEvent release;
+    private final Event release;
 
     /** Route distance up to which the track is reserved for the train, m. */
     private double authorityM;
@@ -58,7 +58,13 @@ public final class MovementAuthority {
         this.dispatcher = dispatcher;
         this.train = train;
         this.running = running;
-        this.release = new TimeoutEvent(dispatcher.simulation(), this::rearPassedReleasePoint);
+        // A subclass, not a lambda: one object less a train.
+        this.release = new Event(dispatcher.simulation()) {
+            @Override
+            protected void actions() {
+                rearPassedReleasePoint();
+            }
+        };
     }
 
     // ---------------------------------------------------------------- entering, moves, leaving

@@ -142,8 +142,8 @@ public final class Course {
     private final double uniformTrackPermille;
     private final boolean uniform;
     private final double constantDecelerationMps2;
-    /** Speeds of the tractive-effort table, where its slope changes, m/s (none for a smooth effort). */
-    private final double[] effortCornersMps;
+    /** The tractive-effort table, whose speeds are where its slope changes (null for a smooth effort). */
+    private final TabulatedTractiveEffort effortTable;
 
     private int breakpointCursor;
     private int limitCursor;
@@ -180,8 +180,8 @@ public final class Course {
         this.constantDecelerationMps2 = braking instanceof ConstantDecelerationBraking
                 ? ((ConstantDecelerationBraking) braking).decelerationMps2() : Double.NaN;
         this.capMps = CURVE_CAP_FACTOR * limits.maxLimitMps();
-        this.effortCornersMps = train.tractiveEffort() instanceof TabulatedTractiveEffort
-                ? ((TabulatedTractiveEffort) train.tractiveEffort()).speedsMps() : new double[0];
+        this.effortTable = train.tractiveEffort() instanceof TabulatedTractiveEffort
+                ? (TabulatedTractiveEffort) train.tractiveEffort() : null;
         // Every change of the track and every event (a limit's start, the end, a stop, a point of interest), merged
         // in one pass from the two sorted lists, each breakpoint flagged where only the track changes.
         double[] track = sortedDistinct(trackBreakpoints, trackBreakpoints.length);
@@ -850,16 +850,12 @@ public final class Course {
 
     /** The highest speed of the tractive-effort table below a speed, m/s (−∞ if none). */
     double effortCornerBelow(double speedMps) {
-        int i = Arrays.binarySearch(effortCornersMps, speedMps);
-        i = i >= 0 ? i - 1 : -i - 2;
-        return i >= 0 ? effortCornersMps[i] : Double.NEGATIVE_INFINITY;
+        return effortTable == null ? Double.NEGATIVE_INFINITY : effortTable.tableSpeedBelowMps(speedMps);
     }
 
     /** The lowest speed of the tractive-effort table above a speed, m/s (+∞ if none). */
     double effortCornerAbove(double speedMps) {
-        int i = Arrays.binarySearch(effortCornersMps, speedMps);
-        i = i >= 0 ? i + 1 : -i - 1;
-        return i < effortCornersMps.length ? effortCornersMps[i] : Double.POSITIVE_INFINITY;
+        return effortTable == null ? Double.POSITIVE_INFINITY : effortTable.tableSpeedAboveMps(speedMps);
     }
 
     /** Moves the envelope of the lower limits to a position; call before {@link #envelopeAt} in a step. */

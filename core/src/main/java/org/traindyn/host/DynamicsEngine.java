@@ -391,7 +391,7 @@ public final class DynamicsEngine {
             return false;
         }
         double s = train.wayDistanceM();
-        double travelled = s - st.pieceFromM;
+        double travelled = s - st.plannedFromM;
         if (!(travelled >= 0.0)) {
             st.pieceUntilS = Double.NaN;
             return false;
@@ -399,17 +399,17 @@ public final class DynamicsEngine {
         double toStop = train.stopDistanceM();
         double toTarget = train.stopTargetDistanceM();
         double slack = 1e-9 * Math.max(1.0, Math.abs(s));
-        double stopChange = toStop + travelled - st.pieceStopM;
-        double targetChange = toTarget + travelled - st.pieceTargetM;
-        boolean nearer = !(stopChange >= -slack || toStop == st.pieceStopM)
-                || !(targetChange >= -slack || toTarget == st.pieceTargetM);
-        boolean moved = !(Math.abs(stopChange) <= slack || toStop == st.pieceStopM)
-                || !(Math.abs(targetChange) <= slack || toTarget == st.pieceTargetM);
+        double stopChange = toStop + travelled - st.plannedToStopM;
+        double targetChange = toTarget + travelled - st.plannedToTargetM;
+        boolean nearer = !(stopChange >= -slack || toStop == st.plannedToStopM)
+                || !(targetChange >= -slack || toTarget == st.plannedToTargetM);
+        boolean moved = !(Math.abs(stopChange) <= slack || toStop == st.plannedToStopM)
+                || !(Math.abs(targetChange) <= slack || toTarget == st.plannedToTargetM);
         // A train standing is held until its stop point or target moves at all (its authority grows, its dwell ends).
         boolean changed = st.pieceMode == DrivingMode.BRAKING
                 ? moved && (nearer || !keepsBrakingAsFollower(st, toStop, train.speedMps()))
                 : st.pieceMode == DrivingMode.STOPPED ? moved : nearer;
-        if (changed || (toStop < toTarget - 1e-6) != (st.pieceStopM < st.pieceTargetM - 1e-6)) {
+        if (changed || (toStop < toTarget - 1e-6) != (st.plannedToStopM < st.plannedToTargetM - 1e-6)) {
             st.pieceUntilS = Double.NaN;
             return false;
         }
@@ -425,8 +425,8 @@ public final class DynamicsEngine {
      */
     private boolean plannedFromAsNow(HostedTrain st) {
         TrainHost train = st.train;
-        return train.wayRoute() == st.pieceRoute && st.requiredMps == st.pieceRequiredMps
-                && features.version() == st.pieceVersion && train.trainCharacteristics() == st.pieceCharacteristics
+        return train.wayRoute() == st.plannedRoute && st.requiredMps == st.plannedRequiredMps
+                && features.version() == st.plannedVersion && train.trainCharacteristics() == st.plannedCharacteristics
                 && !st.handedOver;
     }
 
@@ -540,7 +540,7 @@ public final class DynamicsEngine {
      * @param speedMps the train's speed now, m/s
      */
     private boolean keepsBrakingAsFollower(HostedTrain st, double toStop, double speedMps) {
-        if (!followerRuleOn() || !(st.pieceStopM < st.pieceTargetM - 1e-6) || st.course == null) {
+        if (!followerRuleOn() || !(st.plannedToStopM < st.plannedToTargetM - 1e-6) || st.course == null) {
             return false;
         }
         double b = st.course.stopDecelerationMps2();
@@ -610,6 +610,7 @@ public final class DynamicsEngine {
         st.plannedVersion = features.version();
         st.plannedToStopM = toStop;
         st.plannedToTargetM = toTarget;
+        st.plannedCharacteristics = tc;
         HostCommands commands = st.commands;
         boolean coarse = commands.coarse();
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
@@ -665,13 +666,6 @@ public final class DynamicsEngine {
             }
             st.pieceFreeOfLead = freeOfLead && p.willReplan;
             st.pieceMode = p.firstMode;
-            st.pieceRoute = route;
-            st.pieceFromM = d0;
-            st.pieceStopM = toStop;
-            st.pieceTargetM = toTarget;
-            st.pieceRequiredMps = st.requiredMps;
-            st.pieceVersion = features.version();
-            st.pieceCharacteristics = tc;
             return;
         }
         if (commands.issue(st, p, c, stopM, toStop, toTarget, brakingForStopAtStart, periodKnown)) {

@@ -45,18 +45,12 @@ public final class HostedTrain {
     TrainModel lawsOf;
 
     // The closed-form piece it was last given to run to its end (see DynamicsEngine#pieceHolds).
-    /** Set by the commands when the host was given a closed-form piece to run to its natural end. */
-    boolean pieceGiven;
-    /** When that piece ends, s (NaN: none), and what it was planned from. */
+    /**
+     * When that piece ends, s (NaN: none), and its first mode. It was given by the last plan, so what it was planned
+     * from is what that plan was ({@code planned...} below).
+     */
     double pieceUntilS = Double.NaN;
     DrivingMode pieceMode;
-    Object pieceRoute;
-    double pieceFromM;
-    double pieceStopM;
-    double pieceTargetM;
-    double pieceRequiredMps;
-    long pieceVersion;
-    TrainModel pieceCharacteristics;
     /**
      * True if that piece is a follower's run clear of the curve of its lead, planned again at its end: it needs
      * nothing of the authority until then (see DynamicsEngine#holdsWithoutLookUntilS).
@@ -89,6 +83,7 @@ public final class HostedTrain {
     long plannedVersion;
     double plannedToStopM;
     double plannedToTargetM;
+    TrainModel plannedCharacteristics;
 
     HostedTrain(TrainHost train, DynamicsEngine dynamics) {
         this.train = train;

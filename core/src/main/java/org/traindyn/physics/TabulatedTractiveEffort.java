@@ -132,6 +132,26 @@ public final class TabulatedTractiveEffort implements TractiveEffort {
         return k >= 0 ? Math.min(k, last - 1) : -k - 2;
     }
 
+    /**
+     * @param speedMps a speed, m/s
+     * @return the highest speed of the table below it, m/s (−∞ if none)
+     */
+    public double tableSpeedBelowMps(double speedMps) {
+        int i = Arrays.binarySearch(speedsMps, speedMps);
+        i = i >= 0 ? i - 1 : -i - 2;
+        return i >= 0 ? speedsMps[i] : Double.NEGATIVE_INFINITY;
+    }
+
+    /**
+     * @param speedMps a speed, m/s
+     * @return the lowest speed of the table above it, m/s (+∞ if none)
+     */
+    public double tableSpeedAboveMps(double speedMps) {
+        int i = Arrays.binarySearch(speedsMps, speedMps);
+        i = i >= 0 ? i + 1 : -i - 1;
+        return i < speedsMps.length ? speedsMps[i] : Double.POSITIVE_INFINITY;
+    }
+
     /** @return the table's speeds, m/s (a copy) */
     public double[] speedsMps() {
         return speedsMps.clone();

@@ -26,6 +26,9 @@ public final class TrackProfile {
     /** Integral of each part from x[0] to x[i], N/kN·m: [part][breakpoint]. */
     private final double[][] cumulative;
 
+    /** The level profile: immutable, so every train on level track shares it. */
+    private static final TrackProfile LEVEL = new TrackProfile(new double[0], new double[3][0]);
+
     private TrackProfile(double[] x, double[][] part) {
         this.x = x;
         this.part = part;
@@ -42,7 +45,7 @@ public final class TrackProfile {
 
     /** @return a profile with no gradient, curve or tunnel anywhere */
     public static TrackProfile level() {
-        return new TrackProfile(new double[0], new double[3][0]);
+        return LEVEL;
     }
 
     /**
@@ -263,6 +266,9 @@ public final class TrackProfile {
 
         /** @return the immutable profile */
         public TrackProfile build() {
+            if (stretches.isEmpty()) {
+                return LEVEL;
+            }
             double[] all = new double[2 * stretches.size()];
             int k = 0;
             for (double[] s : stretches) {

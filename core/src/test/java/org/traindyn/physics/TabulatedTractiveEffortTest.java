@@ -69,4 +69,18 @@ class TabulatedTractiveEffortTest {
         assertEquals(100_000.0, kmh.maxForceN(30.0), 0.0);
         assertEquals(300_000.0, kmh.maxForceN(-1.0), 0.0);
     }
+
+    @Test
+    void theTableSpeedsAroundASpeedAreTheNeighbouringCornersOfTheTable() {
+        TabulatedTractiveEffort table = TabulatedTractiveEffort.ofMpsNewtons(new double[] {0.0, 2.5, 10.0, 44.4},
+                new double[] {300_000, 300_000, 200_000, 40_000});
+        assertEquals(2.5, table.tableSpeedBelowMps(10.0), 0.0);
+        assertEquals(44.4, table.tableSpeedAboveMps(10.0), 0.0);
+        assertEquals(10.0, table.tableSpeedBelowMps(Math.nextUp(10.0)), 0.0);
+        assertEquals(10.0, table.tableSpeedAboveMps(Math.nextDown(10.0)), 0.0);
+        assertEquals(Double.NEGATIVE_INFINITY, table.tableSpeedBelowMps(0.0), 0.0);
+        assertEquals(0.0, table.tableSpeedBelowMps(1.0), 0.0);
+        assertEquals(Double.POSITIVE_INFINITY, table.tableSpeedAboveMps(44.4), 0.0);
+        assertEquals(0.0, table.tableSpeedAboveMps(-1.0), 0.0);
+    }
 }

@@ -2,6 +2,7 @@ package org.traindyn.physics;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.traindyn.testing.Tolerances.EXACT;
 
 import org.junit.jupiter.api.Test;
@@ -90,5 +91,13 @@ class TrackProfileTest {
         assertEquals(forward, strip.specificResistance(700), EXACT);
         // Head at 700 m, tail at 550 m: only the curve is under the train.
         assertEquals(650.0 / 345.0, forward, EXACT);
+    }
+
+    @Test
+    void aProfileWithNoStretchIsTheLevelOneSharedByEveryTrain() {
+        TrackProfile none = TrackProfile.builder().build();
+        assertSame(TrackProfile.level(), none);
+        assertEquals(0, none.breakpointsM().length);
+        assertEquals(0.0, none.resistance(MassModel.POINT_MASS, 200.0).specificResistance(1234.5), EXACT);
     }
 }
