@@ -40,7 +40,8 @@ import org.traindyn.physics.integration.RungeKutta4Integrator;
  * cyclic event of 1 s (the paper's usage) and the rail model's supervision (cyclic, or at events: {@code
  * supervision=events}), or event-driven ({@code supervision=event-driven}: closed form, at events, no cyclic
  * calculation; then the cost per kernel event is the figure to read), either all on one line (one track,
- * 4 km apart) or on a network of ten lines, each a chain of 50 km tracks joined at joints (trains cross from
+ * 4 km apart) or on a network of ten lines (one more for every 1,000 trains beyond 10,000), each a chain of 50 km
+ * tracks joined at joints (trains cross from
  * track to track: reservations of switches, releases behind the rear). Every train changes its required
  * speed once a minute (20 to 40 m/s in steps of 5, a sixtieth of the trains each second), so that at any
  * time some accelerate, some brake and most hold their speed.
@@ -66,6 +67,8 @@ public class ScalingBenchmark {
         private static final double SPACING_M = 4_000.0;
         private static final double SEGMENT_M = 50_000.0;
         private static final int LINES = 10;
+        /** Trains a line of the network holds at most: beyond 10,000 trains the network has more lines, not longer. */
+        private static final int TRAINS_PER_LINE = 1_000;
         /**
          * Train-steps simulated before the first iteration, whatever the size: the JIT has then compiled the same
          * code for every size. A warm-up of whole iterations does not do that: with {@code -wi 1} a model of 10
@@ -78,7 +81,7 @@ public class ScalingBenchmark {
         @Param({"10", "100", "1000", "10000"})
         public int trains;
 
-        /** {@code line}: one track; {@code network}: ten lines of 50 km tracks. */
+        /** {@code line}: one track; {@code network}: ten lines of 50 km tracks (more beyond 10,000 trains). */
         @Param({"line", "network"})
         public String layout;
 
@@ -148,7 +151,9 @@ public class ScalingBenchmark {
             sim = new Simulation(7);
             RailwayNetwork net = new RailwayNetwork();
             TrainCharacteristics ice1 = SumoLineScenario.ice1();
-            int lines = layout.equals("line") ? 1 : Math.min(LINES, trains);
+            // More trains on the network make more lines, not longer ones, so that the routes keep their length.
+            int lines = layout.equals("line") ? 1
+                    : Math.max(Math.min(LINES, trains), (trains + TRAINS_PER_LINE - 1) / TRAINS_PER_LINE);
             int perLine = (trains + lines - 1) / lines;
             double lineM = perLine * SPACING_M + 40_000.0;
             List<List<RailwayTrack>> tracks = new ArrayList<>();

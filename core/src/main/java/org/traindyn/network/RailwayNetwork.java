@@ -20,10 +20,16 @@ import org.traindyn.units.Speed;
  */
 public final class RailwayNetwork {
 
-    /** Most route shapes kept for sharing (each is one route's legs); past it, routes keep legs of their own. */
-    private static final int MAX_ROUTE_SHAPES = 4096;
+    /**
+     * Most legs of the route shapes kept for sharing, all shapes together (about 50 MB of legs and keys); past it,
+     * routes keep legs of their own. A bound on legs rather than on shapes lets a network of many short routes share
+     * them all (100 lines of 81 tracks, a train every 4 km: 8,100 shapes).
+     */
+    private static final int MAX_SHARED_LEGS = 1 << 20;
     /** One route per shape of routes found, whose legs later routes of the same shape share (thread-safe). */
     private final Map<RouteShape, TrackRoute> routeShapes = new java.util.concurrent.ConcurrentHashMap<>();
+    /** The legs of the shapes kept (a bound, so an approximate count under threads will do). */
+    private final java.util.concurrent.atomic.AtomicInteger sharedLegs = new java.util.concurrent.atomic.AtomicInteger();
     private final List<RailwayTrack> tracks = new ArrayList<>();
     private final List<RailwaySwitch> switches = new ArrayList<>();
     // Views made once: dispatching asks for the sizes at every request, to see whether its layout is outdated.
@@ -476,8 +482,8 @@ public final class RailwayNetwork {
             return new TrackRoute(same, startM, endM, found);
         }
         TrackRoute made = new TrackRoute(t, d, startM, endM, found);
-        if (routeShapes.size() < MAX_ROUTE_SHAPES) {
-            routeShapes.putIfAbsent(key, made);
+        if (sharedLegs.get() + t.size() <= MAX_SHARED_LEGS && routeShapes.putIfAbsent(key, made) == null) {
+            sharedLegs.addAndGet(t.size());
         }
         return made;
     }
