@@ -28,6 +28,9 @@ public final class RailwayNetwork {
     private static final int MAX_SHARED_LEGS = 1 << 20;
     /** One route per shape of routes found, whose legs later routes of the same shape share (thread-safe). */
     private final Map<RouteShape, TrackRoute> routeShapes = new java.util.concurrent.ConcurrentHashMap<>();
+    /** A route search's arrays, kept for the next search (taken by one thread at a time). */
+    private final java.util.concurrent.atomic.AtomicReference<RouteSearch> spareSearch =
+            new java.util.concurrent.atomic.AtomicReference<>();
     /** The legs of the shapes kept (a bound, so an approximate count under threads will do). */
     private final java.util.concurrent.atomic.AtomicInteger sharedLegs = new java.util.concurrent.atomic.AtomicInteger();
     private final List<RailwayTrack> tracks = new ArrayList<>();
@@ -392,17 +395,28 @@ public final class RailwayNetwork {
         if (start == to && (!hasOffset || dir.sign() * (offsetM - from.offsetM()) >= 0.0)) {
             return make(List.of(start), List.of(dir), startMark, hasOffset, offsetM);
         }
-        int nodes = 2 * tracks.size();
-        double[] dist = new double[nodes];
-        int[] pred = new int[nodes];
-        Arrays.fill(dist, Double.POSITIVE_INFINITY);
-        Arrays.fill(pred, -1);
+        // The search's arrays are kept from one search to the next (one thread at a time; another makes its own), so
+        // that a search costs what it explores: a model of many trains on a large network searches once a train.
+        RouteSearch search = spareSearch.getAndSet(null);
+        if (search == null) {
+            search = new RouteSearch();
+        }
+        try {
+            return findRoute(search, from, to, offsetM, hasOffset, start, dir, startMark);
+        } finally {
+            spareSearch.set(search);
+        }
+    }
+
+    private TrackRoute findRoute(RouteSearch search, TrackPosition from, RailwayTrack to, double offsetM,
+                                 boolean hasOffset, RailwayTrack start, Direction dir, double startMark) {
+        search.begin(2 * tracks.size());
         int startNode = node(start.endpoint(dir.exitEnd()));
-        dist[startNode] = from.distanceToExitM();
+        search.set(startNode, from.distanceToExitM(), -1);
         // Entries are {distance, node}; node breaks ties so that the search order is reproducible.
         PriorityQueue<double[]> queue = new PriorityQueue<>((a, b) ->
                 a[0] != b[0] ? Double.compare(a[0], b[0]) : Double.compare(a[1], b[1]));
-        queue.add(new double[] {dist[startNode], startNode});
+        queue.add(new double[] {search.dist(startNode), startNode});
         double best = Double.POSITIVE_INFINITY;
         int bestPred = -1;
         TrackEndpoint bestEntry = null;
@@ -410,7 +424,7 @@ public final class RailwayNetwork {
             double[] top = queue.poll();
             int k = (int) top[1];
             double d = top[0];
-            if (d > dist[k]) {
+            if (d > search.dist(k)) {
                 continue;
             }
             if (d >= best) {
@@ -434,9 +448,8 @@ public final class RailwayNetwork {
                 }
                 int exit = entered ^ 1;
                 double nd = d + u.length();
-                if (nd < dist[exit]) {
-                    dist[exit] = nd;
-                    pred[exit] = k;
+                if (nd < search.dist(exit)) {
+                    search.set(exit, nd, k);
                     queue.add(new double[] {nd, exit});
                 }
             }
@@ -449,7 +462,7 @@ public final class RailwayNetwork {
         List<Direction> d = new ArrayList<>();
         t.add(to);
         d.add(Direction.entering(bestEntry.end()));
-        for (int k = bestPred; k >= 0; k = pred[k]) {
+        for (int k = bestPred; k >= 0; k = search.pred(k)) {
             t.add(tracks.get(k >> 1));
             d.add((k & 1) == TrackEnd.END.ordinal() ? Direction.FORWARD : Direction.BACKWARD); // k is an exit end
         }
@@ -486,6 +499,45 @@ public final class RailwayNetwork {
             sharedLegs.addAndGet(t.size());
         }
         return made;
+    }
+
+    /**
+     * The distances and predecessors of one route search over the network's track ends: an entry counts only where
+     * stamped with the present search's number, so that a search costs what it explores, not the network's size.
+     */
+    private static final class RouteSearch {
+        private double[] dist = new double[0];
+        private int[] pred = new int[0];
+        private int[] stamp = new int[0];
+        private int number;
+
+        /** Starts a search over that many nodes: every distance infinite, no predecessor. */
+        void begin(int nodes) {
+            if (stamp.length < nodes) {
+                dist = new double[nodes];
+                pred = new int[nodes];
+                stamp = new int[nodes];
+                number = 0;
+            }
+            if (++number == Integer.MAX_VALUE) {
+                Arrays.fill(stamp, 0);
+                number = 1;
+            }
+        }
+
+        double dist(int node) {
+            return stamp[node] == number ? dist[node] : Double.POSITIVE_INFINITY;
+        }
+
+        int pred(int node) {
+            return stamp[node] == number ? pred[node] : -1;
+        }
+
+        void set(int node, double distance, int predecessor) {
+            dist[node] = distance;
+            pred[node] = predecessor;
+            stamp[node] = number;
+        }
     }
 
     /** The tracks and directions of a route, as a key: equal when the same tracks (by identity) run the same ways. */

@@ -277,4 +277,70 @@ class RailwayNetworkTest {
         assertThrows(IllegalArgumentException.class,
                 () -> st.network.findRoute(TrackPosition.of(st.l1, 0, Direction.FORWARD), st.p1, 401));
     }
+
+    /**
+     * A search keeps its arrays for the next one (so that it costs what it explores, not the network's size): every
+     * route found after many others on one network is the route a fresh network finds, and so is every route found
+     * by four threads searching the same network at once.
+     */
+    @Test
+    void aRouteSearchAfterOthersOrBesideOthersFindsWhatAFreshSearchFinds() throws Exception {
+        List<String> fresh = new java.util.ArrayList<>();
+        int cases = routeCases(new TestStation()).size();
+        for (int i = 0; i < cases; i++) {
+            fresh.add(routeCases(new TestStation()).get(i).get());
+        }
+        List<java.util.function.Supplier<String>> oneNetwork = routeCases(st);
+        for (int round = 0; round < 3; round++) {
+            for (int i = 0; i < cases; i++) {
+                assertEquals(fresh.get(i), oneNetwork.get(i).get(), "case " + i + ", round " + round);
+            }
+        }
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(4);
+        try {
+            List<java.util.concurrent.Future<Integer>> done = new java.util.ArrayList<>();
+            for (int thread = 0; thread < 4; thread++) {
+                done.add(pool.submit(() -> {
+                    for (int round = 0; round < 200; round++) {
+                        for (int i = 0; i < cases; i++) {
+                            assertEquals(fresh.get(i), oneNetwork.get(i).get(), "case " + i);
+                        }
+                    }
+                    return 200 * cases;
+                }));
+            }
+            for (java.util.concurrent.Future<Integer> f : done) {
+                assertEquals(200 * cases, f.get());
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** Every way out of the station's tracks to every track, with and without an offset, described in words. */
+    private static List<java.util.function.Supplier<String>> routeCases(TestStation s) {
+        List<java.util.function.Supplier<String>> out = new java.util.ArrayList<>();
+        List<RailwayTrack> all = List.of(s.l1, s.p1, s.p2, s.p3, s.l2);
+        for (RailwayTrack from : all) {
+            for (Direction dir : Direction.values()) {
+                for (RailwayTrack to : all) {
+                    for (double offset : new double[] {Double.NaN, 20.0}) {
+                        out.add(() -> {
+                            try {
+                                TrackRoute r = s.network.findRoute(TrackPosition.of(from, 10.0, dir), to, offset);
+                                StringBuilder b = new StringBuilder();
+                                for (TrackRoute.Leg l : r.legs()) {
+                                    b.append(l.track().id()).append(l.direction()).append(' ');
+                                }
+                                return b.append(r.startDistanceM()).append(' ').append(r.endDistanceM()).toString();
+                            } catch (NoRouteException none) {
+                                return "none";
+                            }
+                        });
+                    }
+                }
+            }
+        }
+        return out;
+    }
 }
