@@ -5,7 +5,8 @@
 # the paper's way (calculateSpeeds on a cyclic event of 1 s, RK4; and again planned in closed form and supervised at
 # events, "cyclic-cf-events") and event-driven (planned in closed form, each train re-planned only at the end of a
 # piece or when its authority grows, supervised at events), and on moving block event-driven with the followers'
-# release rule at 5 km/h (--ato 5).
+# release rule at 5 km/h (--ato 5) and with the followers planned against the motion of the train ahead over 240 s
+# (--follow-ahead 240).
 #
 # For each variant it prints each side's own run time (SUMO's "Duration", our time inside the run) and their ratio
 # (SUMO / ours: how many times faster we are), the updates per second of each (SUMO's UPS; our train-steps per
@@ -82,15 +83,16 @@ run_ours() {  # NAME ARGS... -> prints "seconds rate cpu"
     echo "$(awk "BEGIN{print $steps/$rate}") $rate $(awk "BEGIN{print $user+$sys}")"
 }
 
-printf '%-32s %10s %10s %8s %14s %14s %10s %10s\n' variant "SUMO s" "ours s" ratio "SUMO upd/s" "ours steps/s" \
+printf '%-36s %10s %10s %8s %14s %14s %10s %10s\n' variant "SUMO s" "ours s" ratio "SUMO upd/s" "ours steps/s" \
     "SUMO CPU" "ours CPU"
 for variant in moving-block signals-2km; do
     net=$([[ $variant == moving-block ]] && echo line || echo signals)
     sig=$([[ $variant == moving-block ]] && echo "" || echo "--signals 2000")
     read -r s_wall s_ups s_cpu < <(run_sumo "$net")
     ways="cyclic cyclic-cf-events event-driven"
-    # On moving block, the followers' release rule too (event-driven, a braking follower released at 5 km/h).
-    [[ $variant == moving-block ]] && ways="$ways event-driven-ato5"
+    # On moving block, the followers' release rule too (event-driven, a braking follower released at 5 km/h), and the
+    # followers planned against the motion ahead.
+    [[ $variant == moving-block ]] && ways="$ways event-driven-ato5 event-driven-follow240"
     for way in $ways; do
         # shellcheck disable=SC2086
         if [[ $way == cyclic ]]; then
@@ -99,11 +101,13 @@ for variant in moving-block signals-2km; do
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --closed-form --at-events)
         elif [[ $way == event-driven ]]; then
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --event-driven)
-        else
+        elif [[ $way == event-driven-ato5 ]]; then
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --ato 5)
+        else
+            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --follow-ahead 240)
         fi
         awk -v v="$variant, $way" -v sw="$s_wall" -v su="$s_ups" -v sc="$s_cpu" -v ow="$o_wall" -v orr="$o_rate" \
-            -v oc="$o_cpu" 'BEGIN { printf "%-32s %10.2f %10.2f %7.2fx %14.0f %14.0f %10.2f %10.2f\n", v, sw, ow, sw / ow,
+            -v oc="$o_cpu" 'BEGIN { printf "%-36s %10.2f %10.2f %7.2fx %14.0f %14.0f %10.2f %10.2f\n", v, sw, ow, sw / ow,
             su, orr, sc, oc }'
     done
 done
@@ -116,3 +120,5 @@ java -cp "$CP" org.traindyn.examples.sumo.SumoLineScenario --signals 2000 \
     --check bench/sumo/exit-times-signals-2km.csv | grep '^exit times:'
 java -cp "$CP" org.traindyn.examples.sumo.SumoLineScenario --ato 5 --check bench/sumo/exit-times-moving-block-ato.csv \
     | grep '^exit times:'
+java -cp "$CP" org.traindyn.examples.sumo.SumoLineScenario --follow-ahead 240 \
+    --check bench/sumo/exit-times-moving-block-following.csv | grep '^exit times:'

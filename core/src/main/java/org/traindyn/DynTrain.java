@@ -182,6 +182,33 @@ public class DynTrain extends Train implements TrainHost {
         return isOnNetwork() && !getMovementAuthority().endsAtFixedPlace();
     }
 
+    /**
+     * @param timeS a model time, s
+     * @return how far the stop point at the rear of the train ahead moves on by then, m (see
+     *     {@link TrainHost#stopAdvanceM}); NaN off the network or where it is not known
+     */
+    @Override
+    public double stopAdvanceM(double timeS) {
+        return isOnNetwork() ? getMovementAuthority().stopAdvanceM(timeS) : Double.NaN;
+    }
+
+    /**
+     * @param on true to follow the train ahead by its motion, false to stop
+     * @return true if the train now follows it so (see {@link TrainHost#followTrainAhead})
+     */
+    @Override
+    public boolean followTrainAhead(boolean on) {
+        return getMovementAuthority().followAhead(on && isOnNetwork());
+    }
+
+    @Override
+    void trainAheadChangedMotion() {
+        HostedTrain st = dynamicsState;
+        if (st != null) {
+            dynamics().trainAheadChanged(this, getModel().simulation().time());
+        }
+    }
+
     /** @return the polyline of the track under the head (what curves and gradients are registered on), or null off the network */
     @Override
     public Object trackKey() {
@@ -248,6 +275,11 @@ public class DynTrain extends Train implements TrainHost {
     @Override
     void authorityGrew() {
         dynamics().authorityGrew(this, getModel().simulation().time());
+    }
+
+    @Override
+    void lookedAtUnchanged() {
+        dynamics().lookedAtUnchanged(this, getModel().simulation().time());
     }
 
     @Override

@@ -116,6 +116,28 @@ final class Motion {
         return this;
     }
 
+    /**
+     * The speed the motion holds from a time on, for ever, if it only cruises from then (a constant-speed piece, or
+     * its end speed held).
+     *
+     * @param t a model time, s
+     * @return the speed, m/s; NaN if the motion changes its speed after that time, or may
+     */
+    double cruiseSpeedFrom(double t) {
+        if (t >= endS) {
+            return vEnd;
+        }
+        if (chain != null) {
+            return Double.NaN;
+        }
+        if (exact != null) {
+            return exact.accelerationAtMps2(Math.max(0.0, t - t0)) == 0.0
+                    && exact.accelerationAtMps2(reachS) == 0.0 && exact.speedAtMps(Math.max(0.0, t - t0)) == vEnd
+                    ? vEnd : Double.NaN;
+        }
+        return a == 0.0 ? vEnd : Double.NaN;
+    }
+
     static Motion standing(double t, double s) {
         return new Motion(t, s, 0.0, 0.0, 0.0);
     }

@@ -71,6 +71,7 @@ abstract class MotionPlanning {
                     t.getLengthM(), td == null ? null : td.lineLimits(t.route, Double.MAX_VALUE, t.getLengthM()),
                     td == null ? 0 : td.featuresVersion());
             t.motion = driver.motion;
+            t.getMovementAuthority().motionChanged();
             t.scheduleMilestone(driver.replanAtS);
             t.getMovementAuthority().scheduleRelease();
             t.checkArrival();
@@ -100,6 +101,8 @@ abstract class MotionPlanning {
         void supervised(Train train, boolean authorityGrew) {
             if (authorityGrew) {
                 train.authorityGrew();
+            } else {
+                train.lookedAtUnchanged();
             }
             train.checkArrival();
         }

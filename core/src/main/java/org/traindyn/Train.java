@@ -418,6 +418,7 @@ public class Train implements DispatchedTrain {
         motion = motion.isExact() ? motion.shifted(s - newHead)
                 : new Motion(now, s, motion.speedAt(now), motion.accelerationAt(now), motion.vEnd).shifted(s - newHead);
         route = newRoute;
+        authority.motionChanged();
         targetM = newRoute.endDistanceM();
         stopsAtTarget = stopAtTarget;
         stopTargetM = stopAtTarget ? targetM : Double.POSITIVE_INFINITY;
@@ -483,6 +484,13 @@ public class Train implements DispatchedTrain {
 
     // ---------------------------------------------------------------- motion
 
+    /**
+     * The train ahead, which this one follows by its motion, has been given a new motion (see
+     * {@link MovementAuthority#followAhead}); a train moved by the dynamics asks for a re-plan.
+     */
+    void trainAheadChangedMotion() {
+    }
+
     double headAt(double t) {
         return Math.min(motion.positionAt(t), route.length());
     }
@@ -494,7 +502,12 @@ public class Train implements DispatchedTrain {
     void setExactMotion(MotionPiece piece, double durationS) {
         double now = model.time();
         double s = headAt(now);
+        double cruiseBefore = motion.cruiseSpeedFrom(now);
         motion = hostMotion.setExact(now, s, piece, durationS);
+        // A cruise that goes on at the same speed changes nothing for the train that follows this one's motion.
+        if (!(motion.cruiseSpeedFrom(now) == cruiseBefore)) {
+            authority.motionChanged();
+        }
         updateOccupancy();
         scheduleMilestone(Double.POSITIVE_INFINITY);
         authority.scheduleRelease();
@@ -504,7 +517,12 @@ public class Train implements DispatchedTrain {
     void setExactChain(MotionChain chain) {
         double now = model.time();
         double s = headAt(now);
+        double cruiseBefore = motion.cruiseSpeedFrom(now);
         motion = hostMotion.setChain(now, s, chain);
+        // A cruise that goes on at the same speed changes nothing for the train that follows this one's motion.
+        if (!(motion.cruiseSpeedFrom(now) == cruiseBefore)) {
+            authority.motionChanged();
+        }
         updateOccupancy();
         scheduleMilestone(Double.POSITIVE_INFINITY);
         authority.scheduleRelease();
@@ -516,7 +534,12 @@ public class Train implements DispatchedTrain {
         double s = headAt(now);
         double v = motion.speedAt(now);
         // The host's pieces reuse one object of this train's own (the constant-rate driver's are new ones).
+        double cruiseBefore = motion.cruiseSpeedFrom(now);
         motion = hostMotion.set(now, s, v, accelerationMps2, speedMps);
+        // A cruise that goes on at the same speed changes nothing for the train that follows this one's motion.
+        if (!(motion.cruiseSpeedFrom(now) == cruiseBefore)) {
+            authority.motionChanged();
+        }
         updateOccupancy();
         scheduleMilestone(Double.POSITIVE_INFINITY);
         authority.scheduleRelease();
@@ -594,6 +617,13 @@ public class Train implements DispatchedTrain {
 
     /** Called when the movement authority has grown; a train moved by the dynamics is planned again. */
     void authorityGrew() {
+    }
+
+    /**
+     * Called when the supervision looked at the train and its authority did not grow; a train moved by the dynamics
+     * a period at a time behind the rear of a train ahead is planned again (no calculation would).
+     */
+    void lookedAtUnchanged() {
     }
 
     /** @return until when the train's plan needs no look at its authority, s: now for a train planned here */
@@ -710,6 +740,11 @@ public class Train implements DispatchedTrain {
         }
 
         @Override
+        public double plannedHeadAt(double timeS) {
+            return runsOn() ? motion.positionAt(timeS) : Train.this.headAt(timeS);
+        }
+
+        @Override
         public double timeAtHead(double routeDistanceM) {
             return motion.timeAtPosition(routeDistanceM);
         }
@@ -746,6 +781,11 @@ public class Train implements DispatchedTrain {
         }
 
         @Override
+        public void trainAheadChangedMotion() {
+            Train.this.trainAheadChangedMotion();
+        }
+
+        @Override
         public void authorityGrewOnRetry() {
             planning.authorityGrewOnRetry(Train.this);
         }
@@ -754,6 +794,7 @@ public class Train implements DispatchedTrain {
         public void rerouted(TrackRoute r) {
             // The same route up to beyond the head: the motion's distances hold; the target moved with the route.
             route = r;
+            authority.motionChanged();
             targetM = r.endDistanceM();
             stopTargetM = onArrival == null ? r.length() : stopsAtTarget ? targetM : Double.POSITIVE_INFINITY;
             scheduleMilestone(Double.POSITIVE_INFINITY);

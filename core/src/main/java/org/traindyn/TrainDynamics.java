@@ -246,6 +246,27 @@ public final class TrainDynamics {
         engine.setFollowerReleaseMarginMps(margin == null ? Double.NaN : margin.toMps());
     }
 
+    /**
+     * Plans followers on moving block against the motion of the train ahead, in closed form ({@link #setClosedForm})
+     * and driven at events (the kernel's event-driven way, no calculation event): at each plan a follower takes the
+     * highest speed to hold (reached at full power) that keeps it within braking distance of where the rear of the
+     * train ahead will be at every instant of the horizon. It is planned again when it reaches that speed, when the
+     * braking curve ahead permits 5 km/h more than the speed it holds, when the horizon ends, or when the train ahead
+     * is given a new motion; nobody looks at it between. It reserves up to the rear ahead however far, and takes over
+     * what that train releases at once. Where the stop point is not the rear of a train ahead on the same track, or the follower would have to slow,
+     * it is planned against the rear as it is. Off by default.
+     *
+     * @param seconds the horizon, s, &gt; 0; NaN turns it off
+     */
+    public void setFollowingHorizon(double seconds) {
+        engine.setFollowingHorizonS(seconds);
+    }
+
+    /** @return the horizon of followers planned against the train ahead ({@link #setFollowingHorizon}), s; NaN if off */
+    public double getFollowingHorizon() {
+        return engine.followingHorizonS();
+    }
+
     /** @return the follower's release margin ({@link #setFollowerReleaseMargin}), or null while the rule is off */
     public Speed getFollowerReleaseMargin() {
         double m = engine.followerReleaseMarginMps();
@@ -330,6 +351,34 @@ public final class TrainDynamics {
         HostedTrain st = stateOf(train);
         if (st != null) {
             engine.authorityGrew(st, timeS);
+        }
+    }
+
+    /**
+     * A registered train was looked at by the supervision and its authority did not grow (see
+     * {@link DynamicsEngine#lookedAtUnchanged}).
+     *
+     * @param train the train (ignored if not registered)
+     * @param timeS model time now, s
+     */
+    void lookedAtUnchanged(TrainHost train, double timeS) {
+        HostedTrain st = stateOf(train);
+        if (st != null) {
+            engine.lookedAtUnchanged(st, timeS);
+        }
+    }
+
+    /**
+     * Plans a registered train again at once: the train ahead it follows by its motion has been given a new one (see
+     * {@link DynamicsEngine#trainAheadChanged}).
+     *
+     * @param train the train (ignored if not registered)
+     * @param timeS model time now, s
+     */
+    void trainAheadChanged(TrainHost train, double timeS) {
+        HostedTrain st = stateOf(train);
+        if (st != null) {
+            engine.trainAheadChanged(st, timeS);
         }
     }
 

@@ -49,6 +49,10 @@ public final class Dispatcher {
         this.network = Objects.requireNonNull(network, "network");
         this.trains = Objects.requireNonNull(trains, "trains");
         this.occupancy = new NetworkOccupancy(network);
+        occupancy.refreshBeforeReporting(o -> {
+            MovementAuthority a = o.getMovementAuthority();
+            return a != null && a.updateOccupancy();
+        });
         this.interlocking = new Interlocking(network, occupancy);
         this.deadlocks = new DeadlockSearch(interlocking);
         this.disposition = new Disposition(this);

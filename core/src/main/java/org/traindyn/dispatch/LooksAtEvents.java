@@ -10,6 +10,12 @@ import org.traindyn.kernel.Event;
  */
 final class LooksAtEvents {
 
+    /**
+     * How far short of the end of its authority a train planned against the motion of the train ahead is looked at,
+     * m: before its head gets there.
+     */
+    static final double FOLLOWING_LOOK_M = 1.0;
+
     private final MovementAuthority authority;
     /** When the train next asks for authority. */
     private final Event supervision;
@@ -59,6 +65,14 @@ final class LooksAtEvents {
         boolean waitingForRoute = authority.isWaitingForRoute();
         boolean shortOfNeed = authorityM < running.neededUpToM() - MovementAuthority.EPS_M;
         boolean fixed = authority.endsAtFixedPlace();
+        if (shortOfNeed && !fixed && authority.followsAhead() && !authority.isRefusedByGate()) {
+            // Planned against the motion of the train ahead, planned again when that changes: looked at only before
+            // its head reaches the end of what is reserved (what the train ahead releases is taken over at once).
+            setPeriodic(false);
+            setWaitingForRelease(false);
+            schedule(running.timeAtHead(authorityM - FOLLOWING_LOOK_M), now);
+            return;
+        }
         boolean every = shortOfNeed && (!fixed || authority.isRefusedByGate()
                 || running.speedAt(now) > running.cruiseSpeedMps());
         // Behind the moving reservation of the train ahead, a train whose plan needs nothing more of its authority for
@@ -73,10 +87,16 @@ final class LooksAtEvents {
                 : every || !shortOfNeed || waitingForRoute ? Double.POSITIVE_INFINITY
                 // The request is made once the horizon lies more than EPS_M beyond the authority's end.
                 : running.timeAtHead(authorityM - running.approachDistanceM() + 2 * MovementAuthority.EPS_M);
+        schedule(t, now);
+    }
+
+    /** Schedules the look at a time (+∞: none). */
+    private void schedule(double time, double now) {
+        double t = time;
         if (t <= now && authority.lastAskedS() == now) {
             // Asked at this instant already and nothing more was needed (the approach point found to within
             // rounding): asked again a period on.
-            t = now + dispatcher.atEvents().watchPeriodS();
+            t = now + authority.dispatcher().atEvents().watchPeriodS();
         }
         if (Double.isFinite(t)) {
             t = Math.max(t, now);

@@ -46,6 +46,22 @@ public final class MovementAuthority {
     private boolean refusedByGate;
     /** When the train is next looked at, supervised at events (made then: the cyclic way needs none). */
     private LooksAtEvents looks;
+    /**
+     * The train at whose rear the last {@link #distanceToStopM} found the stop point, on moving block, running the
+     * same way on the same track; with when, and the route distance of that rear, m. Null if none.
+     */
+    private MovementAuthority stopAhead;
+    private double stopAheadAtS = Double.NaN;
+    private double stopAheadRearM;
+    /** The head of that train then, its route distance, m. */
+    private double stopAheadHeadM;
+    /** The train ahead this one follows by its motion ({@link #followAhead}), and the one that so follows this one. */
+    private MovementAuthority followed;
+    private MovementAuthority follower;
+    /** How far dispatching's locks let the train reserve at its last request, route distance, m. */
+    private double lastGateM = Double.POSITIVE_INFINITY;
+    /** True while the train asks for authority: what the train ahead releases meanwhile it reserves itself. */
+    private boolean updating;
 
     /**
      * A train's authority, empty until it enters the network.
@@ -116,6 +132,9 @@ public final class MovementAuthority {
 
     /** Releases everything the train holds as it leaves the network, and forgets its release event. */
     public void leave() {
+        followAhead(false);
+        MovementAuthority behind = follower;
+        follower = null;
         dispatcher.occupancy().release(train);
         occupiedAtS = Double.NaN;
         dispatcher.interlocking().releaseAll(train);
@@ -127,6 +146,14 @@ public final class MovementAuthority {
             looks.stop();
         }
         dispatcher.released(train);
+        if (behind != null) {
+            // The train that followed this one's motion reserves what it left at once, and is planned again.
+            behind.followed = null;
+            if (behind.running.isOnNetwork()) {
+                behind.update(false);
+            }
+            behind.running.trainAheadChangedMotion();
+        }
     }
 
     /**
@@ -258,19 +285,31 @@ public final class MovementAuthority {
         double lockTo = signalsM.length == 0 || authorityM >= horizon - EPS_M ? horizon
                 : Math.max(horizon, nextSignalAfter(route, horizon - 2 * EPS_M));
         double gate = disposition.gate(this, s, lockTo, mayReroute);
+        lastGateM = gate;
         boolean rerouted = running.route() != route;
         route = running.route();
         boolean blocked = false;
         boolean byGate = false;
         for (int guard = 0; authorityM < horizon - EPS_M && guard < 100_000; guard++) {
             if (signalsM.length == 0) {
-                double upTo = Math.min(horizon, gate);
+                // A train that follows the one ahead by its motion reserves up to its rear, however far: its plan
+                // counts on all of it.
+                double upTo = Math.min(followed != null ? Math.max(horizon, running.neededUpToM()) : horizon, gate);
                 double reach = upTo > authorityM + EPS_M ? il.reserveAsFarAsFree(train, route, authorityM, upTo)
                         : authorityM;
-                if (reach < upTo - EPS_M && dispatcher.supervisesAtEvents() && refreshBlockers(il)) {
+                if (reach < upTo - EPS_M && dispatcher.supervisesAtEvents()) {
                     // The trains in the way are looked at only at their own events: where they are now may leave
                     // more free.
-                    reach = Math.max(reach, il.reserveAsFarAsFree(train, route, reach, upTo));
+                    updating = true;
+                    boolean refreshed;
+                    try {
+                        refreshed = refreshBlockers(il);
+                    } finally {
+                        updating = false;
+                    }
+                    if (refreshed) {
+                        reach = Math.max(reach, il.reserveAsFarAsFree(train, route, reach, upTo));
+                    }
                 }
                 boolean cut = reach < upTo - EPS_M;
                 byGate = !cut && upTo < horizon - EPS_M;
@@ -439,8 +478,125 @@ public final class MovementAuthority {
         }
         retainedRearM = rear;
         retainedRoute = route;
-        return dispatcher.interlocking().retainAhead(train, route, rear);
+        boolean released = dispatcher.interlocking().retainAhead(train, route, rear);
+        if (released && follower != null) {
+            follower.takeOverFromTrainAhead();
+        }
+        return released;
     }
+
+    /**
+     * Reserves what the train ahead, which this one follows by its motion, has just released, at once: as far as
+     * free, up to where dispatching's locks let it at its last request and it needs, so that its reservation runs on
+     * to that train's rear between its looks. Not while it asks for authority itself (it reserves right after).
+     */
+    private void takeOverFromTrainAhead() {
+        if (updating || followed == null || authorityFixed || !running.isOnNetwork()) {
+            return;
+        }
+        double upTo = Math.min(lastGateM, running.neededUpToM());
+        if (upTo > authorityM + EPS_M) {
+            authorityM = Math.max(authorityM, dispatcher.interlocking().reserveAsFarAsFree(train, running.route(),
+                    authorityM, upTo));
+        }
+    }
+
+    // ---------------------------------------------------------------- following the train ahead by its motion
+
+    /**
+     * The train has been given a new motion: the train that follows it by its motion is told at once (its plan was
+     * checked against the old one).
+     */
+    public void motionChanged() {
+        MovementAuthority behind = follower;
+        if (behind != null) {
+            behind.running.trainAheadChangedMotion();
+        }
+    }
+
+    /**
+     * Follows the train at whose rear the stop point was found just now ({@link #distanceToStopM}) by its motion: this
+     * train is told when that one's motion changes ({@link RunningTrain#trainAheadChangedMotion}), reserves up to
+     * its rear however far, and takes over what it releases at once. A train is followed so by one
+     * train at a time.
+     *
+     * @param on true to follow, false to stop following
+     * @return true if the train now follows the train ahead so
+     */
+    public boolean followAhead(boolean on) {
+        MovementAuthority ahead = on && stopAhead != null && stopAheadAtS == dispatcher.time() ? stopAhead : null;
+        if (followed != null && followed != ahead) {
+            if (followed.follower == this) {
+                followed.follower = null;
+            }
+            followed = null;
+        }
+        if (ahead == null || (ahead.follower != null && ahead.follower != this)) {
+            return false;
+        }
+        ahead.follower = this;
+        followed = ahead;
+        return true;
+    }
+
+    /** @return true while the train follows the train ahead by its motion ({@link #followAhead}) */
+    public boolean followsAhead() {
+        return followed != null;
+    }
+
+    /**
+     * How far the stop point found just now at the rear of the train ahead ({@link #distanceToStopM}) moves on by a
+     * later time, by that train's motion as it is now: its head's run from now, up to the end of the track that rear
+     * is on (beyond, another train might come between them).
+     *
+     * @param timeS a model time, s
+     * @return metres, &gt;= 0, nondecreasing in time; NaN if the stop point is not at the rear of a train ahead
+     *     running the same way on the same track, or was not found at this instant
+     */
+    public double stopAdvanceM(double timeS) {
+        MovementAuthority ahead = stopAhead;
+        double now = dispatcher.time();
+        if (ahead == null || stopAheadAtS != now || !ahead.running.isOnNetwork() || !running.isOnNetwork()) {
+            return Double.NaN;
+        }
+        TrackRoute route = running.route();
+        int leg = route.legIndexAt(Math.max(0.0, Math.min(stopAheadRearM, route.length())));
+        // Beyond the end of its route a train that runs on is taken over by the next block: no stop there.
+        double room = leg == route.legCount() - 1 && running.runsOn() ? Double.POSITIVE_INFINITY
+                : Math.max(0.0, route.leg(leg).endM() - stopAheadRearM);
+        double run = ahead.running.plannedHeadAt(Math.max(now, timeS)) - stopAheadHeadM;
+        return run >= 0.0 ? Math.min(run, room) : 0.0;
+    }
+
+    /**
+     * Notes the train ahead at whose rear the stop point lies, if it runs the same way on the same track as this
+     * train's route there: what {@link #stopAdvanceM} reads.
+     */
+    private void noteStopAhead(MovementAuthority ahead, double s, double free, double stop) {
+        stopAhead = null;
+        stopAheadAtS = dispatcher.time();
+        if (ahead == null || signalsM.length > 0 || authorityFixed || !(free < Double.POSITIVE_INFINITY)
+                || Math.abs(stop - (free - dispatcher.safetyMarginM())) > 1e-3) {
+            return;
+        }
+        TrackRoute route = running.route();
+        double rearM = s + free;
+        TrackRoute aheadRoute = ahead.running.route();
+        double aheadRear = ahead.running.headAt(stopAheadAtS) - ahead.running.lengthM();
+        if (rearM > route.length() || aheadRoute == null) {
+            return;
+        }
+        TrackRoute.Leg mine = route.leg(route.legIndexAt(Math.max(0.0, rearM)));
+        TrackRoute.Leg theirs = aheadRoute.leg(aheadRoute.legIndexAt(Math.max(0.0, Math.min(aheadRear,
+                aheadRoute.length()))));
+        if (mine.track() != theirs.track() || mine.direction() != theirs.direction()) {
+            return;
+        }
+        stopAhead = ahead;
+        stopAheadRearM = rearM;
+        stopAheadHeadM = ahead.running.headAt(stopAheadAtS);
+    }
+
 
     /**
      * Records where the train is now in the occupancy.
@@ -504,8 +660,12 @@ public final class MovementAuthority {
             if (!authorityFixed && signalsM.length == 0) {
                 update(false);
             }
+        } else {
+            aheadAuthority = null;
         }
-        return Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - dispatcher.safetyMarginM());
+        double stop = Math.min(Math.min(stopTargetM - s, toAuthority(s)), free - dispatcher.safetyMarginM());
+        noteStopAhead(aheadAuthority, s, free, stop);
+        return stop;
     }
 
     /**

@@ -33,6 +33,13 @@ public final class NetworkOccupancy {
     private Consumer<Collision> collisionHandler = c -> {
         throw new CollisionException(c);
     };
+    /**
+     * Brings another occupant's record up to now before an overlap with it is reported (true if that moved it), or
+     * null: records are kept at each train's own events, so one may lag behind where the train is.
+     */
+    private java.util.function.Predicate<DispatchedTrain> refresher;
+    /** The occupants an {@link #occupy} found overlapping, brought up to now before anything is reported. */
+    private final List<DispatchedTrain> overlapping = new ArrayList<>(2);
 
     /**
      * Creates an empty occupancy of a network.
@@ -56,6 +63,16 @@ public final class NetworkOccupancy {
      */
     public void onCollision(Consumer<Collision> handler) {
         this.collisionHandler = Objects.requireNonNull(handler, "handler");
+    }
+
+    /**
+     * Sets how another occupant's record is brought up to now before an overlap with it is reported: a record kept
+     * at that train's own events may lag behind where it is, and an overlap with where it was is none.
+     *
+     * @param bringUpToNow brings an occupant's record up to now, true if that moved it
+     */
+    void refreshBeforeReporting(java.util.function.Predicate<DispatchedTrain> bringUpToNow) {
+        this.refresher = bringUpToNow;
     }
 
     /**
@@ -123,6 +140,14 @@ public final class NetworkOccupancy {
             }
         }
         occ.end();
+        if (refresher != null && anyOverlap(occ)) {
+            // The others' records first brought up to now (each may in turn bring the ones ahead of it).
+            List<DispatchedTrain> others = new ArrayList<>(overlapping);
+            overlapping.clear();
+            for (DispatchedTrain o : others) {
+                refresher.test(o);
+            }
+        }
         for (int i = 0; i < occ.count; i++) {
             reportOverlaps(occ.pieces[i]);
         }
@@ -385,6 +410,22 @@ public final class NetworkOccupancy {
             }
         }
         return list;
+    }
+
+    /** Whether an occupant's pieces overlap another's record; the others are noted in {@link #overlapping}. */
+    private boolean anyOverlap(Occupant occ) {
+        overlapping.clear();
+        for (int i = 0; i < occ.count; i++) {
+            Piece mine = occ.pieces[i];
+            SortedIntervals<Piece> list = mine.slots.list;
+            for (int j = list.firstThatMayReach(mine.lo); j < list.size() && list.get(j).lo < mine.hi; j++) {
+                Piece other = list.get(j);
+                if (overlap(mine, other) != null && !overlapping.contains(other.occupant.owner)) {
+                    overlapping.add(other.occupant.owner);
+                }
+            }
+        }
+        return !overlapping.isEmpty();
     }
 
     private void reportOverlaps(Piece mine) {

@@ -75,4 +75,23 @@ public interface RunningTrain {
      * @param route the new route
      */
     void rerouted(TrackRoute route);
+
+    /**
+     * The train ahead that this one follows by its motion ({@link MovementAuthority#followAhead}) has been given a
+     * new motion: what this train's plan was checked against no longer holds. Called at once, at the instant of the
+     * change; a train that follows nobody so is never told (the default does nothing).
+     */
+    default void trainAheadChangedMotion() {
+    }
+
+    /**
+     * Where the head will be by the train's motion as it is now, beyond the end of its route where it runs on there
+     * (the next block takes it over); else as {@link #headAt}.
+     *
+     * @param timeS a model time, s
+     * @return route distance, m
+     */
+    default double plannedHeadAt(double timeS) {
+        return headAt(timeS);
+    }
 }

@@ -200,6 +200,24 @@ public final class Piece {
     }
 
     /**
+     * The head position and the speed at a time within the piece, each exactly what {@link #positionAtM} and
+     * {@link #speedAtMps} give, for the cost of about one.
+     *
+     * @param timeS time from the piece's start, s, 0 to {@link #durationS}
+     * @param speed an array of at least one element: the speed then, m/s, in its first
+     * @return head position, m; NaN for a piece that was integrated
+     */
+    public double positionAtM(double timeS, double[] speed) {
+        if (partCount > 0) {
+            int i = partAt(timeS);
+            return partStartM[i] + parts[i].distanceAtM(Math.max(0.0, Math.min(timeS - partStartS[i],
+                    partDurationS[i])), speed);
+        }
+        speed[0] = speedAtMps(timeS);
+        return positionAtM(timeS);
+    }
+
+    /**
      * The driving mode held over the piece.
      *
      * @return what the driver did

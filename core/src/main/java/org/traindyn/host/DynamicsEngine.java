@@ -41,6 +41,7 @@ public final class DynamicsEngine {
     private final List<HostedTrain> stateList = new ArrayList<>();
     private final PeriodPlanner planner = new PeriodPlanner();
     private final CruiseHold holds = new CruiseHold();
+    private final FollowingAhead following = new FollowingAhead();
     private Driver driver;
     /** The driver that follows the closed forms itself (chains of parts), for hosts that run them. */
     private Driver chainDriver;
@@ -147,6 +148,26 @@ public final class DynamicsEngine {
     /** @return the follower's release margin, m/s, NaN while the rule is off ({@link #setFollowerReleaseMarginMps}) */
     public double followerReleaseMarginMps() {
         return settings.followerReleaseMarginMps();
+    }
+
+    /**
+     * Plans followers on moving block, in closed form and driven at events (no regular calculation), against the
+     * motion of the train ahead rather than its rear as it is: each plan takes the highest speed to hold (reached at
+     * full power) that keeps the follower within braking distance of where the rear ahead will be, at every instant
+     * of the horizon; the follower is planned again when that speed is reached, when the curve ahead permits 5 km/h
+     * more than the speed it holds, when the horizon ends, or when the train ahead is given a new motion. Between,
+     * nobody looks at it. A follower that would have to slow is planned against the rear as it is, a period at a
+     * time.
+     *
+     * @param seconds the horizon, s, &gt; 0; NaN turns it off (the default)
+     */
+    public void setFollowingHorizonS(double seconds) {
+        settings = settings.withFollowingHorizonS(seconds);
+    }
+
+    /** @return the horizon of followers planned against the train ahead, s; NaN while off */
+    public double followingHorizonS() {
+        return settings.followingHorizonS();
     }
 
     /** @return true if trains are planned in closed form ({@link #setClosedForm}) */
@@ -328,13 +349,31 @@ public final class DynamicsEngine {
         // On moving block the authority grows at every supervision, and each growth asks for a re-plan: one that
         // finds the train holding as before, or planned at this very instant from what it would be planned from
         // now, would give the same commands again.
-        if (pieceHolds(st, time)
+        if (!st.aheadChanged && pieceHolds(st, time)
                 || (st.holding && holds.stillHolds(st, time, next - time, features.version(),
                         periodKnown || followsPerPeriod(st.train), driver()))
-                || plannedNowFromSame(st, time)) {
+                || !st.aheadChanged && plannedNowFromSame(st, time)) {
             return;
         }
         calculate(st, time, next - time, periodKnown);
+    }
+
+    /**
+     * A train was looked at by the supervision and its authority did not grow. A follower planned a period at a time
+     * behind the rear of a train ahead, without a calculation, is planned again all the same: its plan ran only to
+     * this look (the train ahead may stand, its authority then the same), and without a plan it would hold the last
+     * piece's end speed.
+     *
+     * @param st a registered train
+     * @param timeS model time now, s
+     */
+    public void lookedAtUnchanged(HostedTrain st, double timeS) {
+        if (followsPerPeriod(st.train) && st.train.stopDistanceM() < st.train.stopTargetDistanceM() - 1e-6
+                && !pieceHolds(st, timeS)
+                && !(st.holding && holds.stillHolds(st, timeS, periodS, features.version(), true, driver()))
+                && !plannedNowFromSame(st, timeS)) {
+            calculate(st, timeS, periodS, true);
+        }
     }
 
     /**
@@ -406,7 +445,7 @@ public final class DynamicsEngine {
         boolean moved = !(Math.abs(stopChange) <= slack || toStop == st.plannedToStopM)
                 || !(Math.abs(targetChange) <= slack || toTarget == st.plannedToTargetM);
         // A train standing is held until its stop point or target moves at all (its authority grows, its dwell ends).
-        boolean changed = st.pieceMode == DrivingMode.BRAKING
+        boolean changed = st.pieceMode == DrivingMode.BRAKING && !st.followsAhead
                 ? moved && (nearer || !keepsBrakingAsFollower(st, toStop, train.speedMps()))
                 : st.pieceMode == DrivingMode.STOPPED ? moved : nearer;
         if (changed || (toStop < toTarget - 1e-6) != (st.plannedToStopM < st.plannedToTargetM - 1e-6)) {
@@ -522,7 +561,76 @@ public final class DynamicsEngine {
      * @return the time, s
      */
     public double holdsWithoutLookUntilS(HostedTrain st, double timeS) {
-        return st.pieceFreeOfLead && st.pieceUntilS > timeS + 1e-9 && plannedFromAsNow(st) ? st.pieceUntilS : timeS;
+        return (st.pieceFreeOfLead || st.followsAhead) && st.pieceUntilS > timeS + 1e-9 && plannedFromAsNow(st)
+                ? st.pieceUntilS : timeS;
+    }
+
+    /**
+     * Tells a follower planned against the motion of the train ahead that this motion has changed: it is planned
+     * again at once, from where it is ({@link #setFollowingHorizonS}).
+     *
+     * @param st a registered train
+     * @param timeS model time now, s
+     */
+    public void trainAheadChanged(HostedTrain st, double timeS) {
+        if (!st.followsAhead) {
+            return;
+        }
+        st.aheadChanged = true;
+        st.pieceUntilS = Double.NaN;
+        st.train.requestReplanS(0.0);
+    }
+
+    /** Whether followers are planned against the motion of the train ahead: closed form, a horizon, no calculation. */
+    private boolean followsAheadOn() {
+        return settings.closedForm() && !Double.isNaN(settings.followingHorizonS()) && Double.isNaN(lastCalculationS);
+    }
+
+    /**
+     * Plans a follower against the motion of the train ahead ({@link #setFollowingHorizonS}): its whole first piece
+     * towards the speed to hold, bounded by the horizon, planned again at its end.
+     *
+     * @return true if it was so planned and commanded; false to plan it against the rear as it is
+     */
+    private boolean planAgainstTrainAhead(HostedTrain st, Course c, double time, double s0, double v0, double toStop,
+                                          double toTarget) {
+        TrainHost train = st.train;
+        if (!train.followTrainAhead(true)) {
+            return false;
+        }
+        double horizon = settings.followingHorizonS();
+        double cap = Math.min(st.requiredMps, train.trainCharacteristics().maxSpeedMps());
+        double held = following.heldSpeedMps(chainDriver(), c, train, time, s0, v0, toStop, toTarget, cap, horizon);
+        if (!(held >= v0)) {
+            // Slower than it runs now: it brakes for the rear as it is (stands behind it, rather than short of it).
+            train.followTrainAhead(false);
+            st.followsAhead = false;
+            return false;
+        }
+        // A hold of the speed it has lasts until the curve ahead permits a margin more.
+        planner.boundNextWholePiece(held == v0 ? following.releaseAfterS(v0, horizon) : horizon);
+        planner.capNextPlan(held);
+        PeriodPlan p = planner.plan(st, c, chainDriver(), s0, v0, horizon, PeriodPlanner.WHOLE_PIECE_CAP_S, false,
+                false, time, true, true);
+        st.course = c;
+        st.mode = p.firstMode != null ? p.firstMode : DrivingMode.STOPPED;
+        st.lastTimeS = time;
+        st.positionAtCalculation = s0;
+        st.speedAtCalculation = v0;
+        st.pieceFreeOfLead = false;
+        st.pieceUntilS = Double.NaN;
+        if (!st.commands.issueWholePiece(st, p, c)) {
+            train.followTrainAhead(false);
+            st.followsAhead = false;
+            return false;
+        }
+        st.pieceUntilS = time + p.firstS;
+        if (!p.willReplan) {
+            p.willReplan = st.commands.replan(st, p.firstS);
+        }
+        st.pieceMode = p.firstMode;
+        st.followsAhead = true;
+        return true;
     }
 
     /** Whether the follower's release rule is on: closed form, and a margin set. */
@@ -584,6 +692,7 @@ public final class DynamicsEngine {
         TrainHost train = st.train;
         plans++;
         st.holding = false;
+        st.aheadChanged = false;
         double v0 = Math.max(0.0, train.speedMps());
         if (st.handedOver && v0 > 0.0) {
             // The host brakes to its target by itself: no command until it stands.
@@ -615,6 +724,14 @@ public final class DynamicsEngine {
         boolean coarse = commands.coarse();
         Course.StopKind kind = coarse ? Course.StopKind.COARSE
                 : toStop < toTarget - 1e-6 ? Course.StopKind.MOVING : Course.StopKind.EXACT;
+        if (kind == Course.StopKind.MOVING && followsAheadOn() && onRoute && !coarse && st.capabilities.exactPieces()
+                && planAgainstTrainAhead(st, c, time, s0, v0, toStop, toTarget)) {
+            return;
+        }
+        if (st.followsAhead) {
+            st.followsAhead = false;
+            train.followTrainAhead(false);
+        }
         boolean perPeriodFollower = kind == Course.StopKind.MOVING && followsPerPeriod(train);
         if (perPeriodFollower) {
             // Without a calculation period a follower behind a moving rear is still planned a period at a time: to

@@ -16,7 +16,7 @@ final class DynamicsSettings {
 
     /** Röckl's standard gauge, point mass, RK4, steps of at most 1 s. */
     static final DynamicsSettings DEFAULTS = new DynamicsSettings(RocklCurveResistance.standardGauge(),
-            MassModel.POINT_MASS, RungeKutta4Integrator::new, 1.0, false, Double.NaN);
+            MassModel.POINT_MASS, RungeKutta4Integrator::new, 1.0, false, Double.NaN, Double.NaN);
 
     private final CurveResistanceFormula curveFormula;
     private final MassModel massModel;
@@ -24,16 +24,18 @@ final class DynamicsSettings {
     private final double maxStepS;
     private final boolean closedForm;
     private final double followerReleaseMarginMps;
+    private final double followingHorizonS;
 
     private DynamicsSettings(CurveResistanceFormula curveFormula, MassModel massModel,
                              Supplier<MotionIntegrator> integratorFactory, double maxStepS, boolean closedForm,
-                             double followerReleaseMarginMps) {
+                             double followerReleaseMarginMps, double followingHorizonS) {
         this.curveFormula = curveFormula;
         this.massModel = massModel;
         this.integratorFactory = integratorFactory;
         this.maxStepS = maxStepS;
         this.closedForm = closedForm;
         this.followerReleaseMarginMps = followerReleaseMarginMps;
+        this.followingHorizonS = followingHorizonS;
     }
 
     /**
@@ -46,7 +48,8 @@ final class DynamicsSettings {
     }
 
     DynamicsSettings withClosedForm(boolean on) {
-        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, on, followerReleaseMarginMps);
+        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, on, followerReleaseMarginMps,
+                followingHorizonS);
     }
 
     /**
@@ -62,7 +65,25 @@ final class DynamicsSettings {
         if (!Double.isNaN(marginMps)) {
             Checks.notNegative("follower release margin (m/s)", marginMps);
         }
-        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, closedForm, marginMps);
+        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, closedForm, marginMps,
+                followingHorizonS);
+    }
+
+    /**
+     * @return how far ahead a follower on moving block in closed form is planned against the motion of the train
+     *     ahead, s; NaN when followers are planned against the rear as it is (see
+     *     {@code DynamicsEngine#setFollowingHorizonS})
+     */
+    double followingHorizonS() {
+        return followingHorizonS;
+    }
+
+    DynamicsSettings withFollowingHorizonS(double seconds) {
+        if (!Double.isNaN(seconds)) {
+            Checks.positive("following horizon (s)", seconds);
+        }
+        return new DynamicsSettings(curveFormula, massModel, integratorFactory, maxStepS, closedForm,
+                followerReleaseMarginMps, seconds);
     }
 
     /** @return curve resistance as a function of radius */
@@ -87,21 +108,21 @@ final class DynamicsSettings {
 
     DynamicsSettings withCurveFormula(CurveResistanceFormula formula) {
         return new DynamicsSettings(Checks.notNull("curve formula", formula), massModel, integratorFactory, maxStepS,
-                closedForm, followerReleaseMarginMps);
+                closedForm, followerReleaseMarginMps, followingHorizonS);
     }
 
     DynamicsSettings withMassModel(MassModel model) {
         return new DynamicsSettings(curveFormula, Checks.notNull("mass model", model), integratorFactory, maxStepS,
-                closedForm, followerReleaseMarginMps);
+                closedForm, followerReleaseMarginMps, followingHorizonS);
     }
 
     DynamicsSettings withIntegrator(Supplier<MotionIntegrator> factory) {
         return new DynamicsSettings(curveFormula, massModel, Checks.notNull("integrator", factory), maxStepS,
-                closedForm, followerReleaseMarginMps);
+                closedForm, followerReleaseMarginMps, followingHorizonS);
     }
 
     DynamicsSettings withMaxStepS(double seconds) {
         return new DynamicsSettings(curveFormula, massModel, integratorFactory,
-                Checks.positive("max step (s)", seconds), closedForm, followerReleaseMarginMps);
+                Checks.positive("max step (s)", seconds), closedForm, followerReleaseMarginMps, followingHorizonS);
     }
 }

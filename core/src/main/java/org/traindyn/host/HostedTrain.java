@@ -56,6 +56,10 @@ public final class HostedTrain {
      * nothing of the authority until then (see DynamicsEngine#holdsWithoutLookUntilS).
      */
     boolean pieceFreeOfLead;
+    /** True while its piece was planned against the motion of the train ahead, which it follows so. */
+    boolean followsAhead;
+    /** True once the train ahead it follows so has been given a new motion since this train was planned. */
+    boolean aheadChanged;
 
     // The cruise it holds (see CruiseHold).
     /** True while the train holds its speed on a cruise that nothing can end before {@link #holdUntilS}. */
@@ -94,13 +98,14 @@ public final class HostedTrain {
     }
 
     /**
-     * Whether the train runs a follower's whole piece clear of the curve of its lead, planned again at its end: only
+     * Whether the train runs a follower's whole piece clear of the curve of its lead, or planned against the motion of
+     * the train ahead, planned again at its end: only
      * then may its plan need no look at its authority for a while ({@link DynamicsEngine#holdsWithoutLookUntilS}).
      *
      * @return true if so
      */
     public boolean runsFreeOfLead() {
-        return pieceFreeOfLead;
+        return pieceFreeOfLead || followsAhead;
     }
 
     /**

@@ -24,6 +24,8 @@ final class PeriodPlanner {
     static final double WHOLE_PIECE_CAP_S = 3600.0;
     /** The longest whole first piece of the next plan, s: {@link #WHOLE_PIECE_CAP_S} unless the engine bounds it. */
     private double wholeCapS = WHOLE_PIECE_CAP_S;
+    /** The speed cap of the next plan only (see {@link #capNextPlan}), m/s. */
+    private double capNextMps = Double.POSITIVE_INFINITY;
 
     private final double[] y = new double[MotionIntegrator.STATE_SIZE];
     private final PeriodPlan plan = new PeriodPlan();
@@ -66,7 +68,7 @@ final class PeriodPlanner {
             double allowed = !Double.isNaN(p.firstS) ? horizonS - tau
                     : wholeFirstPiece ? (wholeCapS < WHOLE_PIECE_CAP_S ? wholeCapS : Math.max(horizonS, WHOLE_PIECE_CAP_S))
                     : Math.min(horizonS, maxStepS) - tau;
-            Piece piece = d.drive(c, y, st.requiredMps, allowed, maxStepS);
+            Piece piece = d.drive(c, y, Math.min(st.requiredMps, capNextMps), allowed, maxStepS);
             if (piece.ending() == Piece.Ending.STALL || piece.ending() == Piece.Ending.LIMIT_NOT_HELD) {
                 throw cannotObey(st.train, c, piece, timeS + tau, onRoute);
             }
@@ -105,6 +107,7 @@ final class PeriodPlanner {
         p.endM = y[MotionIntegrator.POSITION];
         p.endSpeedMps = y[MotionIntegrator.SPEED];
         wholeCapS = WHOLE_PIECE_CAP_S;
+        capNextMps = Double.POSITIVE_INFINITY;
         return p;
     }
 
@@ -116,6 +119,16 @@ final class PeriodPlanner {
      */
     void boundNextWholePiece(double capS) {
         wholeCapS = capS;
+    }
+
+    /**
+     * Caps the speed of the next plan only, below the required speed (a follower's speed to hold behind the motion
+     * of the train ahead).
+     *
+     * @param speedMps the cap, m/s, &gt;= 0
+     */
+    void capNextPlan(double speedMps) {
+        capNextMps = speedMps;
     }
 
     /** The piece's closed-form parts as a chain, or null if it has none (the driver's piece is reused: copied). */

@@ -176,4 +176,30 @@ public interface TrainHost {
     default boolean stopFollowsTrainAhead() {
         return false;
     }
+
+    /**
+     * How far the stop point, where it follows the train ahead ({@link #stopFollowsTrainAhead}), will have moved on
+     * from where it is now by a later time, by the motion that train runs now: what a follower planned against the
+     * motion of the train ahead is checked against. The answer counts only the track on which nothing else can come
+     * between the two trains, and holds while that train's motion is the one it runs now; a host that says yes to
+     * {@link #followTrainAhead} is told when it changes.
+     *
+     * @param timeS a model time, s, not before now
+     * @return metres, &gt;= 0, nondecreasing in time; NaN if not known (the default)
+     */
+    default double stopAdvanceM(double timeS) {
+        return Double.NaN;
+    }
+
+    /**
+     * Asks to be planned against the motion of the train ahead: to be asked for a re-plan
+     * ({@link #requestReplanS}) whenever that train's motion changes, and to take over the track it releases behind
+     * its rear at once. A host that cannot says false (the default).
+     *
+     * @param on true to follow the train ahead so, false to stop
+     * @return true if the train now follows it so (always false for {@code on == false})
+     */
+    default boolean followTrainAhead(boolean on) {
+        return false;
+    }
 }

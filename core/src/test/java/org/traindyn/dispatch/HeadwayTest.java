@@ -55,6 +55,12 @@ class HeadwayTest {
      * of the margin given (null: none).
      */
     private static double[] run(double gapS, boolean signals, boolean eventDriven, Speed releaseMargin) {
+        return run(gapS, signals, eventDriven, releaseMargin, Double.NaN);
+    }
+
+    /** As {@link #run(double, boolean, boolean, Speed)}, the followers planned against the motion ahead (NaN: not). */
+    private static double[] run(double gapS, boolean signals, boolean eventDriven, Speed releaseMargin,
+                                double followingHorizonS) {
         Simulation sim = new Simulation(1);
         RailwayNetwork net = new RailwayNetwork();
         RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(LIMIT_KMH));
@@ -68,6 +74,7 @@ class HeadwayTest {
             sim.runAsCurrent(() -> {
                 TrainDynamics.getInstance().setClosedForm(true);
                 TrainDynamics.getInstance().setFollowerReleaseMargin(releaseMargin);
+                TrainDynamics.getInstance().setFollowingHorizon(followingHorizonS);
             });
         }
         List<double[]> times = new ArrayList<>();
@@ -98,11 +105,17 @@ class HeadwayTest {
 
     /** As {@link #measuredMinimumHeadway(boolean)}, run as {@link #run(double, boolean, boolean, Speed)} runs. */
     private static double measuredMinimumHeadway(boolean signals, boolean eventDriven, Speed releaseMargin) {
+        return measuredMinimumHeadway(signals, eventDriven, releaseMargin, Double.NaN);
+    }
+
+    /** As {@link #measuredMinimumHeadway(boolean, boolean, Speed)}, the followers planned against the motion ahead. */
+    private static double measuredMinimumHeadway(boolean signals, boolean eventDriven, Speed releaseMargin,
+                                                 double followingHorizonS) {
         double lo = 10.0;
         double hi = 600.0;
         while (hi - lo > 0.01) {
             double mid = 0.5 * (lo + hi);
-            double[] r = run(mid, signals, eventDriven, releaseMargin);
+            double[] r = run(mid, signals, eventDriven, releaseMargin, followingHorizonS);
             if (r[1] - r[0] > 1e-3) {
                 lo = mid;
             } else {
@@ -239,5 +252,23 @@ class HeadwayTest {
         double perPeriod = analyticMovingBlock(tr);
         assertEquals(perPeriod, without, 0.01 * perPeriod, "event-driven");
         assertEquals(analytic, with, 0.01 * analytic, "event-driven, with the release rule");
+    }
+
+    /**
+     * Moving block event-driven, the follower planned against the motion of the train ahead over 240 s: it is kept
+     * within braking distance of where the leader's rear will be, not where it was at a look, so the blocking time
+     * counts no run ahead at all (53.56 s; 54.06 s with the driver's lead of half a second, 54.56 s with a period's
+     * run). At the minimum headway the follower never brakes.
+     */
+    @Test
+    void theMovingBlockHeadwayFollowingTheMotionAheadIsTheBlockingTimeHeadwayWithoutALead() {
+        Trajectory tr = leader();
+        double analytic = analyticMovingBlock(tr, 0.0);
+        double measured = measuredMinimumHeadway(false, true, null, 240.0);
+        System.out.printf(Locale.ROOT, "minimum headway, moving block, event-driven, following the motion ahead:"
+                + " simulation %.2f s, blocking time %.2f s (%.2f s with a lead of %.1f s)%n", measured, analytic,
+                analyticMovingBlock(tr, EVENT_DRIVEN_LEAD_S), EVENT_DRIVEN_LEAD_S);
+        // To the search's resolution (0.01 s).
+        assertEquals(analytic, measured, 0.02, "following the motion ahead");
     }
 }

@@ -191,6 +191,18 @@ public final class SumoLineScenario {
 
     /** One model of the scenario in its own simulation. */
     public static final class Run {
+        /**
+         * Plans the followers on moving block against the motion of the train ahead
+         * ({@link TrainDynamics#setFollowingHorizon}), for a model built event-driven.
+         *
+         * @param seconds the horizon, s
+         * @return this run
+         */
+        public Run followingHorizon(double seconds) {
+            sim.runAsCurrent(() -> TrainDynamics.getInstance().setFollowingHorizon(seconds));
+            return this;
+        }
+
         private final Simulation sim = new Simulation(11);
         private final int trains;
         private final double[] exits;
@@ -285,10 +297,11 @@ public final class SumoLineScenario {
      * writes every train's exit time to it, with {@code --check FILE} compares them with a file written so;
      * {@code --ato MARGIN_KMH} runs it event-driven with the followers' release rule of that margin
      * ({@code bench/sumo/exit-times-moving-block-ato.csv} is {@code --ato 5}'s); event-driven runs are supervised
-     * at events unless {@code --cyclic-supervision}.
+     * at events unless {@code --cyclic-supervision}; {@code --follow-ahead HORIZON_S} runs it event-driven with the
+     * followers planned against the motion of the train ahead over that horizon.
      *
      * @param args {@code [--trains N] [--signals M] [--closed-form] [--event-driven] [--cyclic-supervision]
-     *     [--ato MARGIN_KMH] [--repeat K] [--exits FILE] [--check FILE]}
+     *     [--ato MARGIN_KMH] [--follow-ahead HORIZON_S] [--repeat K] [--exits FILE] [--check FILE]}
      * @throws IOException if a file cannot be read or written
      */
     public static void main(String[] args) throws IOException {
@@ -299,6 +312,7 @@ public final class SumoLineScenario {
         boolean cyclicSupervision = false;
         boolean atEvents = false;
         Speed ato = null;
+        double followAhead = Double.NaN;
         int repeat = 1;
         Path exitsOut = null;
         Path check = null;
@@ -311,12 +325,13 @@ public final class SumoLineScenario {
                 case "--cyclic-supervision": cyclicSupervision = true; break;
                 case "--at-events": atEvents = true; break;
                 case "--ato": ato = Speed.ofKmh(Double.parseDouble(args[++i])); eventDriven = true; break;
+                case "--follow-ahead": followAhead = Double.parseDouble(args[++i]); eventDriven = true; break;
                 case "--repeat": repeat = Integer.parseInt(args[++i]); break;
                 case "--exits": exitsOut = Paths.get(args[++i]); break;
                 case "--check": check = Paths.get(args[++i]); break;
                 default: throw new IllegalArgumentException("unknown option " + args[i]
                         + "; usage: [--trains N] [--signals M] [--closed-form] [--event-driven] [--cyclic-supervision]"
-                        + " [--ato MARGIN_KMH] [--repeat K] [--exits FILE] [--check FILE]");
+                        + " [--ato MARGIN_KMH] [--follow-ahead HORIZON_S] [--repeat K] [--exits FILE] [--check FILE]");
             }
         }
         PrintStream out = System.out;
@@ -324,7 +339,7 @@ public final class SumoLineScenario {
         for (int k = 0; k < repeat; k++) {
             long t0 = System.nanoTime();
             long cpu0 = cpuNanos();
-            r = eventDriven ? buildEventDriven(trains, signals, ato, !cyclicSupervision).run()
+            r = eventDriven ? buildEventDriven(trains, signals, ato, !cyclicSupervision).followingHorizon(followAhead).run()
                     : new Run(trains, signals, closedForm, false, null, atEvents).run();
             double wall = (System.nanoTime() - t0) * 1e-9;
             double cpu = (cpuNanos() - cpu0) * 1e-9;
@@ -332,6 +347,7 @@ public final class SumoLineScenario {
                             + " (%.3f s CPU): %.0f train-steps/s%n", trains,
                     (signals > 0 ? "signals every " + signals + " m" : "moving block")
                             + (ato != null ? ", release margin " + ato.toKmh() + " km/h" : "")
+                            + (Double.isNaN(followAhead) ? "" : ", following the motion ahead for " + followAhead + " s")
                             + (eventDriven ? cyclicSupervision ? ", cyclic supervision" : ", supervised at events"
                                     : atEvents ? ", calculated every second, supervised at events" : ""),
                     r.endS(),

@@ -157,4 +157,30 @@ class SumoLineScenarioTest {
         assertTrue(r.plans() < 0.75 * without.plans(), r.plans() + " plans with the rule, " + without.plans()
                 + " without");
     }
+
+    /**
+     * Event-driven on moving block with the followers planned against the motion of the train ahead over 240 s
+     * ({@code SumoLineScenario --follow-ahead 240}): twenty trains leave when the recorded run of 400
+     * (bench/sumo/exit-times-moving-block-following.csv) says, to the millisecond, planned a thirtieth as often as
+     * a period at a time (1,168 plans against 34,628): a follower is planned again only when the train ahead changes
+     * its motion, when it reaches the speed it was to hold, or when the curve ahead permits 5 km/h more.
+     */
+    @Test
+    void onMovingBlockFollowingTheMotionAheadTheTrainsLeaveAsRecordedPlannedAThirtiethAsOften()
+            throws java.io.IOException {
+        SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 0.0).followingHorizon(240.0).run();
+        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
+                java.nio.file.Paths.get("bench/sumo/exit-times-moving-block-following.csv"));
+        java.util.List<String> lines = SumoLineScenario.exitLines(r);
+        for (int i = 1; i < lines.size(); i++) {
+            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
+        }
+        SumoLineScenario.Result without = SumoLineScenario.buildEventDriven(20, 0.0).run();
+        System.out.printf(java.util.Locale.ROOT, "event-driven, moving block, following the motion ahead (240 s),"
+                + " 20 trains: exits as recorded to the ms, %d plans for %d train-steps (%d a period at a time)%n",
+                r.plans(), r.trainSteps(), without.plans());
+        assertEquals(1580.178, r.exitTimesS()[0], PRINTED_TO_MS_S, "the leader, alone on the line");
+        assertTrue(r.plans() < without.plans() / 25, r.plans() + " plans following the motion ahead, "
+                + without.plans() + " a period at a time");
+    }
 }

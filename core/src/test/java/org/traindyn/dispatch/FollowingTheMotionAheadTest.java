@@ -1,0 +1,105 @@
+package org.traindyn.dispatch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+import org.traindyn.DynTrain;
+import org.traindyn.RailModel;
+import org.traindyn.TrainDynamics;
+import org.traindyn.blocks.TrainDelay;
+import org.traindyn.blocks.TrainDispose;
+import org.traindyn.blocks.TrainMoveTo;
+import org.traindyn.blocks.TrainSource;
+import org.traindyn.kernel.Simulation;
+import org.traindyn.network.Direction;
+import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.RailwayTrack;
+import org.traindyn.network.ShapePolyLine;
+import org.traindyn.testing.TestTrains;
+import org.traindyn.units.Speed;
+
+/**
+ * Followers on moving block planned against the motion of the train ahead
+ * ({@link TrainDynamics#setFollowingHorizon}): planned again at once when the train ahead changes its motion, so they
+ * stop behind a train that stops.
+ */
+class FollowingTheMotionAheadTest {
+
+    private static final double LINE_M = 20_000.0;
+    private static final double ENTRY_M = 400.0;
+    private static final double STATION_M = 10_000.0;
+
+    /** Keeps the least gap, m, seen between a follower's head and the rear of the train ahead (every 50 ms). */
+    private static void watchGaps(Simulation sim, List<DynTrain> onLine, double[] least) {
+        sim.scheduleCyclic(0.0, 0.05, () -> {
+            for (int i = 0; i + 1 < onLine.size(); i++) {
+                DynTrain ahead = onLine.get(i);
+                DynTrain behind = onLine.get(i + 1);
+                if (ahead.isOnNetwork() && behind.isOnNetwork()) {
+                    least[0] = Math.min(least[0], ahead.getOffset() - ahead.getLengthM() - behind.getOffset());
+                }
+            }
+        });
+    }
+
+    /**
+     * Three trains 60 s apart, each stopping 90 s at a station half way: every follower is planned against the motion
+     * of the one ahead, which brakes for the station, stands and leaves again; each stands behind the one ahead, never
+     * nearer than the safety margin, and all run through, planned less than half as often as a period at a time
+     * (425 plans against 965; behind a train that slows a follower is planned against its rear as it is). Planned a
+     * period at a time, a follower is planned again at each look even when its authority has not grown: behind a
+     * train that stands, the plan of the last look would otherwise have run on at its end speed (20.75 m into it).
+     */
+    @Test
+    void followersStopBehindATrainThatStopsAtAStationAndRunOnWhenItLeaves() {
+        long[] plans = new long[2];
+        double[] least = new double[2];
+        for (int k = 0; k < 2; k++) {
+            boolean following = k == 1;
+            Simulation sim = new Simulation(1);
+            RailwayNetwork net = new RailwayNetwork();
+            RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
+            RailModel model = RailModel.create(sim, net);
+            model.superviseAtEvents();
+            sim.runAsCurrent(() -> {
+                TrainDynamics.getInstance().setClosedForm(true);
+                TrainDynamics.getInstance().setFollowingHorizon(following ? 240.0 : Double.NaN);
+            });
+            List<DynTrain> onLine = new ArrayList<>();
+            List<Double> exits = new ArrayList<>();
+            TrainSource<DynTrain> source = new TrainSource<>(model, "source",
+                    () -> new DynTrain(model, "t" + onLine.size(), TestTrains.osrdStandard()))
+                    .entry(line, ENTRY_M, Direction.FORWARD).arrivalTimes(0.0, 60.0, 120.0)
+                    .onExit(t -> {
+                        onLine.add(t);
+                        TrainDynamics.getInstance().addTrain(t);
+                    });
+            source.connect(new TrainMoveTo<DynTrain>(model, "to the station").target(line, STATION_M))
+                    .connect(new TrainDelay<DynTrain>(model, "dwell", 90.0))
+                    .connect(new TrainMoveTo<DynTrain>(model, "to the end").target(line)
+                            .finish(TrainMoveTo.Finish.DO_NOT_STOP))
+                    .connect(new TrainDispose<DynTrain>(model, "end").onEnter(t -> {
+                        TrainDynamics.getInstance().removeTrain(t);
+                        exits.add(sim.time());
+                    }));
+            double[] gap = {Double.POSITIVE_INFINITY};
+            watchGaps(sim, onLine, gap);
+            sim.runUntil(7200.0);
+            assertEquals(3, exits.size(), "every train ran through");
+            int slot = k;
+            sim.runAsCurrent(() -> plans[slot] = TrainDynamics.getInstance().plans());
+            least[k] = gap[0];
+        }
+        System.out.printf(Locale.ROOT, "three trains stopping at a station: least gap behind the train ahead %.3f m"
+                + " following its motion (%d plans), %.3f m a period at a time (%d plans)%n", least[1], plans[1],
+                least[0], plans[0]);
+        assertTrue(least[1] >= RailModel.DEFAULT_SAFETY_MARGIN_M - 1e-6, "least gap " + least[1] + " m");
+        assertTrue(least[0] >= RailModel.DEFAULT_SAFETY_MARGIN_M - 1e-6, "least gap " + least[0] + " m, a period at a"
+                + " time");
+        assertTrue(plans[1] < plans[0] / 2, plans[1] + " plans following the motion ahead, " + plans[0]);
+    }
+}
