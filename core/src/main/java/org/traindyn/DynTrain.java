@@ -193,6 +193,17 @@ public class DynTrain extends Train implements TrainHost {
     }
 
     /**
+     * @param fromS a model time, s
+     * @param toS a later one, s
+     * @return the speed of the stop point at the rear of the train ahead then, if it does not slow until {@code toS},
+     *     m/s (see {@link TrainHost#stopSpeedIfNotSlowingMps}); NaN otherwise
+     */
+    @Override
+    public double stopSpeedIfNotSlowingMps(double fromS, double toS) {
+        return isOnNetwork() ? getMovementAuthority().stopSpeedIfNotSlowingMps(fromS, toS) : Double.NaN;
+    }
+
+    /**
      * @param on true to follow the train ahead by its motion, false to stop
      * @return true if the train now follows it so (see {@link TrainHost#followTrainAhead})
      */

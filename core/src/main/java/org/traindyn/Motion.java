@@ -117,6 +117,29 @@ final class Motion {
     }
 
     /**
+     * Whether the speed never falls between two times (each closed-form part's acceleration keeps one sign or crosses
+     * zero once, so it is read at the ends of the stretch of each).
+     *
+     * @param t1 a model time, s
+     * @param t2 a later one, s
+     * @return true if the acceleration is at least zero throughout
+     */
+    boolean speedsUpOrHoldsBetween(double t1, double t2) {
+        if (t1 >= endS) {
+            return true;
+        }
+        double from = Math.max(0.0, t1 - t0);
+        if (chain != null) {
+            return chain.speedsUpOrHoldsBetween(from, t2 - t0);
+        }
+        if (exact != null) {
+            double to = Math.min(reachS, t2 - t0);
+            return exact.accelerationAtMps2(from) >= 0.0 && exact.accelerationAtMps2(Math.max(from, to)) >= 0.0;
+        }
+        return a >= 0.0;
+    }
+
+    /**
      * The speed the motion holds from a time on, for ever, if it only cruises from then (a constant-speed piece, or
      * its end speed held).
      *

@@ -745,6 +745,13 @@ public class Train implements DispatchedTrain {
         }
 
         @Override
+        public boolean speedsUpOrHoldsBetween(double fromS, double toS) {
+            // Short of the end of a route it stops at, unless it runs on there.
+            return motion.speedsUpOrHoldsBetween(fromS, toS)
+                    && (runsOn() || motion.positionAt(toS) <= route.length());
+        }
+
+        @Override
         public double timeAtHead(double routeDistanceM) {
             return motion.timeAtPosition(routeDistanceM);
         }

@@ -569,6 +569,33 @@ public final class MovementAuthority {
     }
 
     /**
+     * The speed at which the stop point found just now at the rear of the train ahead moves on at a later time, by
+     * that train's motion as it is now, with whether it never slows between two times: what bounds the stop point
+     * between two instants from below ({@link #stopAdvanceM}).
+     *
+     * @param fromS a model time, s, not before now
+     * @param toS a later one, s
+     * @return the speed at {@code fromS}, m/s, if the stop point moves on at no less until {@code toS} (up to the end
+     *     of the track it may advance to); NaN if it may slow, or is not known
+     */
+    public double stopSpeedIfNotSlowingMps(double fromS, double toS) {
+        MovementAuthority ahead = stopAhead;
+        double now = dispatcher.time();
+        if (ahead == null || stopAheadAtS != now || !ahead.running.isOnNetwork() || !running.isOnNetwork()
+                || !ahead.running.speedsUpOrHoldsBetween(fromS, toS)) {
+            return Double.NaN;
+        }
+        // Held at the end of the track that rear is on, the stop point stops there: not known to move on past.
+        TrackRoute route = running.route();
+        int leg = route.legIndexAt(Math.max(0.0, Math.min(stopAheadRearM, route.length())));
+        boolean capped = !(leg == route.legCount() - 1 && running.runsOn());
+        if (capped && ahead.running.plannedHeadAt(toS) - stopAheadHeadM >= route.leg(leg).endM() - stopAheadRearM) {
+            return Double.NaN;
+        }
+        return ahead.running.speedAt(fromS);
+    }
+
+    /**
      * Notes the train ahead at whose rear the stop point lies, if it runs the same way on the same track as this
      * train's route there: what {@link #stopAdvanceM} reads.
      */

@@ -94,4 +94,16 @@ public interface RunningTrain {
     default double plannedHeadAt(double timeS) {
         return headAt(timeS);
     }
+
+    /**
+     * Whether the speed never falls between two times by the train's motion as it is now, counting the stop at the
+     * end of its route where it does not run on there ({@link #plannedHeadAt}).
+     *
+     * @param fromS a model time, s
+     * @param toS a later one, s
+     * @return true if so; false if it may fall, or is not known (the default)
+     */
+    default boolean speedsUpOrHoldsBetween(double fromS, double toS) {
+        return false;
+    }
 }

@@ -207,7 +207,52 @@ final class FollowingAhead {
         if (stopB - sb - vb * vb / (2.0 * decelerationMps2) < 0.0) {
             return false;
         }
+        if (va == vb) {
+            // A cruise behind a train that does not slow over it: the distance to the curve is convex in time.
+            double vLa = train.stopSpeedIfNotSlowingMps(nowS + tau + a, nowS + tau + b);
+            if (vLa >= 0.0) {
+                double vLb = train.stopSpeedIfNotSlowingMps(nowS + tau + b, nowS + tau + b);
+                double room = va * va / (2.0 * decelerationMps2);
+                return clearConvex(p, tau, a, b, stopA - sa - room, stopB - sb - room, vLa, vLb, va, room, 0);
+            }
+        }
         return clearBetween(p, tau, a, b, va, stopA, vb, sb, 0);
+    }
+
+    /**
+     * Whether a follower cruising at a speed stays clear between two times at which it is, behind a stop point that
+     * does not slow: the gap to its braking curve is then convex in time, and bounded from below by its tangents at
+     * both ends (the stop point's speed less the cruise's); else halved at the tangents' meeting point.
+     *
+     * @param ga the gap at the first time, m, &gt;= 0
+     * @param gb the gap at the second, m, &gt;= 0
+     * @param vLa the stop point's speed at the first time, m/s
+     * @param vLb and at the second, m/s
+     * @param v the cruise's speed, m/s
+     * @param room its braking distance, m
+     */
+    private boolean clearConvex(Piece p, double tau, double a, double b, double ga, double gb, double vLa, double vLb,
+                                double v, double room, int depth) {
+        double da = vLa - v;
+        double db = vLb - v;
+        if (da >= 0.0 || db <= 0.0) {
+            return true;
+        }
+        double x = (gb - ga - db * (b - a)) / (da - db);
+        if (ga + da * x >= 0.0) {
+            return true;
+        }
+        if (depth >= MAX_DEPTH) {
+            return false;
+        }
+        double m = a + Math.max(0.01 * (b - a), Math.min(0.99 * (b - a), x));
+        double gm = stopAt(tau + m) - p.positionAtM(m) - room;
+        if (gm < 0.0) {
+            return false;
+        }
+        double vLm = train.stopSpeedIfNotSlowingMps(nowS + tau + m, nowS + tau + m);
+        return clearConvex(p, tau, a, m, ga, gm, vLa, vLm, v, room, depth + 1)
+                && clearConvex(p, tau, m, b, gm, gb, vLm, vLb, v, room, depth + 1);
     }
 
     /**

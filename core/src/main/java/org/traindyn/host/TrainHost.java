@@ -192,6 +192,19 @@ public interface TrainHost {
     }
 
     /**
+     * The speed of the stop point that follows the train ahead at a later time, if it never slows between that time
+     * and another, by the motion that train runs now ({@link #stopAdvanceM}): with it a follower's plan is bounded
+     * from below between two instants.
+     *
+     * @param fromS a model time, s, not before now
+     * @param toS a later one, s
+     * @return the speed at {@code fromS}, m/s; NaN if it may slow, or is not known (the default)
+     */
+    default double stopSpeedIfNotSlowingMps(double fromS, double toS) {
+        return Double.NaN;
+    }
+
+    /**
      * Asks to be planned against the motion of the train ahead: to be asked for a re-plan
      * ({@link #requestReplanS}) whenever that train's motion changes, and to take over the track it releases behind
      * its rear at once. A host that cannot says false (the default).

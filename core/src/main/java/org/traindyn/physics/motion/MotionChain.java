@@ -190,6 +190,27 @@ public final class MotionChain {
                 parts[i].timeToDistanceS(Math.max(0.0, distanceM - startM[i]), scratch));
     }
 
+    /**
+     * Whether the chain's speed never falls between two times: each part's acceleration keeps one sign or crosses
+     * zero once along it (its law depends on the speed alone, which runs one way), so the parts met are read at the
+     * ends of their stretch.
+     *
+     * @param fromS time from the start, s, not negative
+     * @param toS a later time from the start, s
+     * @return true if the acceleration is at least zero throughout (0 after the end)
+     */
+    public boolean speedsUpOrHoldsBetween(double fromS, double toS) {
+        double to = Math.min(toS, endS);
+        for (int i = partAtTime(Math.min(fromS, endS)); i < parts.length && startS[i] < to; i++) {
+            double a = Math.max(0.0, fromS - startS[i]);
+            double b = Math.min(durationS[i], to - startS[i]);
+            if (parts[i].accelerationAtMps2(a) < 0.0 || parts[i].accelerationAtMps2(Math.max(a, b)) < 0.0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** The part a time falls in: the last that starts no later (a chain has few parts; walked from the end). */
     private int partAtTime(double timeS) {
         int i = parts.length - 1;

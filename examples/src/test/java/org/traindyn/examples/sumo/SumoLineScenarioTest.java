@@ -162,7 +162,7 @@ class SumoLineScenarioTest {
      * Event-driven on moving block with the followers planned against the motion of the train ahead over 240 s
      * ({@code SumoLineScenario --follow-ahead 240}): twenty trains leave when the recorded run of 400
      * (bench/sumo/exit-times-moving-block-following.csv) says, to the millisecond, planned a thirtieth as often as
-     * a period at a time (1,168 plans against 34,628): a follower is planned again only when the train ahead changes
+     * a period at a time (1,163 plans against 34,628): a follower is planned again only when the train ahead changes
      * its motion, when it reaches the speed it was to hold, or when the curve ahead permits 5 km/h more.
      */
     @Test
