@@ -53,6 +53,11 @@ public final class MovementAuthority {
     private MovementAuthority stopAhead;
     private double stopAheadAtS = Double.NaN;
     private double stopAheadRearM;
+    /** What the last {@link #distanceToStopM} found, for {@link #resolveStopAhead}: the train ahead, and where. */
+    private MovementAuthority stopAheadCandidate;
+    private double stopAheadFromM;
+    private double stopAheadFreeM;
+    private double stopAheadStopM;
     /** The head of that train then, its route distance, m. */
     private double stopAheadHeadM;
     /** The train ahead this one follows by its motion ({@link #followAhead}), and the one that so follows this one. */
@@ -524,7 +529,7 @@ public final class MovementAuthority {
      * @return true if the train now follows the train ahead so
      */
     public boolean followAhead(boolean on) {
-        MovementAuthority ahead = on && stopAhead != null && stopAheadAtS == dispatcher.time() ? stopAhead : null;
+        MovementAuthority ahead = on ? resolveStopAhead() : null;
         if (followed != null && followed != ahead) {
             if (followed.follower == this) {
                 followed.follower = null;
@@ -554,9 +559,9 @@ public final class MovementAuthority {
      *     running the same way on the same track, or was not found at this instant
      */
     public double stopAdvanceM(double timeS) {
-        MovementAuthority ahead = stopAhead;
+        MovementAuthority ahead = resolveStopAhead();
         double now = dispatcher.time();
-        if (ahead == null || stopAheadAtS != now || !ahead.running.isOnNetwork() || !running.isOnNetwork()) {
+        if (ahead == null || !ahead.running.isOnNetwork() || !running.isOnNetwork()) {
             return Double.NaN;
         }
         TrackRoute route = running.route();
@@ -579,9 +584,8 @@ public final class MovementAuthority {
      *     of the track it may advance to); NaN if it may slow, or is not known
      */
     public double stopSpeedIfNotSlowingMps(double fromS, double toS) {
-        MovementAuthority ahead = stopAhead;
-        double now = dispatcher.time();
-        if (ahead == null || stopAheadAtS != now || !ahead.running.isOnNetwork() || !running.isOnNetwork()
+        MovementAuthority ahead = resolveStopAhead();
+        if (ahead == null || !ahead.running.isOnNetwork() || !running.isOnNetwork()
                 || !ahead.running.speedsUpOrHoldsBetween(fromS, toS)) {
             return Double.NaN;
         }
@@ -600,28 +604,48 @@ public final class MovementAuthority {
      * train's route there: what {@link #stopAdvanceM} reads.
      */
     private void noteStopAhead(MovementAuthority ahead, double s, double free, double stop) {
+        // Only noted here; read by the few that ask, at this instant (resolveStopAhead).
         stopAhead = null;
         stopAheadAtS = dispatcher.time();
-        if (ahead == null || signalsM.length > 0 || authorityFixed || !(free < Double.POSITIVE_INFINITY)
-                || Math.abs(stop - (free - dispatcher.safetyMarginM())) > 1e-3) {
-            return;
+        stopAheadCandidate = ahead;
+        stopAheadFromM = s;
+        stopAheadFreeM = free;
+        stopAheadStopM = stop;
+    }
+
+    /** The train ahead noted at this instant by {@link #noteStopAhead}, if its rear is the stop point; else null. */
+    private MovementAuthority resolveStopAhead() {
+        if (stopAheadAtS != dispatcher.time()) {
+            return null;
+        }
+        MovementAuthority ahead = stopAheadCandidate;
+        if (ahead == null) {
+            return stopAhead;
+        }
+        stopAheadCandidate = null;
+        double s = stopAheadFromM;
+        double free = stopAheadFreeM;
+        if (signalsM.length > 0 || authorityFixed || !(free < Double.POSITIVE_INFINITY)
+                || Math.abs(stopAheadStopM - (free - dispatcher.safetyMarginM())) > 1e-3) {
+            return null;
         }
         TrackRoute route = running.route();
         double rearM = s + free;
         TrackRoute aheadRoute = ahead.running.route();
         double aheadRear = ahead.running.headAt(stopAheadAtS) - ahead.running.lengthM();
         if (rearM > route.length() || aheadRoute == null) {
-            return;
+            return null;
         }
         TrackRoute.Leg mine = route.leg(route.legIndexAt(Math.max(0.0, rearM)));
         TrackRoute.Leg theirs = aheadRoute.leg(aheadRoute.legIndexAt(Math.max(0.0, Math.min(aheadRear,
                 aheadRoute.length()))));
         if (mine.track() != theirs.track() || mine.direction() != theirs.direction()) {
-            return;
+            return null;
         }
         stopAhead = ahead;
         stopAheadRearM = rearM;
         stopAheadHeadM = ahead.running.headAt(stopAheadAtS);
+        return ahead;
     }
 
 

@@ -140,7 +140,10 @@ public final class NetworkOccupancy {
             }
         }
         occ.end();
-        if (refresher != null && anyOverlap(occ)) {
+        if (!anyOverlap(occ)) {
+            return true;
+        }
+        if (refresher != null) {
             // The others' records first brought up to now (each may in turn bring the ones ahead of it).
             List<DispatchedTrain> others = new ArrayList<>(overlapping);
             overlapping.clear();
