@@ -47,9 +47,11 @@ public class SumoScenarioBenchmark {
         /**
          * {@code cyclic}: the paper's way (a calculation every second, RK4, every train supervised every second);
          * {@code event-driven}: planned in closed form, no calculation, supervised at events; {@code
-         * event-driven-cyclic-supervision}: the same, every train supervised every second.
+         * event-driven-cyclic-supervision}: the same, every train supervised every second; {@code
+         * event-driven-following}: event-driven, the followers planned against the motion of the train ahead over
+         * 240 s ({@code TrainDynamics.setFollowingHorizon}).
          */
-        @Param({"cyclic", "event-driven", "event-driven-cyclic-supervision"})
+        @Param({"cyclic", "event-driven", "event-driven-cyclic-supervision", "event-driven-following"})
         public String way;
 
         SumoLineScenario.Run run;
@@ -62,7 +64,10 @@ public class SumoScenarioBenchmark {
         public void setUp() {
             run = way.equals("cyclic") ? SumoLineScenario.build(SumoLineScenario.TRAINS, signalSpacingM)
                     : SumoLineScenario.buildEventDriven(SumoLineScenario.TRAINS, signalSpacingM, null,
-                            way.equals("event-driven"));
+                            !way.equals("event-driven-cyclic-supervision"));
+            if (way.equals("event-driven-following")) {
+                run.followingHorizon(240.0);
+            }
             startBytes = ScalingBenchmark.allocatedBytes();
             startNanos = System.nanoTime();
         }
