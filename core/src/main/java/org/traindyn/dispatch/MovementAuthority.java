@@ -53,11 +53,8 @@ public final class MovementAuthority {
     private MovementAuthority stopAhead;
     private double stopAheadAtS = Double.NaN;
     private double stopAheadRearM;
-    /** What the last {@link #distanceToStopM} found, for {@link #resolveStopAhead}: the train ahead, and where. */
+    /** The train ahead the last {@link #distanceToStopM} found at the stop point, for {@link #resolveStopAhead}. */
     private MovementAuthority stopAheadCandidate;
-    private double stopAheadFromM;
-    private double stopAheadFreeM;
-    private double stopAheadStopM;
     /** The head of that train then, its route distance, m. */
     private double stopAheadHeadM;
     /** The train ahead this one follows by its motion ({@link #followAhead}), and the one that so follows this one. */
@@ -604,13 +601,13 @@ public final class MovementAuthority {
      * train's route there: what {@link #stopAdvanceM} reads.
      */
     private void noteStopAhead(MovementAuthority ahead, double s, double free, double stop) {
-        // Only noted here; read by the few that ask, at this instant (resolveStopAhead).
+        // Only noted here; the rest found for the few that ask, at this instant (resolveStopAhead).
         stopAhead = null;
         stopAheadAtS = dispatcher.time();
-        stopAheadCandidate = ahead;
-        stopAheadFromM = s;
-        stopAheadFreeM = free;
-        stopAheadStopM = stop;
+        boolean atRear = ahead != null && signalsM.length == 0 && !authorityFixed && free < Double.POSITIVE_INFINITY
+                && Math.abs(stop - (free - dispatcher.safetyMarginM())) <= 1e-3;
+        stopAheadCandidate = atRear ? ahead : null;
+        stopAheadRearM = s + free;
     }
 
     /** The train ahead noted at this instant by {@link #noteStopAhead}, if its rear is the stop point; else null. */
@@ -623,14 +620,8 @@ public final class MovementAuthority {
             return stopAhead;
         }
         stopAheadCandidate = null;
-        double s = stopAheadFromM;
-        double free = stopAheadFreeM;
-        if (signalsM.length > 0 || authorityFixed || !(free < Double.POSITIVE_INFINITY)
-                || Math.abs(stopAheadStopM - (free - dispatcher.safetyMarginM())) > 1e-3) {
-            return null;
-        }
         TrackRoute route = running.route();
-        double rearM = s + free;
+        double rearM = stopAheadRearM;
         TrackRoute aheadRoute = ahead.running.route();
         double aheadRear = ahead.running.headAt(stopAheadAtS) - ahead.running.lengthM();
         if (rearM > route.length() || aheadRoute == null) {
@@ -643,7 +634,6 @@ public final class MovementAuthority {
             return null;
         }
         stopAhead = ahead;
-        stopAheadRearM = rearM;
         stopAheadHeadM = ahead.running.headAt(stopAheadAtS);
         return ahead;
     }
