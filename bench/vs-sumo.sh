@@ -6,7 +6,7 @@
 # events, "cyclic-cf-events") and event-driven (planned in closed form, each train re-planned only at the end of a
 # piece or when its authority grows, supervised at events), and on moving block event-driven with the followers'
 # release rule at 5 km/h (--ato 5) and with the followers planned against the motion of the train ahead over 240 s
-# (--follow-ahead 240).
+# (--follow-ahead 240), event-driven and calculated every second in closed form.
 #
 # For each variant it prints each side's own run time (SUMO's "Duration", our time inside the run) and their ratio
 # (SUMO / ours: how many times faster we are), the updates per second of each (SUMO's UPS; our train-steps per
@@ -92,7 +92,7 @@ for variant in moving-block signals-2km; do
     ways="cyclic cyclic-cf-events event-driven"
     # On moving block, the followers' release rule too (event-driven, a braking follower released at 5 km/h), and the
     # followers planned against the motion ahead.
-    [[ $variant == moving-block ]] && ways="$ways event-driven-ato5 event-driven-follow240"
+    [[ $variant == moving-block ]] && ways="$ways event-driven-ato5 event-driven-follow240 cyclic-cf-events-follow240"
     for way in $ways; do
         # shellcheck disable=SC2086
         if [[ $way == cyclic ]]; then
@@ -101,6 +101,8 @@ for variant in moving-block signals-2km; do
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --closed-form --at-events)
         elif [[ $way == event-driven ]]; then
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --event-driven)
+        elif [[ $way == cyclic-cf-events-follow240 ]]; then
+            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --closed-form --at-events --follow-ahead 240)
         elif [[ $way == event-driven-ato5 ]]; then
             read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --ato 5)
         else

@@ -247,8 +247,9 @@ public final class TrainDynamics {
     }
 
     /**
-     * Plans followers on moving block against the motion of the train ahead, in closed form ({@link #setClosedForm})
-     * and driven at events (the kernel's event-driven way, no calculation event): at each plan a follower takes the
+     * Plans followers on moving block against the motion of the train ahead, in closed form ({@link #setClosedForm}),
+     * driven at events or calculated every period by {@link #calculateSpeeds} (the same plans, the same runs, for a
+     * host that runs closed-form pieces, a {@code DynTrain}): at each plan a follower takes the
      * highest speed to hold (reached at full power) that keeps it within braking distance of where the rear of the
      * train ahead will be at every instant of the horizon. It is planned again when it reaches that speed, when the
      * braking curve ahead permits 5 km/h more than the speed it holds, when the horizon ends, or when the train ahead

@@ -151,8 +151,8 @@ public final class DynamicsEngine {
     }
 
     /**
-     * Plans followers on moving block, in closed form and driven at events (no regular calculation), against the
-     * motion of the train ahead rather than its rear as it is: each plan takes the highest speed to hold (reached at
+     * Plans followers on moving block, in closed form (driven at events or calculated every period: the same plans),
+     * against the motion of the train ahead rather than its rear as it is: each plan takes the highest speed to hold (reached at
      * full power) that keeps the follower within braking distance of where the rear ahead will be, at every instant
      * of the horizon; the follower is planned again when that speed is reached, when the curve ahead permits 5 km/h
      * more than the speed it holds, when the horizon ends, or when the train ahead is given a new motion. Between,
@@ -581,9 +581,13 @@ public final class DynamicsEngine {
         st.train.requestReplanS(0.0);
     }
 
-    /** Whether followers are planned against the motion of the train ahead: closed form, a horizon, no calculation. */
+    /**
+     * Whether followers are planned against the motion of the train ahead: closed form and a horizon. With regular
+     * calculations their pieces are kept as any closed-form piece is ({@link #pieceHolds}), so the plans are those
+     * without them.
+     */
     private boolean followsAheadOn() {
-        return settings.closedForm() && !Double.isNaN(settings.followingHorizonS()) && Double.isNaN(lastCalculationS);
+        return settings.closedForm() && !Double.isNaN(settings.followingHorizonS());
     }
 
     /**

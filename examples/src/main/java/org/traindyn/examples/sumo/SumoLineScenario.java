@@ -297,8 +297,9 @@ public final class SumoLineScenario {
      * writes every train's exit time to it, with {@code --check FILE} compares them with a file written so;
      * {@code --ato MARGIN_KMH} runs it event-driven with the followers' release rule of that margin
      * ({@code bench/sumo/exit-times-moving-block-ato.csv} is {@code --ato 5}'s); event-driven runs are supervised
-     * at events unless {@code --cyclic-supervision}; {@code --follow-ahead HORIZON_S} runs it event-driven with the
-     * followers planned against the motion of the train ahead over that horizon.
+     * at events unless {@code --cyclic-supervision}; {@code --follow-ahead HORIZON_S} plans the followers against the
+     * motion of the train ahead over that horizon, event-driven, or calculated every second with
+     * {@code --closed-form}.
      *
      * @param args {@code [--trains N] [--signals M] [--closed-form] [--event-driven] [--cyclic-supervision]
      *     [--ato MARGIN_KMH] [--follow-ahead HORIZON_S] [--repeat K] [--exits FILE] [--check FILE]}
@@ -325,7 +326,7 @@ public final class SumoLineScenario {
                 case "--cyclic-supervision": cyclicSupervision = true; break;
                 case "--at-events": atEvents = true; break;
                 case "--ato": ato = Speed.ofKmh(Double.parseDouble(args[++i])); eventDriven = true; break;
-                case "--follow-ahead": followAhead = Double.parseDouble(args[++i]); eventDriven = true; break;
+                case "--follow-ahead": followAhead = Double.parseDouble(args[++i]); break;
                 case "--repeat": repeat = Integer.parseInt(args[++i]); break;
                 case "--exits": exitsOut = Paths.get(args[++i]); break;
                 case "--check": check = Paths.get(args[++i]); break;
@@ -334,13 +335,15 @@ public final class SumoLineScenario {
                         + " [--ato MARGIN_KMH] [--follow-ahead HORIZON_S] [--repeat K] [--exits FILE] [--check FILE]");
             }
         }
+        // Followers planned against the motion ahead need closed form: event-driven unless calculated in closed form.
+        eventDriven |= !Double.isNaN(followAhead) && !closedForm;
         PrintStream out = System.out;
         Result r = null;
         for (int k = 0; k < repeat; k++) {
             long t0 = System.nanoTime();
             long cpu0 = cpuNanos();
             r = eventDriven ? buildEventDriven(trains, signals, ato, !cyclicSupervision).followingHorizon(followAhead).run()
-                    : new Run(trains, signals, closedForm, false, null, atEvents).run();
+                    : new Run(trains, signals, closedForm, false, null, atEvents).followingHorizon(followAhead).run();
             double wall = (System.nanoTime() - t0) * 1e-9;
             double cpu = (cpuNanos() - cpu0) * 1e-9;
             out.printf(Locale.ROOT, "traindyn: %d trains, %s, last exit %.3f s, %d train-steps in %.3f s"

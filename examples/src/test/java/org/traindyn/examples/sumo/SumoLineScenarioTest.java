@@ -163,7 +163,9 @@ class SumoLineScenarioTest {
      * ({@code SumoLineScenario --follow-ahead 240}): twenty trains leave when the recorded run of 400
      * (bench/sumo/exit-times-moving-block-following.csv) says, to the millisecond, planned a thirtieth as often as
      * a period at a time (1,163 plans against 34,628): a follower is planned again only when the train ahead changes
-     * its motion, when it reaches the speed it was to hold, or when the curve ahead permits 5 km/h more.
+     * its motion, when it reaches the speed it was to hold, or when the curve ahead permits 5 km/h more. Calculated
+     * every second in closed form ({@code --closed-form --at-events --follow-ahead 240}), the run is the same: the
+     * same exits, the same plans.
      */
     @Test
     void onMovingBlockFollowingTheMotionAheadTheTrainsLeaveAsRecordedPlannedAThirtiethAsOften()
@@ -182,5 +184,10 @@ class SumoLineScenarioTest {
         assertEquals(1580.178, r.exitTimesS()[0], PRINTED_TO_MS_S, "the leader, alone on the line");
         assertTrue(r.plans() < without.plans() / 25, r.plans() + " plans following the motion ahead, "
                 + without.plans() + " a period at a time");
+        // The paper's way, calculated every second in closed form: the calculations keep the followers' pieces.
+        SumoLineScenario.Result cyclic = new SumoLineScenario.Run(20, 0.0, true, false, null, true)
+                .followingHorizon(240.0).run();
+        assertEquals(lines, SumoLineScenario.exitLines(cyclic), "calculated every second");
+        assertEquals(r.plans(), cyclic.plans(), "plans, calculated every second");
     }
 }
