@@ -740,6 +740,11 @@ public class Train implements DispatchedTrain {
         }
 
         @Override
+        public double brakingDecelerationMps2() {
+            return nominalDecelerationMps2();
+        }
+
+        @Override
         public double plannedHeadAt(double timeS) {
             return runsOn() ? motion.positionAt(timeS) : Train.this.headAt(timeS);
         }

@@ -223,14 +223,15 @@ public final class TrainSource<T extends Train> extends TrainBlock<T> {
      * locked by dispatching for a train coming the other way.
      */
     private boolean placeIsFree(T train) {
-        if (placeIsFreeByRecords(train)) {
-            return true;
-        }
-        // Supervised at events, the trains there may be recorded where their last event left them.
         TrackRoute r = entryRoute != null ? entryRoute : entryTrackRoute();
         double s = entryRoute != null ? entryRoute.endDistanceM() : entryDistanceM();
+        // Nor in front of a train behind that could not stop short of it (moving block shares reservations).
+        if (placeIsFreeByRecords(train)) {
+            return !train.getMovementAuthority().trainBehindCouldNotStop(r, s);
+        }
+        // Supervised at events, the trains there may be recorded where their last event left them.
         return model().bringUpToNow(r, s - train.getLengthM(), s + model().safetyMarginM())
-                && placeIsFreeByRecords(train);
+                && placeIsFreeByRecords(train) && !train.getMovementAuthority().trainBehindCouldNotStop(r, s);
     }
 
     /** The route along the entry track from the entry (made at the first use). */

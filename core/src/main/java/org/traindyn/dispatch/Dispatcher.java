@@ -22,6 +22,8 @@ public final class Dispatcher {
     private final Interlocking interlocking;
     private final DeadlockSearch deadlocks;
     private final Disposition disposition;
+    /** The trains behind a train entering that planned through where it enters (see MovementAuthority#enter). */
+    final List<MovementAuthority> behindOnEntry = new java.util.ArrayList<>(2);
     /** The trains on the network, in the order they entered: the rail model's own list, read here. */
     private final List<? extends DispatchedTrain> trains;
     private Consumer<Deadlock> deadlockHandler = d -> {

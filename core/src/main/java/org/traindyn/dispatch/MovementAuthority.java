@@ -1,5 +1,6 @@
 package org.traindyn.dispatch;
 
+import java.util.List;
 import org.traindyn.kernel.Event;
 import org.traindyn.network.TrackRoute;
 
@@ -65,6 +66,7 @@ public final class MovementAuthority {
     /** True while the train asks for authority: what the train ahead releases meanwhile it reserves itself. */
     private boolean updating;
 
+
     /**
      * A train's authority, empty until it enters the network.
      *
@@ -98,6 +100,10 @@ public final class MovementAuthority {
      */
     public String enter(TrackRoute route, double headM) {
         Interlocking il = dispatcher.interlocking();
+        String behind = trainBehindThatCannotStop(route, headM);
+        if (behind != null) {
+            return behind;
+        }
         if (il.reserveAsFarAsFree(train, route, headM - running.lengthM(), headM) < headM - EPS_M) {
             String why = il.refusalOf(train);
             il.releaseAll(train);
@@ -109,6 +115,82 @@ public final class MovementAuthority {
         signalsM = dispatcher.network().signalDistancesAlong(route);
         authorityM = headM;
         authorityFixed = true;
+        // The trains behind whose plans ran through where this one now stands plan again (they can stop short of it).
+        for (int i = 0; i < dispatcher.behindOnEntry.size(); i++) {
+            MovementAuthority other = dispatcher.behindOnEntry.get(i);
+            if (other.running.isOnNetwork()) {
+                other.running.supervised(true);
+            }
+        }
+        dispatcher.behindOnEntry.clear();
+        return null;
+    }
+
+    /**
+     * Whether a train behind, on moving block, could not stop short of this train if it entered now with its head at a
+     * place ({@link #enter} refuses it then): what a source asks before it lets a train in.
+     *
+     * @param route the route it would enter on
+     * @param headM its head's route distance, m
+     * @return true if a train running the same way behind it could not stop short of its rear
+     */
+    public boolean trainBehindCouldNotStop(TrackRoute route, double headM) {
+        boolean could = trainBehindThatCannotStop(route, headM) != null;
+        dispatcher.behindOnEntry.clear();
+        return could;
+    }
+
+    /**
+     * On moving block, where reservations are shared by the trains running the same way, a train about to enter
+     * ahead of another on the same track that could not stop short of its rear (at its speed now, at the deceleration
+     * its brakes give, over a run of its look's period more) may not enter, nor where another train is now (the
+     * records of trains supervised at events may lag behind them). The trains behind that may stop, and whose plans
+     * ran through the place, are planned again once it has entered (see {@link #enter}).
+     *
+     * @return why not, naming the train, or null if no train behind is in the way
+     */
+    private String trainBehindThatCannotStop(TrackRoute route, double headM) {
+        if (dispatcher.network().signalDistancesAlong(route).length > 0) {
+            return null;
+        }
+        double rearM = Math.max(0.0, headM - running.lengthM());
+        TrackRoute.Leg leg = route.leg(route.legIndexAt(rearM));
+        double rearOffset = leg.offsetAt(rearM);
+        double now = dispatcher.time();
+        double period = dispatcher.supervisesAtEvents() ? dispatcher.atEvents().watchPeriodS() : 1.0;
+        List<? extends DispatchedTrain> all = dispatcher.trains();
+        dispatcher.behindOnEntry.clear();
+        for (int i = 0; i < all.size(); i++) {
+            MovementAuthority other = all.get(i).getMovementAuthority();
+            if (other == null || other == this || !other.running.isOnNetwork()) {
+                continue;
+            }
+            TrackRoute r = other.running.route();
+            for (int li : r.legsOn(leg.track())) {
+                TrackRoute.Leg l = r.leg(li);
+                if (l.direction() != leg.direction()) {
+                    continue;
+                }
+                double otherHead = other.running.headAt(now);
+                double gap = l.distanceAt(rearOffset) - otherHead - dispatcher.safetyMarginM();
+                if (gap < 0.0) {
+                    // Its head past this train's rear: in the way if its rear is not clear of this train's head (where
+                    // it is now; its record may lag behind).
+                    if (otherHead - other.running.lengthM() < l.distanceAt(rearOffset) + running.lengthM() - EPS_M) {
+                        return other.train + " is on " + leg.track() + " where it would enter";
+                    }
+                    continue;
+                }
+                double v = Math.max(0.0, other.running.speedAt(now));
+                if (gap < v * v / (2.0 * other.running.brakingDecelerationMps2()) + v * period) {
+                    return other.train + " behind on " + leg.track() + " could not stop short of it (" + Math.round(gap)
+                            + " m at " + Math.round(v * 3.6) + " km/h)";
+                }
+                if (other.authorityM > l.distanceAt(rearOffset)) {
+                    dispatcher.behindOnEntry.add(other);
+                }
+            }
+        }
         return null;
     }
 

@@ -91,6 +91,14 @@ public interface RunningTrain {
      * @param timeS a model time, s
      * @return route distance, m
      */
+    /**
+     * The deceleration the train's brakes give at rest on level track: what a train entering ahead of it on moving
+     * block counts on for it to stop short.
+     *
+     * @return m/s², &gt; 0
+     */
+    double brakingDecelerationMps2();
+
     default double plannedHeadAt(double timeS) {
         return headAt(timeS);
     }

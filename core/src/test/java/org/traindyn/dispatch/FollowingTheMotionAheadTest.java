@@ -25,7 +25,7 @@ import org.traindyn.units.Speed;
 /**
  * Followers on moving block planned against the motion of the train ahead
  * ({@link TrainDynamics#setFollowingHorizon}): planned again at once when the train ahead changes its motion, so they
- * stop behind a train that stops.
+ * stop behind a train that stops; and no train enters in front of one that could not stop short of it.
  */
 class FollowingTheMotionAheadTest {
 
@@ -101,5 +101,71 @@ class FollowingTheMotionAheadTest {
         assertTrue(least[0] >= RailModel.DEFAULT_SAFETY_MARGIN_M - 1e-6, "least gap " + least[0] + " m, a period at a"
                 + " time");
         assertTrue(plans[1] < plans[0] / 2, plans[1] + " plans following the motion ahead, " + plans[0]);
+    }
+
+    /**
+     * A second source enters a train half way along the line, onto track the train ahead has just left, in front of
+     * a follower at 160 km/h 831 m short of it: on moving block the reservations of trains running the same way are
+     * shared, so the entry itself refuses while a train behind could not stop short of the new train's rear. It
+     * enters once the follower has passed, and nobody collides, whether the follower is planned against the motion
+     * ahead or a period at a time (before, it ran 33 m into the new train either way).
+     */
+    @Test
+    void aTrainEnteringBetweenTheFollowerAndTheTrainAheadWaitsUntilTheFollowerHasPassed() {
+        entersBehindTheFollower(240.0);
+        entersBehindTheFollower(Double.NaN);
+    }
+
+    private static void entersBehindTheFollower(double followingHorizonS) {
+        Simulation sim = new Simulation(1);
+        RailwayNetwork net = new RailwayNetwork();
+        RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
+        RailModel model = RailModel.create(sim, net);
+        model.superviseAtEvents();
+        sim.runAsCurrent(() -> {
+            TrainDynamics.getInstance().setClosedForm(true);
+            TrainDynamics.getInstance().setFollowingHorizon(followingHorizonS);
+        });
+        List<DynTrain> onLine = new ArrayList<>();
+        double[] followerPassed = {Double.NaN};
+        double[] entered = {Double.NaN};
+        TrainSource<DynTrain> west = new TrainSource<>(model, "west",
+                () -> new DynTrain(model, "w" + onLine.size(), TestTrains.osrdStandard()))
+                .entry(line, ENTRY_M, Direction.FORWARD).arrivalTimes(0.0, 60.0)
+                .onExit(t -> {
+                    onLine.add(t);
+                    TrainDynamics.getInstance().addTrain(t);
+                });
+        // Asks to enter at the station when the first train's rear has just cleared it, the follower still behind.
+        TrainSource<DynTrain> middle = new TrainSource<>(model, "middle",
+                () -> new DynTrain(model, "m", TestTrains.osrdStandard()))
+                .entry(line, STATION_M, Direction.FORWARD).arrivalTimes(300.0)
+                .onExit(t -> {
+                    entered[0] = sim.time();
+                    TrainDynamics.getInstance().addTrain(t);
+                });
+        List<Double> exits = new ArrayList<>();
+        TrainDispose<DynTrain> end = new TrainDispose<DynTrain>(model, "end").onEnter(t -> {
+            TrainDynamics.getInstance().removeTrain(t);
+            exits.add(sim.time());
+        });
+        west.connect(new TrainMoveTo<DynTrain>(model, "west run").target(line).finish(TrainMoveTo.Finish.DO_NOT_STOP))
+                .connect(end);
+        middle.connect(new TrainMoveTo<DynTrain>(model, "middle run").target(line)
+                .finish(TrainMoveTo.Finish.DO_NOT_STOP)).connect(end);
+        sim.scheduleCyclic(0.0, 0.05, () -> {
+            if (onLine.size() == 2 && Double.isNaN(followerPassed[0]) && onLine.get(1).isOnNetwork()
+                    && onLine.get(1).getOffset() - onLine.get(1).getLengthM() > STATION_M) {
+                followerPassed[0] = sim.time();
+            }
+        });
+        sim.runUntil(7200.0);
+        assertEquals(3, exits.size(), "every train ran through");
+        System.out.printf(Locale.ROOT, "a train asking to enter at %.0f s between a follower and the train ahead"
+                + " entered at %.3f s; the follower's rear passed the entry at %.3f s (%s)%n", 300.0, entered[0],
+                followerPassed[0], Double.isNaN(followingHorizonS) ? "a period at a time" : "following the motion"
+                        + " ahead");
+        assertTrue(entered[0] >= followerPassed[0] - 0.05, "entered at " + entered[0] + " s, the follower's rear"
+                + " passed at " + followerPassed[0] + " s");
     }
 }
