@@ -33,14 +33,21 @@ class FollowingTheMotionAheadTest {
     private static final double ENTRY_M = 400.0;
     private static final double STATION_M = 10_000.0;
 
-    /** Keeps the least gap, m, seen between a follower's head and the rear of the train ahead (every 50 ms). */
+    /**
+     * Keeps, every 50 ms, the least gap, m, between a follower's head and the rear of the train ahead, in
+     * {@code least[0]}; and in {@code least[1]} the least of that gap less the safety margin and the follower's
+     * braking distance at the brakes' 0.5 m/s² (what moving block guarantees: it could always stand behind).
+     */
     private static void watchGaps(Simulation sim, List<DynTrain> onLine, double[] least) {
         sim.scheduleCyclic(0.0, 0.05, () -> {
             for (int i = 0; i + 1 < onLine.size(); i++) {
                 DynTrain ahead = onLine.get(i);
                 DynTrain behind = onLine.get(i + 1);
                 if (ahead.isOnNetwork() && behind.isOnNetwork()) {
-                    least[0] = Math.min(least[0], ahead.getOffset() - ahead.getLengthM() - behind.getOffset());
+                    double gap = ahead.getOffset() - ahead.getLengthM() - behind.getOffset();
+                    double v = behind.getSpeedMps();
+                    least[0] = Math.min(least[0], gap);
+                    least[1] = Math.min(least[1], gap - RailModel.DEFAULT_SAFETY_MARGIN_M - v * v / (2.0 * 0.5));
                 }
             }
         });
@@ -50,7 +57,8 @@ class FollowingTheMotionAheadTest {
      * Three trains 60 s apart, each stopping 90 s at a station half way: every follower is planned against the motion
      * of the one ahead, which brakes for the station, stands and leaves again; each stands behind the one ahead, never
      * nearer than the safety margin, and all run through, planned less than half as often as a period at a time
-     * (425 plans against 965; behind a train that slows a follower is planned against its rear as it is). Planned a
+     * (425 plans against 965; behind a train that slows a follower is planned against its rear as it is), and never
+     * nearer than its braking distance behind the rear ahead (to 1e-6 m, sampled every 50 ms). Planned a
      * period at a time, a follower is planned again at each look even when its authority has not grown: behind a
      * train that stands, the plan of the last look would otherwise have run on at its end speed (20.75 m into it).
      */
@@ -58,6 +66,7 @@ class FollowingTheMotionAheadTest {
     void followersStopBehindATrainThatStopsAtAStationAndRunOnWhenItLeaves() {
         long[] plans = new long[2];
         double[] least = new double[2];
+        double[] spare = new double[2];
         for (int k = 0; k < 2; k++) {
             boolean following = k == 1;
             Simulation sim = new Simulation(1);
@@ -86,21 +95,25 @@ class FollowingTheMotionAheadTest {
                         TrainDynamics.getInstance().removeTrain(t);
                         exits.add(sim.time());
                     }));
-            double[] gap = {Double.POSITIVE_INFINITY};
+            double[] gap = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
             watchGaps(sim, onLine, gap);
             sim.runUntil(7200.0);
             assertEquals(3, exits.size(), "every train ran through");
             int slot = k;
             sim.runAsCurrent(() -> plans[slot] = TrainDynamics.getInstance().plans());
             least[k] = gap[0];
+            spare[k] = gap[1];
         }
         System.out.printf(Locale.ROOT, "three trains stopping at a station: least gap behind the train ahead %.3f m"
-                + " following its motion (%d plans), %.3f m a period at a time (%d plans)%n", least[1], plans[1],
-                least[0], plans[0]);
+                + " following its motion (%d plans), %.3f m a period at a time (%d plans); least room beyond braking"
+                + " distance %.6f m and %.6f m%n", least[1], plans[1], least[0], plans[0], spare[1], spare[0]);
         assertTrue(least[1] >= RailModel.DEFAULT_SAFETY_MARGIN_M - 1e-6, "least gap " + least[1] + " m");
         assertTrue(least[0] >= RailModel.DEFAULT_SAFETY_MARGIN_M - 1e-6, "least gap " + least[0] + " m, a period at a"
                 + " time");
         assertTrue(plans[1] < plans[0] / 2, plans[1] + " plans following the motion ahead, " + plans[0]);
+        // Never nearer than its braking distance behind the rear ahead: it could always stand behind it.
+        assertTrue(spare[1] >= -1e-6, "room beyond braking distance " + spare[1] + " m, following the motion ahead");
+        assertTrue(spare[0] >= -1e-6, "room beyond braking distance " + spare[0] + " m, a period at a time");
     }
 
     /**
