@@ -24,6 +24,8 @@ public final class Dispatcher {
     private final Disposition disposition;
     /** The trains behind a train entering that planned through where it enters (see MovementAuthority#enter). */
     final List<MovementAuthority> behindOnEntry = new java.util.ArrayList<>(2);
+    /** The trains recorded on the track a train enters on (see MovementAuthority#enter). */
+    final List<DispatchedTrain> onEntryTrack = new java.util.ArrayList<>(4);
     /** The trains on the network, in the order they entered: the rail model's own list, read here. */
     private final List<? extends DispatchedTrain> trains;
     private Consumer<Deadlock> deadlockHandler = d -> {

@@ -143,8 +143,9 @@ public final class MovementAuthority {
     /**
      * On moving block, where reservations are shared by the trains running the same way, a train about to enter
      * ahead of another on the same track that could not stop short of its rear (at its speed now, at the deceleration
-     * its brakes give, over a run of its look's period more) may not enter, nor where another train is now (the
-     * records of trains supervised at events may lag behind them). The trains behind that may stop, and whose plans
+     * its brakes give, over a run of its look's period more) may not enter, nor where another train is now. The
+     * trains looked at are those the occupancy records on that track, each where it is now (the records of trains
+     * supervised at events may lag behind them); a train recorded on a track before it is not. The trains behind that may stop, and whose plans
      * ran through the place, are planned again once it has entered (see {@link #enter}).
      *
      * @return why not, naming the train, or null if no train behind is in the way
@@ -158,7 +159,10 @@ public final class MovementAuthority {
         double rearOffset = leg.offsetAt(rearM);
         double now = dispatcher.time();
         double period = dispatcher.supervisesAtEvents() ? dispatcher.atEvents().watchPeriodS() : 1.0;
-        List<? extends DispatchedTrain> all = dispatcher.trains();
+        // The trains recorded on the track, brought up to now (their records may lag behind them).
+        List<DispatchedTrain> all = dispatcher.onEntryTrack;
+        all.clear();
+        dispatcher.occupancy().occupantsOn(leg.track(), all);
         dispatcher.behindOnEntry.clear();
         for (int i = 0; i < all.size(); i++) {
             MovementAuthority other = all.get(i).getMovementAuthority();
@@ -166,12 +170,13 @@ public final class MovementAuthority {
                 continue;
             }
             TrackRoute r = other.running.route();
-            for (int li : r.legsOn(leg.track())) {
+            double otherHead = other.running.headAt(now);
+            // Looked for near its head: a lookup by identity would make a map for its route (bytes a train).
+            for (int li : r.legsOn(leg.track(), r.legIndexAt(Math.max(0.0, Math.min(otherHead, r.length()))))) {
                 TrackRoute.Leg l = r.leg(li);
                 if (l.direction() != leg.direction()) {
                     continue;
                 }
-                double otherHead = other.running.headAt(now);
                 double gap = l.distanceAt(rearOffset) - otherHead - dispatcher.safetyMarginM();
                 if (gap < 0.0) {
                     // Its head past this train's rear: in the way if its rear is not clear of this train's head (where

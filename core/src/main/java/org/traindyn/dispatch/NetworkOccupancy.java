@@ -349,6 +349,25 @@ public final class NetworkOccupancy {
     }
 
     /**
+     * The occupants recorded on a track, each once, added to a list.
+     *
+     * @param track the track
+     * @param out where they are added
+     */
+    void occupantsOn(RailwayTrack track, List<DispatchedTrain> out) {
+        Slots s = byTrack.get(track);
+        if (s == null) {
+            return;
+        }
+        for (int j = 0; j < s.list.size(); j++) {
+            DispatchedTrain o = s.list.get(j).occupant.owner;
+            if (!out.contains(o)) {
+                out.add(o);
+            }
+        }
+    }
+
+    /**
      * Whether a stretch of track is free of occupants other than {@code ignored}.
      *
      * @param track the track
