@@ -152,12 +152,12 @@ public final class DynamicsEngine {
 
     /**
      * Plans followers on moving block, in closed form (driven at events or calculated every period: the same plans),
-     * against the motion of the train ahead rather than its rear as it is: each plan takes the highest speed to hold (reached at
-     * full power) that keeps the follower within braking distance of where the rear ahead will be, at every instant
-     * of the horizon; the follower is planned again when that speed is reached, when the curve ahead permits 5 km/h
-     * more than the speed it holds, when the horizon ends, or when the train ahead is given a new motion. Between,
-     * nobody looks at it. A follower that would have to slow is planned against the rear as it is, a period at a
-     * time.
+     * against the motion of the train ahead rather than its rear as it is: each plan takes the highest speed to hold
+     * (reached at full power) that keeps the follower within braking distance of where the rear ahead will be, at
+     * every instant of the horizon; the follower is planned again when that speed is reached, when the curve ahead
+     * permits 5 km/h more than the speed it holds, when the horizon ends, or when the train ahead is given a new
+     * motion. Between, nobody looks at it. A follower that would have to slow is planned against the rear as it is,
+     * a period at a time.
      *
      * @param seconds the horizon, s, &gt; 0; NaN turns it off (the default)
      */
@@ -368,8 +368,22 @@ public final class DynamicsEngine {
      * @param timeS model time now, s
      */
     public void lookedAtUnchanged(HostedTrain st, double timeS) {
-        if (followsPerPeriod(st.train) && st.train.stopDistanceM() < st.train.stopTargetDistanceM() - 1e-6
-                && !pieceHolds(st, timeS)
+        if (isPerPeriodFollower(st)) {
+            planPerPeriodFollower(st, timeS);
+        }
+    }
+
+    /** Whether a train is planned a period at a time behind a moving rear, without a calculation, just now. */
+    private boolean isPerPeriodFollower(HostedTrain st) {
+        return followsPerPeriod(st.train) && st.train.stopDistanceM() < st.train.stopTargetDistanceM() - 1e-6;
+    }
+
+    /**
+     * Plans a follower planned a period at a time at the look that stands for a calculation, unless its piece or
+     * hold still holds, or it was planned at this instant from the same.
+     */
+    private void planPerPeriodFollower(HostedTrain st, double timeS) {
+        if (!pieceHolds(st, timeS)
                 && !(st.holding && holds.stillHolds(st, timeS, periodS, features.version(), true, driver()))
                 && !plannedNowFromSame(st, timeS)) {
             calculate(st, timeS, periodS, true);
@@ -387,14 +401,9 @@ public final class DynamicsEngine {
      * @param timeS model time now, s
      */
     public void authorityGrew(HostedTrain st, double timeS) {
-        if (followsPerPeriod(st.train)
-                && st.train.stopDistanceM() < st.train.stopTargetDistanceM() - 1e-6) {
+        if (isPerPeriodFollower(st)) {
             // Without a calculation, the look at a follower behind a moving rear each period stands for it.
-            if (!pieceHolds(st, timeS)
-                    && !(st.holding && holds.stillHolds(st, timeS, periodS, features.version(), true, driver()))
-                    && !plannedNowFromSame(st, timeS)) {
-                calculate(st, timeS, periodS, true);
-            }
+            planPerPeriodFollower(st, timeS);
             return;
         }
         // A follower holding on the curve of its lead keeps its plan to the next calculation as well: a rear ahead

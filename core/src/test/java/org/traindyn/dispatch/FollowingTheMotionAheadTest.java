@@ -34,6 +34,22 @@ class FollowingTheMotionAheadTest {
     private static final double STATION_M = 10_000.0;
 
     /**
+     * A 20 km line at 160 km/h, supervised at events, planned in closed form without a calculation, the followers
+     * planned against the motion ahead over a horizon (NaN: a period at a time).
+     */
+    private static RailModel lineModel(Simulation sim, double followingHorizonS) {
+        RailwayNetwork net = new RailwayNetwork();
+        net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
+        RailModel model = RailModel.create(sim, net);
+        model.superviseAtEvents();
+        sim.runAsCurrent(() -> {
+            TrainDynamics.getInstance().setClosedForm(true);
+            TrainDynamics.getInstance().setFollowingHorizon(followingHorizonS);
+        });
+        return model;
+    }
+
+    /**
      * Keeps, every 50 ms, the least gap, m, between a follower's head and the rear of the train ahead, in
      * {@code least[0]}; and in {@code least[1]} the least of that gap less the safety margin and the follower's
      * braking distance at the brakes' 0.5 m/s² (what moving block guarantees: it could always stand behind).
@@ -70,14 +86,8 @@ class FollowingTheMotionAheadTest {
         for (int k = 0; k < 2; k++) {
             boolean following = k == 1;
             Simulation sim = new Simulation(1);
-            RailwayNetwork net = new RailwayNetwork();
-            RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
-            RailModel model = RailModel.create(sim, net);
-            model.superviseAtEvents();
-            sim.runAsCurrent(() -> {
-                TrainDynamics.getInstance().setClosedForm(true);
-                TrainDynamics.getInstance().setFollowingHorizon(following ? 240.0 : Double.NaN);
-            });
+            RailModel model = lineModel(sim, following ? 240.0 : Double.NaN);
+            RailwayTrack line = model.network().track("line");
             List<DynTrain> onLine = new ArrayList<>();
             List<Double> exits = new ArrayList<>();
             TrainSource<DynTrain> source = new TrainSource<>(model, "source",
@@ -131,14 +141,8 @@ class FollowingTheMotionAheadTest {
 
     private static void entersBehindTheFollower(double followingHorizonS) {
         Simulation sim = new Simulation(1);
-        RailwayNetwork net = new RailwayNetwork();
-        RailwayTrack line = net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
-        RailModel model = RailModel.create(sim, net);
-        model.superviseAtEvents();
-        sim.runAsCurrent(() -> {
-            TrainDynamics.getInstance().setClosedForm(true);
-            TrainDynamics.getInstance().setFollowingHorizon(followingHorizonS);
-        });
+        RailModel model = lineModel(sim, followingHorizonS);
+        RailwayTrack line = model.network().track("line");
         List<DynTrain> onLine = new ArrayList<>();
         double[] followerPassed = {Double.NaN};
         double[] entered = {Double.NaN};

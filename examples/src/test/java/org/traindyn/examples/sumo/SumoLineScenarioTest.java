@@ -124,12 +124,7 @@ class SumoLineScenarioTest {
     @Test
     void onMovingBlockTheTrainsRunEventDrivenAsPlannedEachSecond() throws java.io.IOException {
         SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 0.0).run();
-        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
-                java.nio.file.Paths.get("bench/sumo/exit-times-moving-block.csv"));
-        java.util.List<String> lines = SumoLineScenario.exitLines(r);
-        for (int i = 1; i < lines.size(); i++) {
-            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
-        }
+        assertExitsAsRecorded(r, "bench/sumo/exit-times-moving-block.csv");
     }
 
     /**
@@ -143,12 +138,7 @@ class SumoLineScenarioTest {
     void onMovingBlockWithTheReleaseRuleTheTrainsLeaveAsRecorded() throws java.io.IOException {
         SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 0.0,
                 org.traindyn.units.Speed.ofKmh(5)).run();
-        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
-                java.nio.file.Paths.get("bench/sumo/exit-times-moving-block-ato.csv"));
-        java.util.List<String> lines = SumoLineScenario.exitLines(r);
-        for (int i = 1; i < lines.size(); i++) {
-            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
-        }
+        assertExitsAsRecorded(r, "bench/sumo/exit-times-moving-block-ato.csv");
         SumoLineScenario.Result without = SumoLineScenario.buildEventDriven(20, 0.0).run();
         System.out.printf(java.util.Locale.ROOT, "event-driven, moving block, release margin 5 km/h, 20 trains: exits"
                 + " as recorded to the ms, %d plans for %d train-steps (%d without the rule)%n", r.plans(),
@@ -171,12 +161,7 @@ class SumoLineScenarioTest {
     void onMovingBlockFollowingTheMotionAheadTheTrainsLeaveAsRecordedPlannedAThirtiethAsOften()
             throws java.io.IOException {
         SumoLineScenario.Result r = SumoLineScenario.buildEventDriven(20, 0.0).followingHorizon(240.0).run();
-        java.util.List<String> recorded = java.nio.file.Files.readAllLines(
-                java.nio.file.Paths.get("bench/sumo/exit-times-moving-block-following.csv"));
-        java.util.List<String> lines = SumoLineScenario.exitLines(r);
-        for (int i = 1; i < lines.size(); i++) {
-            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
-        }
+        java.util.List<String> lines = assertExitsAsRecorded(r, "bench/sumo/exit-times-moving-block-following.csv");
         SumoLineScenario.Result without = SumoLineScenario.buildEventDriven(20, 0.0).run();
         System.out.printf(java.util.Locale.ROOT, "event-driven, moving block, following the motion ahead (240 s),"
                 + " 20 trains: exits as recorded to the ms, %d plans for %d train-steps (%d a period at a time)%n",
@@ -189,5 +174,21 @@ class SumoLineScenarioTest {
                 .followingHorizon(240.0).run();
         assertEquals(lines, SumoLineScenario.exitLines(cyclic), "calculated every second");
         assertEquals(r.plans(), cyclic.plans(), "plans, calculated every second");
+    }
+
+    /**
+     * Every train's exit line as in a recorded run's file, to the ms as printed there (a train's run depends only on
+     * the trains ahead, so the first trains of a run of 400 are a shorter run's).
+     *
+     * @return the run's exit lines
+     */
+    private static java.util.List<String> assertExitsAsRecorded(SumoLineScenario.Result r, String file)
+            throws java.io.IOException {
+        java.util.List<String> recorded = java.nio.file.Files.readAllLines(java.nio.file.Paths.get(file));
+        java.util.List<String> lines = SumoLineScenario.exitLines(r);
+        for (int i = 1; i < lines.size(); i++) {
+            assertEquals(recorded.get(i), lines.get(i), "train " + (i - 1) + " (train,exit_s)");
+        }
+        return lines;
     }
 }
