@@ -262,6 +262,12 @@ public class DynTrain extends Train implements TrainHost {
         return distanceToStopTargetM();
     }
 
+    /** @return true if the model is supervised at events: its looks and commands have the train planned again */
+    @Override
+    public boolean replansWhenStopNears() {
+        return getModel().supervisesAtEvents();
+    }
+
     /**
      * Schedules an exact re-plan by the dynamics of this train's simulation (one event, moved by each request).
      *

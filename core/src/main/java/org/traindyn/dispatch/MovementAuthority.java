@@ -151,7 +151,7 @@ public final class MovementAuthority {
      * @return why not, naming the train, or null if no train behind is in the way
      */
     private String trainBehindThatCannotStop(TrackRoute route, double headM) {
-        if (dispatcher.network().signalDistancesAlong(route).length > 0) {
+        if (dispatcher.network().hasSignalAlong(route)) {
             return null;
         }
         double rearM = Math.max(0.0, headM - running.lengthM());

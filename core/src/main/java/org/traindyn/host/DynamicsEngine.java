@@ -323,7 +323,7 @@ public final class DynamicsEngine {
         for (int i = 0; i < n; i++) {
             HostedTrain st = scan[i];
             scan[i] = null;
-            if (st.registered && !pieceHolds(st, time)
+            if (st.registered && !(st.train.replansWhenStopNears() ? pieceRunsOn(st, time) : pieceHolds(st, time))
                     && !holds.stillHolds(st, time, periodS, features.version(), periodKnown, driver())) {
                 calculate(st, time, periodS, periodKnown);
             }
@@ -464,6 +464,25 @@ public final class DynamicsEngine {
         st.lastTimeS = time;
         st.positionAtCalculation = s;
         st.speedAtCalculation = train.speedMps();
+        return true;
+    }
+
+    /**
+     * Whether a train given a closed-form piece may be left alone by a calculation, for a host that has it planned
+     * again whenever its stop point or target nears ({@link TrainHost#replansWhenStopNears}): the piece has not ended
+     * and nothing it was planned from has changed. The state of the last calculation is brought up to now.
+     */
+    private boolean pieceRunsOn(HostedTrain st, double time) {
+        if (!(st.pieceUntilS > time + 1e-9) || !plannedFromAsNow(st)) {
+            return pieceHolds(st, time);
+        }
+        double s = st.train.wayDistanceM();
+        if (!(s - st.plannedFromM >= 0.0)) {
+            return pieceHolds(st, time);
+        }
+        st.lastTimeS = time;
+        st.positionAtCalculation = s;
+        st.speedAtCalculation = st.train.speedMps();
         return true;
     }
 

@@ -75,19 +75,19 @@ final class FollowingAhead {
         c.setMovingLeadS(Double.NaN);
         double lo;
         double hi;
-        if (v0 < capMps && (v0 == 0.0 || clearAt(driver, c, s0, v0, v0, horizonS))) {
-            // Standing is clear, or so is holding the speed: a higher one is taken if it is a margin higher, at least.
-            double up = Math.min(capMps, v0 + RELEASE_MARGIN_MPS);
-            if (!clearAt(driver, c, s0, v0, up, horizonS)) {
-                this.s0M = s0;
-                return v0;
-            }
+        double up = Math.min(capMps, v0 + RELEASE_MARGIN_MPS);
+        if (v0 < capMps && clearAt(driver, c, s0, v0, up, horizonS)) {
+            // A higher speed is taken if it is a margin higher, at least. A trial is the less clear the higher its
+            // speed (it is nowhere behind a lower one, nor slower), so holding the speed now is clear as well.
             if (up == capMps || clearAt(driver, c, s0, v0, capMps, horizonS)) {
                 this.s0M = s0;
                 return capMps;
             }
             lo = up;
             hi = capMps;
+        } else if (v0 < capMps && (v0 == 0.0 || clearAt(driver, c, s0, v0, v0, horizonS))) {
+            this.s0M = s0;
+            return v0;
         } else if (v0 >= capMps && clearAt(driver, c, s0, v0, capMps, horizonS)) {
             this.s0M = s0;
             return capMps;

@@ -114,6 +114,18 @@ public interface TrainHost {
     }
 
     /**
+     * Whether the host itself has the train planned again whenever its stop point or stop target may come nearer than
+     * its plan counted on (a command, a shorter authority, a train ahead that changes its motion), as a network
+     * supervised at events does: a calculation then leaves a train alone while its closed-form piece runs on, without
+     * asking where it must stop. A host that does not say so (the default) is asked at every calculation.
+     *
+     * @return true if the host has the train planned again at every such change
+     */
+    default boolean replansWhenStopNears() {
+        return false;
+    }
+
+    /**
      * Asks the host to call {@link org.traindyn.TrainDynamics#recalculate(TrainHost, double)} for this train after a
      * delay (a braking point, the required speed reached, a change of gradient inside the period).
      * Called only if {@link HostCapabilities#replanningWithinPeriod()} is true.

@@ -253,6 +253,27 @@ public final class RailwayNetwork {
     }
 
     /**
+     * Whether a train meets a signal along a route (a route without one is run on moving block).
+     *
+     * @param route the route
+     * @return true if a signal stands on one of its tracks for the direction of travel there
+     */
+    public boolean hasSignalAlong(TrackRoute route) {
+        // Asked before every entry of a waiting train: no array, unlike signalDistancesAlong.
+        for (TrackRoute.Leg leg : route.legs()) {
+            List<Signal> on = signalsByTrack.get(leg.track());
+            if (on != null) {
+                for (int i = 0; i < on.size(); i++) {
+                    if (on.get(i).direction() == leg.direction()) {
+                        return true;
+                    }
+                }
+            }
+        }
+        return false;
+    }
+
+    /**
      * The signals a train meets along a route, for its direction of travel on each track.
      *
      * @param route the route
