@@ -775,15 +775,20 @@ public final class DynamicsEngine {
         }
         double stopM = toStop == Double.POSITIVE_INFINITY ? toStop : s0 + toStop;
         c.setStop(stopM, kind, s0, v0);
+        boolean exact = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
+        // Behind signals the stop point is the rear ahead only while that rear has just passed the signal that ends
+        // the authority: a train in closed form whose host has it planned again when its stop nears runs its whole
+        // piece, as without a calculation.
+        boolean behindMovingRear = kind == Course.StopKind.MOVING
+                && (train.stopFollowsTrainAhead() || !train.replansWhenStopNears() || !exact);
         // A follower keeps its run to the next calculation clear of its braking point: no new stop point within.
-        c.setMovingLeadS(kind == Course.StopKind.MOVING && periodKnown
+        c.setMovingLeadS(behindMovingRear && periodKnown
                 ? Math.min(horizonS, CruiseHold.MAX_FOLLOWING_LEAD_S) : Double.NaN);
         boolean brakingForStopAtStart = c.isBrakingForStop();
         // A follower behind a moving rear, calculated every period, is re-decided every period anyway: it is planned a
         // period at a time and held on the curve of its lead, as with RK4 (whole pieces had it planned several times
         // a period, each ending at the braking point for the rear as it was).
-        boolean exact = settings.closedForm() && onRoute && !coarse && st.capabilities.exactPieces();
-        boolean whole = exact && !(kind == Course.StopKind.MOVING && periodKnown);
+        boolean whole = exact && !(behindMovingRear && periodKnown);
         boolean freeOfLead = false;
         double freeS = exact && perPeriodFollower
                 ? freeOfLeadCurveS(st, c, s0, v0, Math.min(periodS, CruiseHold.MAX_FOLLOWING_LEAD_S)) : Double.NaN;

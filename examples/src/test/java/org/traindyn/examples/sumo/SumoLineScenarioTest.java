@@ -96,7 +96,7 @@ class SumoLineScenarioTest {
      * Without the cyclic calculation, planned in closed form, with a signal every 2 km: twenty trains leave when the
      * recorded run (bench/sumo/exit-times-signals-2km.csv: RK4, 1 s steps, each second's calculation) says, within
      * that run's own integration error (2 ms: RK4 at 0.1 s steps and the closed form agree to the ms on all 400
-     * trains), after a tenth of its plans.
+     * trains), after a tenth of its plans. Calculated every second in closed form, the run is the same.
      */
     @Test
     void withSignalsTheTrainsRunEventDrivenAsPlannedEachSecond() throws java.io.IOException {
@@ -113,6 +113,11 @@ class SumoLineScenarioTest {
                 + " the recorded run, %d plans for %d train-steps%n", largest, r.plans(), r.trainSteps());
         assertTrue(largest <= 0.002, "exits within " + largest + " s of the recorded run");
         assertTrue(r.plans() < 0.06 * r.trainSteps(), r.plans() + " plans for " + r.trainSteps() + " train-steps");
+        // The paper's way, calculated every second in closed form and supervised at events: the calculations keep
+        // the whole pieces, also of a train whose stop point is for a moment the rear that has just passed its signal.
+        SumoLineScenario.Result cyclic = new SumoLineScenario.Run(20, 2000.0, true, false, null, true).run();
+        assertEquals(SumoLineScenario.exitLines(r), SumoLineScenario.exitLines(cyclic), "calculated every second");
+        assertEquals(r.plans(), cyclic.plans(), "plans, calculated every second");
     }
 
     /**
