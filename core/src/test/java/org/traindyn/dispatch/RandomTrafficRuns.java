@@ -10,10 +10,10 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The long run of {@link RandomTrafficTest}: {@code RandomTrafficRuns N GENERATOR RULES [THREADS [at-events]]} runs
+ * The long run of {@link RandomTrafficTest}: {@code RandomTrafficRuns N GENERATOR RULES [THREADS [at-events[-closed-form]]]} runs
  * seeds 1 to N of the first ({@code first}) or the extended ({@code extended}) generator, dispatched by the named rules
  * ({@code first-come-first-served}, {@code priorities}, {@code reservation-only}), supervised every second or at
- * events ({@code at-events}), with the suite's checks after every event, and prints how many runs ended each way, with the seeds of those that did not end with every train gone.
+ * events ({@code at-events}; {@code at-events-closed-form} with the dynamics' trains planned in closed form), with the suite's checks after every event, and prints how many runs ended each way, with the seeds of those that did not end with every train gone.
  */
 public final class RandomTrafficRuns {
 
@@ -29,14 +29,15 @@ public final class RandomTrafficRuns {
         boolean extended = args[1].equals("extended");
         DispatchingRules rules = DispatchingRules.named(args[2]);
         int threads = args.length > 3 ? Integer.parseInt(args[3]) : 1;
-        boolean atEvents = args.length > 4 && args[4].equals("at-events");
+        boolean atEvents = args.length > 4 && args[4].startsWith("at-events");
+        boolean closedForm = args.length > 4 && args[4].endsWith("closed-form");
         ExecutorService pool = Executors.newFixedThreadPool(threads);
         List<Future<String>> runs = new ArrayList<>();
         for (long seed = 1; seed <= n; seed++) {
             long s = seed;
             runs.add(pool.submit(() -> {
                 try {
-                    RandomTrafficTest.Outcome o = RandomTrafficTest.run(s, extended, rules, atEvents);
+                    RandomTrafficTest.Outcome o = RandomTrafficTest.run(s, extended, rules, atEvents, closedForm);
                     return o.end().name() + (o.end() == RandomTrafficTest.End.ALL_LEFT ? "" : " seed " + s + ": "
                             + (o.deadlock != null ? o.deadlock : RandomTrafficTest.describe(o.model)));
                 } catch (AssertionError | RuntimeException e) {
@@ -57,7 +58,7 @@ public final class RandomTrafficRuns {
         }
         pool.shutdown();
         System.out.printf(Locale.ROOT, "%s generator, %s%s: %d networks: %s (%.0f s)%n", args[1], rules.name(),
-                atEvents ? ", supervised at events" : "", n, ends,
+                atEvents ? ", supervised at events" + (closedForm ? ", in closed form" : "") : "", n, ends,
                 (System.nanoTime() - t0) / 1e9);
     }
 }

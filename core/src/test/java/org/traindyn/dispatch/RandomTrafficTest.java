@@ -89,8 +89,23 @@ class RandomTrafficTest {
      * @return what happened
      */
     static Outcome run(long seed, boolean extended, DispatchingRules rules, boolean atEvents) {
+        return run(seed, extended, rules, atEvents, false);
+    }
+
+    /**
+     * @param seed the network's and the traffic's seed
+     * @param extended the extended generator
+     * @param rules the dispatching rules
+     * @param atEvents true to supervise the trains at events ({@link RailModel#superviseAtEvents()})
+     * @param closedForm true to plan the dynamics' trains in closed form ({@link TrainDynamics#setClosedForm})
+     * @return what happened
+     */
+    static Outcome run(long seed, boolean extended, DispatchingRules rules, boolean atEvents, boolean closedForm) {
         Random r = new Random(seed);
         Simulation sim = new Simulation(seed);
+        if (closedForm) {
+            sim.runAsCurrent(() -> TrainDynamics.getInstance().setClosedForm(true));
+        }
         RailwayNetwork net = new RailwayNetwork();
         boolean signalled = r.nextInt(8) != 0;
         Direction east = Direction.FORWARD;

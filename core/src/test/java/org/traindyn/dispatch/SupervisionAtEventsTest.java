@@ -304,4 +304,28 @@ class SupervisionAtEventsTest {
                 + " reported%n", allLeft, deadlocks);
         assertTrue(allLeft >= 149, allLeft + " of 150 all left");
     }
+
+    /**
+     * The random single lines of {@link RandomTrafficTest} (extended generator, 150 seeds), the dynamics' trains planned
+     * in closed form, calculated every second and supervised at events: the calculations leave a train alone while
+     * its piece runs on, without asking where it must stop, and after every event still no two trains cover the same
+     * track and none has its head beyond its authority; each run ends with every train gone or in a reported deadlock.
+     */
+    @Test
+    void randomSingleLinesInClosedFormCalculatedEverySecondAndSupervisedAtEventsNeverOverlap() {
+        int allLeft = 0;
+        for (long seed = 1; seed <= 150; seed++) {
+            RandomTrafficTest.Outcome o = RandomTrafficTest.run(seed, true, DispatchingRules.firstComeFirstServed(),
+                    true, true);
+            if (o.end() == RandomTrafficTest.End.STUCK) {
+                fail("seed " + seed + " stuck: " + RandomTrafficTest.describe(o.model));
+            }
+            if (o.end() == RandomTrafficTest.End.ALL_LEFT) {
+                allLeft++;
+            }
+        }
+        System.out.printf(Locale.ROOT, "random single lines (extended) in closed form, calculated every second and"
+                + " supervised at events: %d of 150 all left%n", allLeft);
+        assertTrue(allLeft >= 149, allLeft + " of 150 all left");
+    }
 }
