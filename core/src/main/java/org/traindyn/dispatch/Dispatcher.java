@@ -26,6 +26,8 @@ public final class Dispatcher {
     final List<MovementAuthority> behindOnEntry = new java.util.ArrayList<>(2);
     /** The trains recorded on the track a train enters on (see MovementAuthority#enter). */
     final List<DispatchedTrain> onEntryTrack = new java.util.ArrayList<>(4);
+    /** The tracks behind an entry that {@link MovementAuthority#enter} looks at, reused. */
+    final List<org.traindyn.network.RailwayTrack> tracksBehindEntry = new java.util.ArrayList<>(4);
     /** The trains on the network, in the order they entered: the rail model's own list, read here. */
     private final List<? extends DispatchedTrain> trains;
     private Consumer<Deadlock> deadlockHandler = d -> {

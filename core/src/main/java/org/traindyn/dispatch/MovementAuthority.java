@@ -1,7 +1,13 @@
 package org.traindyn.dispatch;
 
 import java.util.List;
+import java.util.Optional;
 import org.traindyn.kernel.Event;
+import org.traindyn.network.Direction;
+import org.traindyn.network.RailwaySwitch;
+import org.traindyn.network.RailwayTrack;
+import org.traindyn.network.TrackEnd;
+import org.traindyn.network.TrackEndpoint;
 import org.traindyn.network.TrackRoute;
 
 /**
@@ -14,6 +20,13 @@ public final class MovementAuthority {
 
     /** Distances closer than this are the same place, m. */
     static final double EPS_M = 1e-6;
+    /**
+     * How far behind an entry the trains that could come up behind it are looked for, m: the braking distance from
+     * 400 km/h at 0.31 m/s² (a train further back could not need the track it enters to stop).
+     */
+    static final double LOOK_BEHIND_ENTRY_M = 20_000.0;
+    /** The most tracks behind an entry looked at (a dense yard within that distance). */
+    static final int MAX_TRACKS_BEHIND_ENTRY = 64;
 
     private final Dispatcher dispatcher;
     private final DispatchedTrain train;
@@ -144,9 +157,10 @@ public final class MovementAuthority {
      * On moving block, where reservations are shared by the trains running the same way, a train about to enter
      * ahead of another on the same track that could not stop short of its rear (at its speed now, at the deceleration
      * its brakes give, over a run of its look's period more) may not enter, nor where another train is now. The
-     * trains looked at are those the occupancy records on that track, each where it is now (the records of trains
-     * supervised at events may lag behind them); a train recorded on a track before it is not. The trains behind that may stop, and whose plans
-     * ran through the place, are planned again once it has entered (see {@link #enter}).
+     * trains looked at are those the occupancy records on that track and on the tracks that lead onto it, up to
+     * {@link #LOOK_BEHIND_ENTRY_M} behind, each where it is now (the records of trains supervised at events may lag
+     * behind them). The trains behind that may stop, and whose plans ran through the place, are planned again once it
+     * has entered (see {@link #enter}).
      *
      * @return why not, naming the train, or null if no train behind is in the way
      */
@@ -159,10 +173,15 @@ public final class MovementAuthority {
         double rearOffset = leg.offsetAt(rearM);
         double now = dispatcher.time();
         double period = dispatcher.supervisesAtEvents() ? dispatcher.atEvents().watchPeriodS() : 1.0;
-        // The trains recorded on the track, brought up to now (their records may lag behind them).
+        // The trains recorded on the track and on the tracks behind it, each where it is now (their records may lag
+        // behind them).
         List<DispatchedTrain> all = dispatcher.onEntryTrack;
         all.clear();
         dispatcher.occupancy().occupantsOn(leg.track(), all);
+        double behindM = leg.direction() == Direction.FORWARD ? rearOffset
+                : leg.track().length() - rearOffset;
+        occupantsBehind(leg.track(), leg.direction() == Direction.FORWARD
+                ? TrackEnd.START : TrackEnd.END, behindM, all);
         dispatcher.behindOnEntry.clear();
         for (int i = 0; i < all.size(); i++) {
             MovementAuthority other = all.get(i).getMovementAuthority();
@@ -197,6 +216,47 @@ public final class MovementAuthority {
             }
         }
         return null;
+    }
+
+    /**
+     * Adds the trains recorded on the tracks from which a train runs onto a track's end, and on those before them, up
+     * to {@link #LOOK_BEHIND_ENTRY_M} behind a place (at most {@link #MAX_TRACKS_BEHIND_ENTRY} tracks): those that
+     * could come up behind a train entering there.
+     *
+     * @param track the track entered
+     * @param end the end of it a train comes in at
+     * @param behindM metres of it behind the place
+     * @param out where the trains are added (once each)
+     */
+    private void occupantsBehind(RailwayTrack track, TrackEnd end,
+                                 double behindM, List<DispatchedTrain> out) {
+        List<RailwayTrack> seen = dispatcher.tracksBehindEntry;
+        seen.clear();
+        seen.add(track);
+        walkBehind(track.endpoint(end), behindM, out, seen);
+        seen.clear();
+    }
+
+    private void walkBehind(TrackEndpoint at, double behindM, List<DispatchedTrain> out,
+                            List<RailwayTrack> seen) {
+        if (behindM >= LOOK_BEHIND_ENTRY_M) {
+            return;
+        }
+        Optional<RailwaySwitch> sw = dispatcher.network().switchAt(at);
+        if (!sw.isPresent()) {
+            return;
+        }
+        for (TrackEndpoint from : sw.get().connectedTo(at)) {
+            RailwayTrack t = from.track();
+            if (seen.size() >= MAX_TRACKS_BEHIND_ENTRY || seen.contains(t)) {
+                continue;
+            }
+            seen.add(t);
+            dispatcher.occupancy().occupantsOn(t, out);
+            TrackEnd far = from.end() == TrackEnd.START
+                    ? TrackEnd.END : TrackEnd.START;
+            walkBehind(t.endpoint(far), behindM + t.length(), out, seen);
+        }
     }
 
     /**

@@ -32,6 +32,8 @@ class FollowingTheMotionAheadTest {
     private static final double LINE_M = 20_000.0;
     private static final double ENTRY_M = 400.0;
     private static final double STATION_M = 10_000.0;
+    /** Where the split line's two tracks meet, m: 1 km short of the station. */
+    private static final double JOINT_M = 9_000.0;
 
     /**
      * A 20 km line at 160 km/h, supervised at events, planned in closed form without a calculation, the followers
@@ -40,6 +42,19 @@ class FollowingTheMotionAheadTest {
     private static RailModel lineModel(Simulation sim, double followingHorizonS) {
         RailwayNetwork net = new RailwayNetwork();
         net.addTrack("line", ShapePolyLine.of(0, 0, LINE_M, 0), Speed.ofKmh(160));
+        return model(sim, net, followingHorizonS);
+    }
+
+    /** The same line as two tracks, "line" up to {@link #JOINT_M} and "beyond" after it, joined end to start. */
+    private static RailModel splitLineModel(Simulation sim, double followingHorizonS) {
+        RailwayNetwork net = new RailwayNetwork();
+        RailwayTrack a = net.addTrack("line", ShapePolyLine.of(0, 0, JOINT_M, 0), Speed.ofKmh(160));
+        RailwayTrack b = net.addTrack("beyond", ShapePolyLine.of(JOINT_M, 0, LINE_M, 0), Speed.ofKmh(160));
+        net.addJoint("joint", a.end(), b.start());
+        return model(sim, net, followingHorizonS);
+    }
+
+    private static RailModel model(Simulation sim, RailwayNetwork net, double followingHorizonS) {
         RailModel model = RailModel.create(sim, net);
         model.superviseAtEvents();
         sim.runAsCurrent(() -> {
@@ -135,14 +150,27 @@ class FollowingTheMotionAheadTest {
      */
     @Test
     void aTrainEnteringBetweenTheFollowerAndTheTrainAheadWaitsUntilTheFollowerHasPassed() {
-        entersBehindTheFollower(240.0);
-        entersBehindTheFollower(Double.NaN);
+        entersBehindTheFollower(240.0, false);
+        entersBehindTheFollower(Double.NaN, false);
     }
 
-    private static void entersBehindTheFollower(double followingHorizonS) {
+    /**
+     * The same entry 1 km beyond the joint of two tracks, the follower still on the track before (1.6 km short of
+     * the entry at 160 km/h when the new train asks): the tracks behind the entry are looked at as well, as far back as
+     * a train could need to brake, and the new train enters once the follower has passed, in both modes.
+     */
+    @Test
+    void aTrainEnteringBeyondAJointWaitsForAFollowerApproachingOnTheTrackBefore() {
+        entersBehindTheFollower(240.0, true);
+        entersBehindTheFollower(Double.NaN, true);
+    }
+
+    private static void entersBehindTheFollower(double followingHorizonS, boolean split) {
         Simulation sim = new Simulation(1);
-        RailModel model = lineModel(sim, followingHorizonS);
+        RailModel model = split ? splitLineModel(sim, followingHorizonS) : lineModel(sim, followingHorizonS);
         RailwayTrack line = model.network().track("line");
+        RailwayTrack last = split ? model.network().track("beyond") : line;
+        double lineStartM = split ? JOINT_M : 0.0;
         List<DynTrain> onLine = new ArrayList<>();
         double[] followerPassed = {Double.NaN};
         double[] entered = {Double.NaN};
@@ -156,7 +184,7 @@ class FollowingTheMotionAheadTest {
         // Asks to enter at the station when the first train's rear has just cleared it, the follower still behind.
         TrainSource<DynTrain> middle = new TrainSource<>(model, "middle",
                 () -> new DynTrain(model, "m", TestTrains.osrdStandard()))
-                .entry(line, STATION_M, Direction.FORWARD).arrivalTimes(300.0)
+                .entry(last, STATION_M - lineStartM, Direction.FORWARD).arrivalTimes(300.0)
                 .onExit(t -> {
                     entered[0] = sim.time();
                     TrainDynamics.getInstance().addTrain(t);
@@ -166,22 +194,23 @@ class FollowingTheMotionAheadTest {
             TrainDynamics.getInstance().removeTrain(t);
             exits.add(sim.time());
         });
-        west.connect(new TrainMoveTo<DynTrain>(model, "west run").target(line).finish(TrainMoveTo.Finish.DO_NOT_STOP))
+        west.connect(new TrainMoveTo<DynTrain>(model, "west run").target(last).finish(TrainMoveTo.Finish.DO_NOT_STOP))
                 .connect(end);
-        middle.connect(new TrainMoveTo<DynTrain>(model, "middle run").target(line)
+        middle.connect(new TrainMoveTo<DynTrain>(model, "middle run").target(last)
                 .finish(TrainMoveTo.Finish.DO_NOT_STOP)).connect(end);
         sim.scheduleCyclic(0.0, 0.05, () -> {
             if (onLine.size() == 2 && Double.isNaN(followerPassed[0]) && onLine.get(1).isOnNetwork()
-                    && onLine.get(1).getOffset() - onLine.get(1).getLengthM() > STATION_M) {
+                    && onLine.get(1).getTrack() == last
+                    && lineStartM + onLine.get(1).getOffset() - onLine.get(1).getLengthM() > STATION_M) {
                 followerPassed[0] = sim.time();
             }
         });
         sim.runUntil(7200.0);
         assertEquals(3, exits.size(), "every train ran through");
         System.out.printf(Locale.ROOT, "a train asking to enter at %.0f s between a follower and the train ahead"
-                + " entered at %.3f s; the follower's rear passed the entry at %.3f s (%s)%n", 300.0, entered[0],
+                + " entered at %.3f s; the follower's rear passed the entry at %.3f s (%s%s)%n", 300.0, entered[0],
                 followerPassed[0], Double.isNaN(followingHorizonS) ? "a period at a time" : "following the motion"
-                        + " ahead");
+                        + " ahead", split ? ", the follower on the track before" : "");
         assertTrue(entered[0] >= followerPassed[0] - 0.05, "entered at " + entered[0] + " s, the follower's rear"
                 + " passed at " + followerPassed[0] + " s");
     }
