@@ -13,10 +13,15 @@
 # second, counted as SUMO counts its updates), and each whole process's CPU time. Then, for 400 trains, it checks
 # every train's exit time against bench/sumo/exit-times-*.csv (to the ms).
 #
-# Usage: bench/vs-sumo.sh [TRAINS]      (default 1200; SUMO is the Debian package sumo, installed if missing)
+# With WARM=K each of our runs is repeated K times in its process (--repeat K), and the least of the repeats after
+# the first is printed as well, with its ratio: the time of a replication in a JVM that has run the model before
+# (the cold ratio stays the first run's; the CPU column then counts all K).
+#
+# Usage: [WARM=K] bench/vs-sumo.sh [TRAINS]      (default 1200; SUMO is the Debian package sumo, installed if missing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 trains=${1:-1200}
+warm=${WARM:-}
 if ! command -v sumo >/dev/null 2>&1 || ! command -v netconvert >/dev/null 2>&1; then
     echo "SUMO is not installed: installing the Debian package 'sumo' with apt-get (needs root)"
     apt-get update -qq
@@ -71,20 +76,27 @@ run_sumo() {  # NET -> prints "duration ups cpu updates"
     read -r real user sys <"$tmp/sumo-$1.time"
     echo "$wall $ups $(awk "BEGIN{print $user+$sys}")"
 }
-run_ours() {  # NAME ARGS... -> prints "seconds rate cpu"
+run_ours() {  # NAME ARGS... -> prints "seconds rate cpu warm-seconds"
     local name=$1; shift
-    { time java -cp "$CP" org.traindyn.examples.sumo.SumoLineScenario --trains "$trains" "$@" \
+    local repeat=()
+    [[ -n $warm ]] && repeat=(--repeat "$warm")
+    { time java -cp "$CP" org.traindyn.examples.sumo.SumoLineScenario --trains "$trains" "$@" "${repeat[@]}" \
         >"$tmp/ours-$name.txt" 2>&1 ; } 2>"$tmp/ours-$name.time"
-    local line steps rate real user sys
-    line=$(grep '^traindyn:' "$tmp/ours-$name.txt")
+    local line steps rate real user sys least
+    line=$(grep '^traindyn:' "$tmp/ours-$name.txt" | head -1)
     steps=$(sed -n 's/.* \([0-9]*\) train-steps in .*/\1/p' <<<"$line")
     rate=$(sed -n 's/.*: \([0-9]*\) train-steps\/s$/\1/p' <<<"$line")
+    # The least of the repeats after the first: the run's time inside the process, as printed.
+    least=$(grep '^traindyn:' "$tmp/ours-$name.txt" | sed -n '2,$p' | sed -n 's/.* train-steps in \([0-9.]*\) s .*/\1/p' \
+        | sort -g | head -1)
     read -r real user sys <"$tmp/ours-$name.time"
-    echo "$(awk "BEGIN{print $steps/$rate}") $rate $(awk "BEGIN{print $user+$sys}")"
+    echo "$(awk "BEGIN{print $steps/$rate}") $rate $(awk "BEGIN{print $user+$sys}") ${least:-nan}"
 }
 
-printf '%-36s %10s %10s %8s %14s %14s %10s %10s\n' variant "SUMO s" "ours s" ratio "SUMO upd/s" "ours steps/s" \
+printf '%-36s %10s %10s %8s %14s %14s %10s %10s' variant "SUMO s" "ours s" ratio "SUMO upd/s" "ours steps/s" \
     "SUMO CPU" "ours CPU"
+[[ -n $warm ]] && printf ' %10s %8s' "warm s" "warm"
+echo
 for variant in moving-block signals-2km; do
     net=$([[ $variant == moving-block ]] && echo line || echo signals)
     sig=$([[ $variant == moving-block ]] && echo "" || echo "--signals 2000")
@@ -96,24 +108,27 @@ for variant in moving-block signals-2km; do
     for way in $ways; do
         # shellcheck disable=SC2086
         if [[ $way == cyclic ]]; then
-            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig)
+            read -r o_wall o_rate o_cpu o_warm < <(run_ours "$variant-$way" $sig)
         elif [[ $way == cyclic-cf-events ]]; then
-            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --closed-form --at-events)
+            read -r o_wall o_rate o_cpu o_warm < <(run_ours "$variant-$way" $sig --closed-form --at-events)
         elif [[ $way == event-driven ]]; then
-            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --event-driven)
+            read -r o_wall o_rate o_cpu o_warm < <(run_ours "$variant-$way" $sig --event-driven)
         elif [[ $way == cyclic-cf-events-follow240 ]]; then
-            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --closed-form --at-events --follow-ahead 240)
+            read -r o_wall o_rate o_cpu o_warm < <(run_ours "$variant-$way" $sig --closed-form --at-events --follow-ahead 240)
         elif [[ $way == event-driven-ato5 ]]; then
-            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --ato 5)
+            read -r o_wall o_rate o_cpu o_warm < <(run_ours "$variant-$way" $sig --ato 5)
         else
-            read -r o_wall o_rate o_cpu < <(run_ours "$variant-$way" $sig --follow-ahead 240)
+            read -r o_wall o_rate o_cpu o_warm < <(run_ours "$variant-$way" $sig --follow-ahead 240)
         fi
         awk -v v="$variant, $way" -v sw="$s_wall" -v su="$s_ups" -v sc="$s_cpu" -v ow="$o_wall" -v orr="$o_rate" \
-            -v oc="$o_cpu" 'BEGIN { printf "%-36s %10.2f %10.2f %7.2fx %14.0f %14.0f %10.2f %10.2f\n", v, sw, ow, sw / ow,
-            su, orr, sc, oc }'
+            -v oc="$o_cpu" -v warm="$warm" -v owm="$o_warm" 'BEGIN {
+            printf "%-36s %10.2f %10.2f %7.2fx %14.0f %14.0f %10.2f %10.2f", v, sw, ow, sw / ow, su, orr, sc, oc
+            if (warm != "") printf " %10.2f %7.2fx", owm, sw / owm
+            printf "\n" }'
     done
 done
 echo "(ratio: SUMO's run time / ours for the same scenario; CPU: each whole process, JVM start and JIT included)"
+[[ -n $warm ]] && echo "(warm: the least of runs 2-$warm in the same process, against SUMO's one run)"
 
 # The exit times of 400 trains, each to the ms as recorded.
 java -cp "$CP" org.traindyn.examples.sumo.SumoLineScenario --check bench/sumo/exit-times-moving-block.csv \
