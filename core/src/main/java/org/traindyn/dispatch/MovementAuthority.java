@@ -178,10 +178,9 @@ public final class MovementAuthority {
         List<DispatchedTrain> all = dispatcher.onEntryTrack;
         all.clear();
         dispatcher.occupancy().occupantsOn(leg.track(), all);
-        double behindM = leg.direction() == Direction.FORWARD ? rearOffset
-                : leg.track().length() - rearOffset;
-        occupantsBehind(leg.track(), leg.direction() == Direction.FORWARD
-                ? TrackEnd.START : TrackEnd.END, behindM, all);
+        boolean forward = leg.direction() == Direction.FORWARD;
+        occupantsBehind(leg.track(), forward ? TrackEnd.START : TrackEnd.END,
+                forward ? rearOffset : leg.track().length() - rearOffset, all);
         dispatcher.behindOnEntry.clear();
         for (int i = 0; i < all.size(); i++) {
             MovementAuthority other = all.get(i).getMovementAuthority();
@@ -228,8 +227,7 @@ public final class MovementAuthority {
      * @param behindM metres of it behind the place
      * @param out where the trains are added (once each)
      */
-    private void occupantsBehind(RailwayTrack track, TrackEnd end,
-                                 double behindM, List<DispatchedTrain> out) {
+    private void occupantsBehind(RailwayTrack track, TrackEnd end, double behindM, List<DispatchedTrain> out) {
         List<RailwayTrack> seen = dispatcher.tracksBehindEntry;
         seen.clear();
         seen.add(track);
@@ -237,8 +235,7 @@ public final class MovementAuthority {
         seen.clear();
     }
 
-    private void walkBehind(TrackEndpoint at, double behindM, List<DispatchedTrain> out,
-                            List<RailwayTrack> seen) {
+    private void walkBehind(TrackEndpoint at, double behindM, List<DispatchedTrain> out, List<RailwayTrack> seen) {
         if (behindM >= LOOK_BEHIND_ENTRY_M) {
             return;
         }
@@ -253,8 +250,7 @@ public final class MovementAuthority {
             }
             seen.add(t);
             dispatcher.occupancy().occupantsOn(t, out);
-            TrackEnd far = from.end() == TrackEnd.START
-                    ? TrackEnd.END : TrackEnd.START;
+            TrackEnd far = from.end() == TrackEnd.START ? TrackEnd.END : TrackEnd.START;
             walkBehind(t.endpoint(far), behindM + t.length(), out, seen);
         }
     }

@@ -323,7 +323,10 @@ public final class DynamicsEngine {
         for (int i = 0; i < n; i++) {
             HostedTrain st = scan[i];
             scan[i] = null;
-            if (st.registered && !(st.train.replansWhenStopNears() ? pieceRunsOn(st, time) : pieceHolds(st, time))
+            // A train whose growing authority was left to this calculation is asked where it must stop.
+            boolean runsOn = st.train.replansWhenStopNears() && !st.leftToCalculation;
+            st.leftToCalculation = false;
+            if (st.registered && !(runsOn ? pieceRunsOn(st, time) : pieceHolds(st, time))
                     && !holds.stillHolds(st, time, periodS, features.version(), periodKnown, driver())) {
                 calculate(st, time, periodS, periodKnown);
             }
@@ -417,9 +420,12 @@ public final class DynamicsEngine {
         // Without a calculation, a hold on the curve of a lead whose stop no longer follows a train ahead (it has left,
         // or the authority now ends at a fixed place) is planned anew now: no calculation would find that it ended.
         boolean leadHoldLasts = st.leadHold && !(Double.isNaN(lastCalculationS) && !st.train.stopFollowsTrainAhead());
-        if (!(st.holding && (leadHoldLasts || lastCalculationS + periodS <= st.holdUntilS - 1e-9))
-                && !calculationDueAt(timeS)) {
-            st.train.requestReplanS(0.0);
+        if (!(st.holding && (leadHoldLasts || lastCalculationS + periodS <= st.holdUntilS - 1e-9))) {
+            if (calculationDueAt(timeS)) {
+                st.leftToCalculation = true;
+            } else {
+                st.train.requestReplanS(0.0);
+            }
         }
     }
 

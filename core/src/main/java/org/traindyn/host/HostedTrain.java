@@ -60,6 +60,11 @@ public final class HostedTrain {
     boolean followsAhead;
     /** True once the train ahead it follows so has been given a new motion since this train was planned. */
     boolean aheadChanged;
+    /**
+     * Whether the calculation of this instant, still to come, was left to plan the train (its authority grew at that
+     * instant): it then asks where the train must stop even of a host that replans when its stop nears.
+     */
+    boolean leftToCalculation;
 
     // The cruise it holds (see CruiseHold).
     /** True while the train holds its speed on a cruise that nothing can end before {@link #holdUntilS}. */
