@@ -26,7 +26,7 @@ final class SimulateCommand {
     static final Set<String> FLAGS = Set.of("--help");
     /** The options that take a value. */
     static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--rolling-stock", "--replications", "--seed",
-            "--out", "--threads", "--dispatching", "--hold", "--supervision");
+            "--out", "--threads", "--dispatching", "--hold", "--supervision", "--motion");
     /** The names {@code --dispatching} takes. */
     static final String RULES = "first-come-first-served, priorities or reservation-only";
     /** The most replications of one command: 10,000 days of the case study take hours already. */
@@ -44,6 +44,7 @@ final class SimulateCommand {
         out.println("                         [--seed S] [--out DIR] [--threads T]");
         out.println("                         [--dispatching first-come-first-served|priorities|reservation-only]");
         out.println("                         [--hold SECONDS] [--supervision every-period|at-events]");
+        out.println("                         [--motion rk4|closed-form]");
         out.println("  --network FILE     network: TrainDyn network JSON (\"format\": \"traindyn-network/1\") or an OSRD");
         out.println("                     railjson 3.4 infrastructure, recognised from the content");
         out.println("  --timetable FILE   timetable: TrainDyn timetable JSON (\"format\": \"traindyn-timetable/1\"; its");
@@ -67,6 +68,9 @@ final class SimulateCommand {
         out.println("  --supervision S    every-period (default): every train's authority looked at every calculation");
         out.println("                     period; at-events: when it must ask for more, when its motion changes, and");
         out.println("                     at the release of what it waits for (deadlocks reported when they form)");
+        out.println("  --motion M         rk4 (default): each train's motion integrated every calculation period;");
+        out.println("                     closed-form: each piece planned to its natural end in closed form, the");
+        out.println("                     fast way with --supervision at-events (events within milliseconds of rk4's)");
         out.println("  --help             this text");
         out.println("Prints punctuality per station and per train and the delays passed on between trains. A run ended");
         out.println("stopped by a deadlock or by an error of the simulation (a collision it reports) is reported, counted");
@@ -106,13 +110,15 @@ final class SimulateCommand {
         }
         DispatchingRules rules = dispatching(args.optional("--dispatching"), args.optional("--hold"));
         boolean atEvents = supervisionAtEvents(args.optional("--supervision"));
+        boolean closedForm = motionInClosedForm(args.optional("--motion"));
         args.rejectUnused();
 
         Infrastructure infra = DataFiles.readInfrastructure(networkFile);
         Timetable timetable = DataFiles.readTimetable(timetableFile, infra, rollingStock);
         TimetableSimulation simulation;
         try {
-            simulation = TimetableSimulation.of(timetable).withDispatching(rules).withSupervisionAtEvents(atEvents);
+            simulation = TimetableSimulation.of(timetable).withDispatching(rules).withSupervisionAtEvents(atEvents)
+                    .withClosedForm(closedForm);
         } catch (IllegalStateException | IllegalArgumentException e) {
             throw new DataFormatException(timetableFile, "trains", e.getMessage(), e);
         }
@@ -135,6 +141,9 @@ final class SimulateCommand {
         out.print(OperationsOutput.summary(timetable, runs, stats, rules));
         if (atEvents) {
             out.println("supervision: at events");
+        }
+        if (closedForm) {
+            out.println("motion: closed form");
         }
         double each = 0.0;
         for (Replication r : runs) {
@@ -164,6 +173,23 @@ final class SimulateCommand {
         }
         throw new UsageException("--supervision must be every-period or at-events, was '"
                 + Arguments.abbreviated(value) + "'");
+    }
+
+    /**
+     * Whether {@code --motion} asks for the motion planned in closed form.
+     *
+     * @param value the option's value, or null (RK4)
+     * @return true for {@code closed-form}
+     * @throws UsageException naming the values it takes
+     */
+    static boolean motionInClosedForm(String value) {
+        if (value == null || value.trim().equals("rk4")) {
+            return false;
+        }
+        if (value.trim().equals("closed-form")) {
+            return true;
+        }
+        throw new UsageException("--motion must be rk4 or closed-form, was '" + Arguments.abbreviated(value) + "'");
     }
 
     /**

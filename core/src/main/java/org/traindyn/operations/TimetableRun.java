@@ -236,7 +236,7 @@ final class TimetableRun {
      */
     static Outcome run(Timetable timetable, DispatchingRules rules, long seed, boolean perturbed,
                        boolean sampleTrajectories) {
-        return run(timetable, rules, false, seed, perturbed, sampleTrajectories);
+        return run(timetable, rules, false, false, seed, perturbed, sampleTrajectories);
     }
 
     /**
@@ -245,16 +245,20 @@ final class TimetableRun {
      * @param timetable the timetable
      * @param rules the dispatching rules
      * @param atEvents true to supervise the trains at events ({@link RailModel#superviseAtEvents()})
+     * @param closedForm true to plan the trains' motion in closed form ({@link TrainDynamics#setClosedForm})
      * @param seed the replication's seed (its perturbations and its simulation's random)
      * @param perturbed false to run it as planned, without any primary delay
      * @param sampleTrajectories whether to keep trajectory samples
      * @return what happened
      */
-    static Outcome run(Timetable timetable, DispatchingRules rules, boolean atEvents, long seed, boolean perturbed,
-                       boolean sampleTrajectories) {
+    static Outcome run(Timetable timetable, DispatchingRules rules, boolean atEvents, boolean closedForm, long seed,
+                       boolean perturbed, boolean sampleTrajectories) {
         TimetableRun r = new TimetableRun(timetable, rules, seed, perturbed, sampleTrajectories);
         if (atEvents) {
             r.model.superviseAtEvents();
+        }
+        if (closedForm) {
+            r.dynamics.setClosedForm(true);
         }
         return r.go();
     }

@@ -34,30 +34,41 @@ public final class TimetableSimulation {
     private final List<double[]> alone;
     private final DispatchingRules dispatching;
     private final boolean atEvents;
+    private final boolean closedForm;
 
     private TimetableSimulation(Timetable timetable) {
         this.timetable = timetable;
-        this.alone = new ArrayList<>();
         this.dispatching = DispatchingRules.firstComeFirstServed();
         this.atEvents = false;
+        this.closedForm = false;
+        this.alone = aloneRuns(timetable, false);
+    }
+
+    private TimetableSimulation(TimetableSimulation base, DispatchingRules dispatching, boolean atEvents,
+                                boolean closedForm) {
+        this.timetable = base.timetable;
+        // The runs alone are made as the replications will be: in closed form or not.
+        this.alone = closedForm == base.closedForm ? base.alone : aloneRuns(base.timetable, closedForm);
+        this.dispatching = dispatching;
+        this.atEvents = atEvents;
+        this.closedForm = closedForm;
+    }
+
+    /** Each train's run alone and as planned (see {@link #aloneRun}), one run for the trains that run alike. */
+    private static List<double[]> aloneRuns(Timetable timetable, boolean closedForm) {
+        List<double[]> alone = new ArrayList<>();
         Map<String, double[]> bySignature = new HashMap<>();
         for (TimetableTrain t : timetable.trains()) {
             // Trains of one type on one path run alike, whenever they run.
             String key = signature(t);
             double[] known = bySignature.get(key);
             if (known == null) {
-                known = aloneRun(t);
+                known = aloneRun(timetable, t, closedForm);
                 bySignature.put(key, known);
             }
             alone.add(known);
         }
-    }
-
-    private TimetableSimulation(TimetableSimulation base, DispatchingRules dispatching, boolean atEvents) {
-        this.timetable = base.timetable;
-        this.alone = base.alone;
-        this.dispatching = dispatching;
-        this.atEvents = atEvents;
+        return alone;
     }
 
     /**
@@ -86,7 +97,7 @@ public final class TimetableSimulation {
      */
     public TimetableSimulation withDispatching(DispatchingRules rules) {
         Objects.requireNonNull(rules, "rules");
-        return rules.equals(dispatching) ? this : new TimetableSimulation(this, rules, atEvents);
+        return rules.equals(dispatching) ? this : new TimetableSimulation(this, rules, atEvents, closedForm);
     }
 
     /**
@@ -99,7 +110,27 @@ public final class TimetableSimulation {
      * @return the copy
      */
     public TimetableSimulation withSupervisionAtEvents(boolean supervisionAtEvents) {
-        return supervisionAtEvents == atEvents ? this : new TimetableSimulation(this, dispatching, supervisionAtEvents);
+        return supervisionAtEvents == atEvents ? this
+                : new TimetableSimulation(this, dispatching, supervisionAtEvents, closedForm);
+    }
+
+    /**
+     * The same simulation with the trains' motion planned in closed form
+     * ({@link org.traindyn.TrainDynamics#setClosedForm}) or with the classical Runge–Kutta method every calculation
+     * period (the default). In closed form a train's
+     * whole piece is planned to its natural end; supervised at events as well, a calculation then leaves a train
+     * alone until something it was planned from changes. The runs alone are made again the same way.
+     *
+     * @param inClosedForm true to plan in closed form
+     * @return the copy
+     */
+    public TimetableSimulation withClosedForm(boolean inClosedForm) {
+        return inClosedForm == closedForm ? this : new TimetableSimulation(this, dispatching, atEvents, inClosedForm);
+    }
+
+    /** @return true if the replications' trains are planned in closed form */
+    public boolean plansInClosedForm() {
+        return closedForm;
     }
 
     /** @return true if the replications' trains are supervised at events */
@@ -112,7 +143,7 @@ public final class TimetableSimulation {
         return dispatching;
     }
 
-    private String signature(TimetableTrain t) {
+    private static String signature(TimetableTrain t) {
         StringBuilder b = new StringBuilder();
         b.append(t.type()).append('|').append(t.characteristics().name()).append('|').append(t.entry()).append('|')
                 .append(t.entrySpeedMps()).append('|').append(t.exit() == null ? "-" : t.exit().id())
@@ -130,8 +161,9 @@ public final class TimetableSimulation {
     }
 
     /** Runs a train alone and as planned; returns its events' times relative to its planned entry. */
-    private double[] aloneRun(TimetableTrain t) {
-        TimetableRun.Outcome o = TimetableRun.run(timetable.withTrains(List.of(t), false), 0L, false, false);
+    private static double[] aloneRun(Timetable timetable, TimetableTrain t, boolean closedForm) {
+        TimetableRun.Outcome o = TimetableRun.run(timetable.withTrains(List.of(t), false),
+                DispatchingRules.firstComeFirstServed(), false, closedForm, 0L, false, false);
         TimetableRun.RawTrain r = o.trains.get(0);
         if (!r.finished()) {
             throw new IllegalStateException(String.format(Locale.ROOT, "%s cannot run its path even alone on the"
@@ -169,7 +201,7 @@ public final class TimetableSimulation {
      */
     public Replication run(long seed, boolean perturbed, boolean sampleTrajectories) {
         long t0 = System.nanoTime();
-        TimetableRun.Outcome o = TimetableRun.run(timetable, dispatching, atEvents, seed, perturbed,
+        TimetableRun.Outcome o = TimetableRun.run(timetable, dispatching, atEvents, closedForm, seed, perturbed,
                 sampleTrajectories);
         List<TrainLog> logs = new ArrayList<>();
         for (int i = 0; i < o.trains.size(); i++) {

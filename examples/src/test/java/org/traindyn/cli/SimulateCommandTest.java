@@ -138,6 +138,37 @@ class SimulateCommandTest {
         assertTrue(bad[2].contains("--supervision must be every-period or at-events, was 'sometimes'"), bad[2]);
     }
 
+    /**
+     * {@code --motion closed-form}: each piece of a train's motion planned to its natural end in closed form instead
+     * of integrated every second; the passing-loop day keeps every event's line as printed (time, speed and place:
+     * RK4 at the timetable's 1 s period is that exact there), supervised every period and at events; the overtaking
+     * by priorities still happens, the summary says how the motion was planned, and another value is refused.
+     */
+    @Test
+    void theMotionInClosedFormIsASettingThatKeepsTheDay() throws IOException {
+        String[] rk4 = simulate(tmp.resolve("rk4"), "--replications", "2", "--seed", "5");
+        String[] closed = simulate(tmp.resolve("closed"), "--replications", "2", "--seed", "5", "--motion",
+                "closed-form");
+        String[] atEvents = simulate(tmp.resolve("at-events"), "--replications", "2", "--seed", "5", "--motion",
+                "closed-form", "--supervision", "at-events");
+        assertEquals("0", closed[0], closed[2]);
+        assertEquals("0", atEvents[0], atEvents[2]);
+        assertTrue(closed[1].contains("\nmotion: closed form\n"), closed[1]);
+        assertTrue(!rk4[1].contains("motion:"), rk4[1]);
+        List<String> a = Files.readAllLines(tmp.resolve("rk4").resolve("events.csv"));
+        assertEquals(a, Files.readAllLines(tmp.resolve("closed").resolve("events.csv")), "every event, closed form");
+        assertEquals(a, Files.readAllLines(tmp.resolve("at-events").resolve("events.csv")),
+                "every event, closed form supervised at events");
+        String[] prio = overtaking(tmp.resolve("prio-closed"), "--dispatching", "priorities", "--motion",
+                "closed-form");
+        assertEquals("0", prio[0], prio[2]);
+        java.util.Map<String, String> p = arrivalsAtEast(tmp.resolve("prio-closed"));
+        assertTrue(p.get("IC1").compareTo(p.get("F1")) < 0, "the intercity overtakes the freight: " + p);
+        String[] bad = overtaking(tmp.resolve("bad"), "--motion", "euler");
+        assertEquals("2", bad[0]);
+        assertTrue(bad[2].contains("--motion must be rk4 or closed-form, was 'euler'"), bad[2]);
+    }
+
     @Test
     void aBadDispatchingRuleOrHoldTimeIsRefusedNamingTheOption() {
         String[] unknown = run("simulate", "--network", "examples/data/passing-loop.network.json", "--timetable",

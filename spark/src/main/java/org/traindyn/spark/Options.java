@@ -61,6 +61,25 @@ final class Options {
     }
 
     /**
+     * Whether {@code --motion} asks for the motion planned in closed form, refused as {@code traindyn simulate} refuses
+     * it.
+     *
+     * @param args the arguments
+     * @return true for {@code closed-form}; false for {@code rk4} or none
+     * @throws BadUsageException for another value
+     */
+    static boolean motionInClosedForm(Arguments args) {
+        String value = args.optional("--motion");
+        if (value == null || value.trim().equals("rk4")) {
+            return false;
+        }
+        if (value.trim().equals("closed-form")) {
+            return true;
+        }
+        throw new BadUsageException("--motion must be rk4 or closed-form, was '" + Arguments.abbreviated(value) + "'");
+    }
+
+    /**
      * The dispatching rules of {@code --dispatching} and {@code --hold}, refused as {@code traindyn simulate} refuses
      * them.
      *

@@ -37,7 +37,8 @@ final class SimulateJob {
     static final Set<String> FLAGS = Set.of("--help");
     /** The options that take a value. */
     static final Set<String> OPTIONS = Set.of("--network", "--timetable", "--rolling-stock", "--replications", "--seed",
-            "--out", "--master", "--per-task", "--dispatching", "--hold", "--supervision");
+            "--out", "--master", "--per-task", "--dispatching", "--hold", "--supervision",
+            "--motion");
     /** The most replications, as {@code traindyn simulate}: all of them come back to the driver for the files. */
     static final int MAX_REPLICATIONS = 10_000;
 
@@ -51,6 +52,7 @@ final class SimulateJob {
     private final int perTask;
     private final DispatchingRules rules;
     private final boolean atEvents;
+    private final boolean closedForm;
 
     private SimulateJob(Arguments args) {
         networkFile = Arguments.path(args.required("--network"), "--network");
@@ -77,6 +79,7 @@ final class SimulateJob {
         perTask = (int) Options.integer(args, "--per-task", 1, MAX_REPLICATIONS, 1);
         rules = Options.dispatching(args);
         atEvents = Options.supervisionAtEvents(args);
+        closedForm = Options.motionInClosedForm(args);
         args.rejectUnused();
     }
 
@@ -86,8 +89,9 @@ final class SimulateJob {
         out.println("                               [--per-task K]");
         out.println("                               [--dispatching first-come-first-served|priorities|reservation-only]");
         out.println("                               [--hold SECONDS] [--supervision every-period|at-events]");
+        out.println("                               [--motion rk4|closed-form]");
         out.println("  --network, --timetable, --rolling-stock, --replications, --seed, --out, --dispatching, --hold,");
-        out.println("  --supervision:");
+        out.println("  --supervision, --motion:");
         out.println("                     as traindyn simulate");
         out.println("                     (traindyn simulate --help); the same seed gives the same files, byte for byte");
         out.println("  --master URL       Spark master: local[N] runs N tasks at once on this machine (default: the");
@@ -153,12 +157,12 @@ final class SimulateJob {
      */
     static Dataset<ReplicationRecord> replications(SparkSession spark, TimetableScenario scenario, long firstSeed,
                                                    int count, int perTask, DispatchingRules rules) {
-        return replications(spark, scenario, firstSeed, count, perTask, rules, false);
+        return replications(spark, scenario, firstSeed, count, perTask, rules, false, false);
     }
 
     /**
      * As {@link #replications(SparkSession, TimetableScenario, long, int, int, DispatchingRules)}, the trains
-     * supervised at events or every period.
+     * supervised at events or every period, their motion planned in closed form or with RK4.
      *
      * @param spark the session
      * @param scenario what the executors read the timetable from
@@ -167,11 +171,12 @@ final class SimulateJob {
      * @param perTask how many one task runs
      * @param rules the dispatching rules of every replication
      * @param atEvents true to supervise the trains at events
+     * @param closedForm true to plan the trains' motion in closed form
      * @return the records, not yet computed
      */
     static Dataset<ReplicationRecord> replications(SparkSession spark, TimetableScenario scenario, long firstSeed,
                                                    int count, int perTask, DispatchingRules rules,
-                                                   boolean atEvents) {
+                                                   boolean atEvents, boolean closedForm) {
         Broadcast<TimetableScenario> shipped = JavaSparkContext.fromSparkContext(spark.sparkContext())
                 .broadcast(scenario);
         int tasks = (count + perTask - 1) / perTask;
@@ -182,7 +187,7 @@ final class SimulateJob {
             DispatchingRules named = DispatchingRules.named(rulesName);
             TimetableSimulation simulation = shipped.value().simulation().withDispatching(
                     named.order() == DispatchingRules.Order.PRIORITIES ? named.withHoldS(holdS) : named)
-                    .withSupervisionAtEvents(atEvents);
+                    .withSupervisionAtEvents(atEvents).withClosedForm(closedForm);
             List<ReplicationRecord> out = new ArrayList<>();
             while (indices.hasNext()) {
                 int i = indices.next().intValue();
@@ -204,7 +209,8 @@ final class SimulateJob {
         long seed = seedOption != null ? seedOption : timetable.seed();
         long t0 = System.nanoTime();
         List<ReplicationRecord> records = new ArrayList<>(
-                replications(spark, input.shipped(), seed, replications, perTask, rules, atEvents).collectAsList());
+                replications(spark, input.shipped(), seed, replications, perTask, rules, atEvents, closedForm)
+                        .collectAsList());
         double wallS = (System.nanoTime() - t0) / 1e9;
         records.sort(Comparator.comparingInt(ReplicationRecord::getIndex));
         for (ReplicationRecord r : records) {
@@ -226,6 +232,9 @@ final class SimulateJob {
         out.print(OperationsOutput.summary(timetable, runs, stats, rules));
         if (atEvents) {
             out.println("supervision: at events");
+        }
+        if (closedForm) {
+            out.println("motion: closed form");
         }
         double each = 0.0;
         for (Replication r : runs) {

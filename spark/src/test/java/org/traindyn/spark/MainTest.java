@@ -55,6 +55,9 @@ class MainTest {
         assertEquals("traindyn-spark: --supervision must be every-period or at-events, was 'sometimes' (traindyn-spark"
                 + " simulate --help lists its options)\n", run(2, "simulate", "--network", "n.json", "--timetable",
                 "t.json", "--supervision", "sometimes")[1]);
+        assertEquals("traindyn-spark: --motion must be rk4 or closed-form, was 'euler' (traindyn-spark simulate --help"
+                + " lists its options)\n", run(2, "simulate", "--network", "n.json", "--timetable", "t.json",
+                "--motion", "euler")[1]);
         Path none = tmp.resolve("none.json");
         assertEquals("traindyn-spark: " + none + ": cannot read the file: it does not exist\n",
                 run(2, "simulate", "--network", none.toString(), "--timetable", none.toString())[1]);

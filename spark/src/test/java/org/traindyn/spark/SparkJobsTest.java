@@ -112,12 +112,13 @@ class SparkJobsTest {
     @Test
     void simulateOnSparkDispatchesByTheRuleItIsGivenAsTraindynSimulateDoes(@TempDir Path tmp) throws IOException {
         // The intercity overtakes the freight at the loop only by priorities, and only if the freight may wait long
-        // enough: the rule and the hold time reach the executors.
+        // enough: the rule, the hold time, the supervision and the motion's planning reach the executors.
         String network = "examples/data/passing-loop.network.json";
         String timetable = "examples/data/overtaking.timetable.json";
         for (String[] rule : new String[][] {{"--dispatching", "priorities"},
             {"--dispatching", "priorities", "--hold", "120"},
-            {"--dispatching", "priorities", "--supervision", "at-events"}}) {
+            {"--dispatching", "priorities", "--supervision", "at-events"},
+            {"--dispatching", "priorities", "--supervision", "at-events", "--motion", "closed-form"}}) {
             String name = String.join("-", rule).replace("--", "");
             List<String> common = new ArrayList<>(List.of("simulate", "--network", network, "--timetable", timetable,
                     "--replications", "2", "--seed", "3"));
@@ -136,6 +137,7 @@ class SparkJobsTest {
                     : "dispatching: priorities, hold 300 s"), b.out);
             assertEquals(Arrays.asList(rule).contains("--supervision"), b.out.contains("\nsupervision: at events\n"),
                     b.out);
+            assertEquals(Arrays.asList(rule).contains("--motion"), b.out.contains("\nmotion: closed form\n"), b.out);
         }
         assertTrue(!Arrays.equals(Files.readAllBytes(tmp.resolve("spark-dispatching-priorities").resolve("events.csv")),
                 Files.readAllBytes(tmp.resolve("spark-dispatching-priorities-hold-120").resolve("events.csv"))),
