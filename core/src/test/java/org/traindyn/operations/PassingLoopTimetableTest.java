@@ -29,6 +29,8 @@ class PassingLoopTimetableTest {
     static final double INTERCITY_TOP_MPS = 160 / 3.6;
     /** The loop's platform stops (passing-loop.network.json): at the exit signals, 790 m on the main track. */
     static final double MAIN_STOP_M = 790.0;
+    /** How near RK4's (1 s period) the events planned in closed form are, s: 6.7 µs measured. */
+    static final double CLOSED_FORM_AGREES_S = 1e-5;
 
     @TempDir
     Path tmp;
@@ -124,6 +126,45 @@ class PassingLoopTimetableTest {
         // The second pair, an hour later, is not touched.
         assertEquals(0.0, event(r, "E2", TimetableEvent.Kind.ARRIVAL, "East").delayS(), 0.0);
         assertEquals(0.0, event(r, "W2", TimetableEvent.Kind.ARRIVAL, "West").delayS(), 0.0);
+    }
+
+    /**
+     * Planned in closed form ({@link TimetableSimulation#withClosedForm}), the day with E1 given 120 s at its entry
+     * has every event and every delay where RK4 at the timetable's 1 s period has them, supervised the same way
+     * (every period, or at events), to {@value #CLOSED_FORM_AGREES_S} s (the largest difference is printed); the runs
+     * alone that the delays are counted from are made in closed form too.
+     */
+    @Test
+    void inClosedFormEveryEventOfADelayedDayIsWhereRk4HasIt() throws IOException {
+        ObjectMapper m = new ObjectMapper();
+        ObjectNode tt = (ObjectNode) m.readTree(DATA.resolve("passing-loop.timetable.json").toFile());
+        tt.withArray("trainTypes").forEach(t -> ((ObjectNode) t).put("trainFile",
+                DATA.resolve(t.get("trainFile").asText()).toAbsolutePath().toString()));
+        ((ObjectNode) tt.get("trains").get(0).get("entry")).put("delayS", 120.0);
+        Path file = tmp.resolve("delayed.json");
+        Files.writeString(file, m.writeValueAsString(tt));
+        for (boolean atEvents : new boolean[] {false, true}) {
+            TimetableSimulation rk4 = simulation(file).withSupervisionAtEvents(atEvents);
+            Replication reference = rk4.run(1, true, false);
+            TimetableSimulation closed = rk4.withClosedForm(true);
+            assertTrue(closed.plansInClosedForm() && !rk4.plansInClosedForm());
+            Replication r = closed.run(1, true, false);
+            assertEquals(reference.events().size(), r.events().size());
+            double largest = 0.0;
+            for (int i = 0; i < r.events().size(); i++) {
+                TimetableEvent a = reference.events().get(i);
+                TimetableEvent b = r.events().get(i);
+                assertEquals(a.train() + " " + a.kind() + " " + a.station(), b.train() + " " + b.kind() + " "
+                        + b.station());
+                // An event without a planned time has no delay (NaN) either way.
+                assertEquals(Double.isNaN(a.delayS()), Double.isNaN(b.delayS()), "a delay where RK4 has one");
+                double delayDiff = Double.isNaN(a.delayS()) ? 0.0 : Math.abs(a.delayS() - b.delayS());
+                largest = Math.max(largest, Math.max(Math.abs(a.actualS() - b.actualS()), delayDiff));
+            }
+            System.out.printf(java.util.Locale.ROOT, "passing loop, E1 120 s late, in closed form%s: every event and"
+                    + " delay within %.2e s of RK4's%n", atEvents ? ", supervised at events" : "", largest);
+            assertTrue(largest <= CLOSED_FORM_AGREES_S, "largest difference " + largest + " s");
+        }
     }
 
     @Test
