@@ -117,9 +117,9 @@ public final class TimetableSimulation {
     /**
      * The same simulation with the trains' motion planned in closed form
      * ({@link org.traindyn.TrainDynamics#setClosedForm}) or with the classical Runge–Kutta method every calculation
-     * period (the default). In closed form a train's
-     * whole piece is planned to its natural end; supervised at events as well, a calculation then leaves a train
-     * alone until something it was planned from changes. The runs alone are made again the same way.
+     * period (the default). In closed form each piece of a train's motion is planned to its natural end; supervised
+     * at events as well, a calculation then leaves a train alone until something it was planned from changes. The
+     * runs alone are made again the same way.
      *
      * @param inClosedForm true to plan in closed form
      * @return the copy
