@@ -165,14 +165,7 @@ final class SimulateCommand {
      * @throws UsageException naming the values it takes
      */
     static boolean supervisionAtEvents(String value) {
-        if (value == null || value.trim().equals("every-period")) {
-            return false;
-        }
-        if (value.trim().equals("at-events")) {
-            return true;
-        }
-        throw new UsageException("--supervision must be every-period or at-events, was '"
-                + Arguments.abbreviated(value) + "'");
+        return twoWay("--supervision", value, "every-period", "at-events");
     }
 
     /**
@@ -183,13 +176,19 @@ final class SimulateCommand {
      * @throws UsageException naming the values it takes
      */
     static boolean motionInClosedForm(String value) {
-        if (value == null || value.trim().equals("rk4")) {
+        return twoWay("--motion", value, "rk4", "closed-form");
+    }
+
+    /** An option of two values: false for the first (or none), true for the second; another refused naming both. */
+    private static boolean twoWay(String option, String value, String off, String on) {
+        if (value == null || value.trim().equals(off)) {
             return false;
         }
-        if (value.trim().equals("closed-form")) {
+        if (value.trim().equals(on)) {
             return true;
         }
-        throw new UsageException("--motion must be rk4 or closed-form, was '" + Arguments.abbreviated(value) + "'");
+        throw new UsageException(option + " must be " + off + " or " + on + ", was '" + Arguments.abbreviated(value)
+                + "'");
     }
 
     /**

@@ -7,6 +7,7 @@ import java.util.Objects;
 import java.util.function.Consumer;
 import org.traindyn.kernel.Simulation;
 import org.traindyn.network.RailwayNetwork;
+import org.traindyn.network.RailwayTrack;
 import org.traindyn.network.TrackRoute;
 
 /**
@@ -27,7 +28,7 @@ public final class Dispatcher {
     /** The trains recorded on the track a train enters on (see MovementAuthority#enter). */
     final List<DispatchedTrain> onEntryTrack = new java.util.ArrayList<>(4);
     /** The tracks behind an entry that {@link MovementAuthority#enter} looks at, reused. */
-    final List<org.traindyn.network.RailwayTrack> tracksBehindEntry = new java.util.ArrayList<>(4);
+    final List<RailwayTrack> tracksBehindEntry = new java.util.ArrayList<>(4);
     /** The trains on the network, in the order they entered: the rail model's own list, read here. */
     private final List<? extends DispatchedTrain> trains;
     private Consumer<Deadlock> deadlockHandler = d -> {

@@ -128,11 +128,7 @@ class SimulateCommandTest {
         List<String> a = Files.readAllLines(tmp.resolve("every").resolve("events.csv"));
         List<String> b = Files.readAllLines(tmp.resolve("events").resolve("events.csv"));
         assertEquals(a, b, "every event of both replications at the same time");
-        String[] prio = overtaking(tmp.resolve("prio-events"), "--dispatching", "priorities", "--supervision",
-                "at-events");
-        assertEquals("0", prio[0], prio[2]);
-        java.util.Map<String, String> p = arrivalsAtEast(tmp.resolve("prio-events"));
-        assertTrue(p.get("IC1").compareTo(p.get("F1")) < 0, "the intercity overtakes the freight: " + p);
+        assertTheIntercityOvertakesByPriorities(tmp.resolve("prio-events"), "--supervision", "at-events");
         String[] bad = overtaking(tmp.resolve("bad"), "--supervision", "sometimes");
         assertEquals("2", bad[0]);
         assertTrue(bad[2].contains("--supervision must be every-period or at-events, was 'sometimes'"), bad[2]);
@@ -159,14 +155,22 @@ class SimulateCommandTest {
         assertEquals(a, Files.readAllLines(tmp.resolve("closed").resolve("events.csv")), "every event, closed form");
         assertEquals(a, Files.readAllLines(tmp.resolve("at-events").resolve("events.csv")),
                 "every event, closed form supervised at events");
-        String[] prio = overtaking(tmp.resolve("prio-closed"), "--dispatching", "priorities", "--motion",
-                "closed-form");
-        assertEquals("0", prio[0], prio[2]);
-        java.util.Map<String, String> p = arrivalsAtEast(tmp.resolve("prio-closed"));
-        assertTrue(p.get("IC1").compareTo(p.get("F1")) < 0, "the intercity overtakes the freight: " + p);
+        assertTheIntercityOvertakesByPriorities(tmp.resolve("prio-closed"), "--motion", "closed-form");
         String[] bad = overtaking(tmp.resolve("bad"), "--motion", "euler");
         assertEquals("2", bad[0]);
         assertTrue(bad[2].contains("--motion must be rk4 or closed-form, was 'euler'"), bad[2]);
+    }
+
+    /** Dispatched by priorities with more options, the intercity reaches East before the freight it passes. */
+    private void assertTheIntercityOvertakesByPriorities(Path out, String... more) throws IOException {
+        String[] args = new String[more.length + 2];
+        args[0] = "--dispatching";
+        args[1] = "priorities";
+        System.arraycopy(more, 0, args, 2, more.length);
+        String[] prio = overtaking(out, args);
+        assertEquals("0", prio[0], prio[2]);
+        java.util.Map<String, String> p = arrivalsAtEast(out);
+        assertTrue(p.get("IC1").compareTo(p.get("F1")) < 0, "the intercity overtakes the freight: " + p);
     }
 
     @Test

@@ -49,15 +49,7 @@ final class Options {
      * @throws BadUsageException for another value
      */
     static boolean supervisionAtEvents(Arguments args) {
-        String value = args.optional("--supervision");
-        if (value == null || value.trim().equals("every-period")) {
-            return false;
-        }
-        if (value.trim().equals("at-events")) {
-            return true;
-        }
-        throw new BadUsageException("--supervision must be every-period or at-events, was '"
-                + Arguments.abbreviated(value) + "'");
+        return twoWay(args, "--supervision", "every-period", "at-events");
     }
 
     /**
@@ -69,14 +61,20 @@ final class Options {
      * @throws BadUsageException for another value
      */
     static boolean motionInClosedForm(Arguments args) {
-        String value = args.optional("--motion");
-        if (value == null || value.trim().equals("rk4")) {
+        return twoWay(args, "--motion", "rk4", "closed-form");
+    }
+
+    /** An option of two values: false for the first (or none), true for the second; another refused naming both. */
+    private static boolean twoWay(Arguments args, String option, String off, String on) {
+        String value = args.optional(option);
+        if (value == null || value.trim().equals(off)) {
             return false;
         }
-        if (value.trim().equals("closed-form")) {
+        if (value.trim().equals(on)) {
             return true;
         }
-        throw new BadUsageException("--motion must be rk4 or closed-form, was '" + Arguments.abbreviated(value) + "'");
+        throw new BadUsageException(option + " must be " + off + " or " + on + ", was '" + Arguments.abbreviated(value)
+                + "'");
     }
 
     /**
